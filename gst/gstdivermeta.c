@@ -1,0 +1,460 @@
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include "gstdivermeta.h"
+
+#include <string.h>
+
+GType
+gst_diver_meta_sections_get_type (void)
+{
+  static gsize id = 0;
+  static const GFlagsValue values[] = {
+    {GST_DIVER_META_SECTION_GAIT, "Gait candidates", "gait"},
+    {GST_DIVER_META_SECTION_BLOBS, "Colour blobs", "blobs"},
+    {GST_DIVER_META_SECTION_TRACK, "Fused diver track", "track"},
+    {GST_DIVER_META_SECTION_TRUTH, "Ground truth", "truth"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&id))
+    g_once_init_leave (&id, g_flags_register_static ("GstDiverMetaSections", values));
+  return (GType) id;
+}
+
+static const GEnumValue track_state_values[] = {
+  {GST_DIVER_TRACK_STATE_SEARCHING, "Searching", "searching"},
+  {GST_DIVER_TRACK_STATE_TRACKING, "Tracking", "tracking"},
+  {GST_DIVER_TRACK_STATE_COASTING, "Coasting", "coasting"},
+  {GST_DIVER_TRACK_STATE_LOST, "Lost", "lost"},
+  {0, NULL, NULL}
+};
+
+static const GEnumValue track_source_values[] = {
+  {GST_DIVER_TRACK_SOURCE_FUSED, "Gait and colour", "fused"},
+  {GST_DIVER_TRACK_SOURCE_GAIT, "Gait only", "gait"},
+  {GST_DIVER_TRACK_SOURCE_COLOR, "Colour only", "color"},
+  {0, NULL, NULL}
+};
+
+GType
+gst_diver_track_state_get_type (void)
+{
+  static gsize id = 0;
+  if (g_once_init_enter (&id))
+    g_once_init_leave (&id, g_enum_register_static ("GstDiverTrackState", track_state_values));
+  return (GType) id;
+}
+
+GType
+gst_diver_track_source_get_type (void)
+{
+  static gsize id = 0;
+  if (g_once_init_enter (&id))
+    g_once_init_leave (&id, g_enum_register_static ("GstDiverTrackSource", track_source_values));
+  return (GType) id;
+}
+
+static const gchar *
+nick_of (const GEnumValue * values, gint value)
+{
+  for (; values->value_nick; values++)
+    if (values->value == value)
+      return values->value_nick;
+  return NULL;
+}
+
+/**
+ * gst_diver_track_state_get_nick:
+ * @state: a #GstDiverTrackState
+ *
+ * Returns: (nullable): "searching", "tracking", "coasting" or "lost"; NULL when invalid
+ */
+const gchar *
+gst_diver_track_state_get_nick (GstDiverTrackState state)
+{
+  return nick_of (track_state_values, state);
+}
+
+/**
+ * gst_diver_track_source_get_nick:
+ * @source: a #GstDiverTrackSource
+ *
+ * Returns: (nullable): "fused", "gait" or "color"; NULL when invalid
+ */
+const gchar *
+gst_diver_track_source_get_nick (GstDiverTrackSource source)
+{
+  return nick_of (track_source_values, source);
+}
+
+GType
+gst_diver_meta_api_get_type (void)
+{
+  static gsize type = 0;
+  /* video + size: videoconvert and videoscale keep the meta and call our SCALE transform. */
+  static const gchar *tags[] = { GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR, NULL };
+  if (g_once_init_enter (&type))
+    g_once_init_leave (&type, gst_meta_api_type_register ("GstDiverMetaAPI", tags));
+  return (GType) type;
+}
+
+static void
+gst_diver_meta_clear (GstDiverMeta * meta)
+{
+  g_free (meta->gait_scores);
+  memset ((guint8 *) meta + sizeof (GstMeta), 0, sizeof (GstDiverMeta) - sizeof (GstMeta));
+}
+
+static gboolean
+gst_diver_meta_init (GstMeta * meta, gpointer params, GstBuffer * buffer)
+{
+  GstDiverMeta *dmeta = (GstDiverMeta *) meta;
+  memset ((guint8 *) dmeta + sizeof (GstMeta), 0, sizeof (GstDiverMeta) - sizeof (GstMeta));
+  return TRUE;
+}
+
+static void
+gst_diver_meta_free (GstMeta * meta, GstBuffer * buffer)
+{
+  GstDiverMeta *dmeta = (GstDiverMeta *) meta;
+  g_free (dmeta->gait_scores);
+  dmeta->gait_scores = NULL;
+}
+
+static void
+scale_rect (GstVideoRectangle * r, gdouble sx, gdouble sy)
+{
+  /* Scale the edges, not the size, so adjacent boxes stay adjacent. */
+  gint x0 = (gint) (r->x * sx + 0.5), y0 = (gint) (r->y * sy + 0.5);
+  gint x1 = (gint) ((r->x + r->w) * sx + 0.5), y1 = (gint) ((r->y + r->h) * sy + 0.5);
+  r->x = x0;
+  r->y = y0;
+  r->w = x1 - x0;
+  r->h = y1 - y0;
+}
+
+static void
+gst_diver_meta_copy_into (GstDiverMeta * dst, const GstDiverMeta * src, gdouble sx, gdouble sy)
+{
+  guint i, n_scores = src->gait_grid.columns * src->gait_grid.rows;
+
+  gst_diver_meta_clear (dst);
+  memcpy ((guint8 *) dst + sizeof (GstMeta), (const guint8 *) src + sizeof (GstMeta),
+      sizeof (GstDiverMeta) - sizeof (GstMeta));
+  dst->gait_scores = src->gait_scores ? g_memdup2 (src->gait_scores,
+      n_scores * sizeof (gfloat)) : NULL;
+  if (sx == 1.0 && sy == 1.0)
+    return;
+
+  for (i = 0; i < dst->n_gait_candidates; i++)
+    scale_rect (&dst->gait_candidates[i].box, sx, sy);
+  dst->gait_grid.origin_x *= sx;
+  dst->gait_grid.origin_y *= sy;
+  dst->gait_grid.step_x *= sx;
+  dst->gait_grid.step_y *= sy;
+  dst->gait_grid.cell_width *= sx;
+  dst->gait_grid.cell_height *= sy;
+
+  for (i = 0; i < dst->n_blobs; i++) {
+    GstDiverBlob *b = &dst->blobs[i];
+    scale_rect (&b->box, sx, sy);
+    b->cx *= sx;
+    b->cy *= sy;
+    b->area = (guint) (b->area * sx * sy + 0.5);
+  }
+
+  scale_rect (&dst->track.box, sx, sy);
+  dst->track.cx *= sx;
+  dst->track.cy *= sy;
+  dst->track.vx *= sx;
+  dst->track.vy *= sy;
+
+  scale_rect (&dst->truth.diver, sx, sy);
+  scale_rect (&dst->truth.fins, sx, sy);
+}
+
+static gboolean
+gst_diver_meta_transform (GstBuffer * dest, GstMeta * meta, GstBuffer * buffer,
+    GQuark type, gpointer data)
+{
+  GstDiverMeta *src = (GstDiverMeta *) meta, *dst;
+  gdouble sx = 1.0, sy = 1.0;
+
+  if (GST_META_TRANSFORM_IS_COPY (type)) {
+    /* A region copy keeps the same pixels' coordinates: copy as is. */
+  } else if (GST_VIDEO_META_TRANSFORM_IS_SCALE (type)) {
+    GstVideoMetaTransform *trans = (GstVideoMetaTransform *) data;
+    gint in_w = GST_VIDEO_INFO_WIDTH (trans->in_info);
+    gint in_h = GST_VIDEO_INFO_HEIGHT (trans->in_info);
+    if (in_w <= 0 || in_h <= 0)
+      return FALSE;
+    sx = (gdouble) GST_VIDEO_INFO_WIDTH (trans->out_info) / in_w;
+    sy = (gdouble) GST_VIDEO_INFO_HEIGHT (trans->out_info) / in_h;
+  } else {
+    return FALSE;               /* other transforms would move pixels we cannot follow */
+  }
+
+  dst = gst_buffer_get_diver_meta (dest);
+  if (!dst)
+    dst = (GstDiverMeta *) gst_buffer_add_meta (dest, GST_DIVER_META_INFO, NULL);
+  if (!dst)
+    return FALSE;
+  gst_diver_meta_copy_into (dst, src, sx, sy);
+  return TRUE;
+}
+
+const GstMetaInfo *
+gst_diver_meta_get_info (void)
+{
+  static const GstMetaInfo *info = NULL;
+  if (g_once_init_enter ((GstMetaInfo **) & info)) {
+    const GstMetaInfo *mi = gst_meta_register (GST_DIVER_META_API_TYPE, "GstDiverMeta",
+        sizeof (GstDiverMeta), gst_diver_meta_init, gst_diver_meta_free,
+        gst_diver_meta_transform);
+    g_once_init_leave ((GstMetaInfo **) & info, (GstMetaInfo *) mi);
+  }
+  return info;
+}
+
+/**
+ * gst_buffer_get_diver_meta:
+ * @buffer: a #GstBuffer
+ *
+ * Returns: (transfer none) (nullable): the buffer's #GstDiverMeta, or NULL
+ */
+GstDiverMeta *
+gst_buffer_get_diver_meta (GstBuffer * buffer)
+{
+  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
+  return (GstDiverMeta *) gst_buffer_get_meta (buffer, GST_DIVER_META_API_TYPE);
+}
+
+/**
+ * gst_buffer_add_diver_meta:
+ * @buffer: a writable #GstBuffer
+ *
+ * Returns the buffer's #GstDiverMeta, adding an empty one first when it has none, so that
+ * each element can add its section to the one meta a buffer carries.
+ *
+ * Returns: (transfer none): the buffer's #GstDiverMeta
+ */
+GstDiverMeta *
+gst_buffer_add_diver_meta (GstBuffer * buffer)
+{
+  GstDiverMeta *meta;
+  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
+  meta = gst_buffer_get_diver_meta (buffer);
+  if (meta)
+    return meta;
+  g_return_val_if_fail (gst_buffer_is_writable (buffer), NULL);
+  return (GstDiverMeta *) gst_buffer_add_meta (buffer, GST_DIVER_META_INFO, NULL);
+}
+
+gboolean
+gst_diver_meta_has_section (const GstDiverMeta * meta, GstDiverMetaSections section)
+{
+  g_return_val_if_fail (meta != NULL, FALSE);
+  return (meta->sections & section) == section && section != 0;
+}
+
+/**
+ * gst_diver_meta_begin_gait:
+ * @meta: a #GstDiverMeta
+ *
+ * Marks the gait section present and empties it (candidates and grid).
+ */
+void
+gst_diver_meta_begin_gait (GstDiverMeta * meta)
+{
+  g_return_if_fail (meta != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_GAIT;
+  meta->n_gait_candidates = 0;
+  memset (&meta->gait_grid, 0, sizeof (meta->gait_grid));
+  g_clear_pointer (&meta->gait_scores, g_free);
+}
+
+/**
+ * gst_diver_meta_add_gait_candidate:
+ * @meta: a #GstDiverMeta
+ * @candidate: the candidate to append (copied)
+ *
+ * Appends a candidate; callers add them best first. Marks the gait section present.
+ *
+ * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_GAIT_CANDIDATES
+ */
+gboolean
+gst_diver_meta_add_gait_candidate (GstDiverMeta * meta, const GstDiverGaitCandidate * candidate)
+{
+  g_return_val_if_fail (meta != NULL && candidate != NULL, FALSE);
+  meta->sections |= GST_DIVER_META_SECTION_GAIT;
+  if (meta->n_gait_candidates >= GST_DIVER_META_MAX_GAIT_CANDIDATES)
+    return FALSE;
+  meta->gait_candidates[meta->n_gait_candidates++] = *candidate;
+  return TRUE;
+}
+
+guint
+gst_diver_meta_get_n_gait_candidates (const GstDiverMeta * meta)
+{
+  g_return_val_if_fail (meta != NULL, 0);
+  return meta->n_gait_candidates;
+}
+
+/**
+ * gst_diver_meta_get_gait_candidate:
+ * @meta: a #GstDiverMeta
+ * @index: 0 for the best candidate
+ *
+ * Returns: (transfer none) (nullable): the candidate, or NULL when @index is out of range
+ */
+const GstDiverGaitCandidate *
+gst_diver_meta_get_gait_candidate (const GstDiverMeta * meta, guint index)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  return index < meta->n_gait_candidates ? &meta->gait_candidates[index] : NULL;
+}
+
+/**
+ * gst_diver_meta_set_gait_grid:
+ * @meta: a #GstDiverMeta
+ * @grid: the lattice geometry
+ * @scores: (array) (nullable): columns x rows scores, row-major (copied), or NULL
+ *
+ * Sets the whole score grid of the gait section.
+ */
+void
+gst_diver_meta_set_gait_grid (GstDiverMeta * meta, const GstDiverGaitGrid * grid,
+    const gfloat * scores)
+{
+  g_return_if_fail (meta != NULL && grid != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_GAIT;
+  meta->gait_grid = *grid;
+  g_clear_pointer (&meta->gait_scores, g_free);
+  if (scores && grid->columns > 0 && grid->rows > 0)
+    meta->gait_scores = g_memdup2 (scores, (gsize) grid->columns * grid->rows * sizeof (gfloat));
+}
+
+/**
+ * gst_diver_meta_get_gait_grid:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: (transfer none) (nullable): the lattice geometry, or NULL when no grid was set
+ */
+const GstDiverGaitGrid *
+gst_diver_meta_get_gait_grid (const GstDiverMeta * meta)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  return meta->gait_grid.columns > 0 ? &meta->gait_grid : NULL;
+}
+
+/**
+ * gst_diver_meta_get_gait_scores:
+ * @meta: a #GstDiverMeta
+ * @n_scores: (out) (optional): number of scores
+ *
+ * Returns: (transfer none) (array length=n_scores) (nullable): the row-major score grid
+ */
+const gfloat *
+gst_diver_meta_get_gait_scores (const GstDiverMeta * meta, guint * n_scores)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  if (n_scores)
+    *n_scores = meta->gait_scores ? meta->gait_grid.columns * meta->gait_grid.rows : 0;
+  return meta->gait_scores;
+}
+
+/**
+ * gst_diver_meta_begin_blobs:
+ * @meta: a #GstDiverMeta
+ *
+ * Marks the blobs section present and empties it.
+ */
+void
+gst_diver_meta_begin_blobs (GstDiverMeta * meta)
+{
+  g_return_if_fail (meta != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_BLOBS;
+  meta->n_blobs = 0;
+}
+
+/**
+ * gst_diver_meta_add_blob:
+ * @meta: a #GstDiverMeta
+ * @blob: the blob to append (copied)
+ *
+ * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_BLOBS
+ */
+gboolean
+gst_diver_meta_add_blob (GstDiverMeta * meta, const GstDiverBlob * blob)
+{
+  g_return_val_if_fail (meta != NULL && blob != NULL, FALSE);
+  meta->sections |= GST_DIVER_META_SECTION_BLOBS;
+  if (meta->n_blobs >= GST_DIVER_META_MAX_BLOBS)
+    return FALSE;
+  meta->blobs[meta->n_blobs++] = *blob;
+  return TRUE;
+}
+
+guint
+gst_diver_meta_get_n_blobs (const GstDiverMeta * meta)
+{
+  g_return_val_if_fail (meta != NULL, 0);
+  return meta->n_blobs;
+}
+
+/**
+ * gst_diver_meta_get_blob:
+ * @meta: a #GstDiverMeta
+ * @index: 0 for the best blob
+ *
+ * Returns: (transfer none) (nullable): the blob, or NULL when @index is out of range
+ */
+const GstDiverBlob *
+gst_diver_meta_get_blob (const GstDiverMeta * meta, guint index)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  return index < meta->n_blobs ? &meta->blobs[index] : NULL;
+}
+
+void
+gst_diver_meta_set_track (GstDiverMeta * meta, const GstDiverTrack * track)
+{
+  g_return_if_fail (meta != NULL && track != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_TRACK;
+  meta->track = *track;
+}
+
+/**
+ * gst_diver_meta_get_track:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: (transfer none) (nullable): the track, or NULL when the section is absent
+ */
+const GstDiverTrack *
+gst_diver_meta_get_track (const GstDiverMeta * meta)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  return (meta->sections & GST_DIVER_META_SECTION_TRACK) ? &meta->track : NULL;
+}
+
+void
+gst_diver_meta_set_truth (GstDiverMeta * meta, const GstDiverTruth * truth)
+{
+  g_return_if_fail (meta != NULL && truth != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_TRUTH;
+  meta->truth = *truth;
+}
+
+/**
+ * gst_diver_meta_get_truth:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: (transfer none) (nullable): the truth, or NULL when the section is absent
+ */
+const GstDiverTruth *
+gst_diver_meta_get_truth (const GstDiverMeta * meta)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  return (meta->sections & GST_DIVER_META_SECTION_TRUTH) ? &meta->truth : NULL;
+}

@@ -1,0 +1,531 @@
+// fouriergait: finds periodic (kicking) motion in the luma of each frame and attaches the
+// candidates to the buffer's GstDiverMeta. Pixels pass through untouched: the buffer is
+// mapped READ and only its metadata is written.
+#include "fouriergait.h"
+
+#include <gst/video/video.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include "elementmessage.h"
+#include "fourier_tracker.h"
+#include "frame_rate_estimator.h"
+#include "frameaccess.h"
+#include "gstdivermeta.h"
+
+GST_DEBUG_CATEGORY_STATIC(gst_fourier_gait_debug);
+#define GST_CAT_DEFAULT gst_fourier_gait_debug
+
+namespace {
+
+constexpr int kDefaultCellWidth = 0;
+constexpr int kDefaultCellHeight = 0;
+constexpr double kDefaultCellFraction = 0.25;
+constexpr double kDefaultOverlap = 0.5;
+constexpr double kDefaultWindow = 1.0;
+constexpr double kDefaultDecay = 1.0;
+constexpr double kDefaultMinFrequency = 0.5;
+constexpr double kDefaultMaxFrequency = 3.0;
+constexpr gboolean kDefaultCommonModeRejection = TRUE;
+constexpr gboolean kDefaultDetrend = TRUE;
+constexpr guint kDefaultInterval = 1;
+constexpr double kDefaultThreshold = 0.25;
+constexpr double kDefaultMinAmplitude = 0.25;
+constexpr guint kDefaultMaxCandidates = 5;
+constexpr gboolean kDefaultExportGrid = FALSE;
+constexpr gboolean kDefaultPostMessages = TRUE;
+constexpr gboolean kDefaultPostSpectrum = FALSE;
+// Used only when neither the caps nor the timestamps give a rate.
+constexpr double kFallbackFrameRate = 30.0;
+// A variable-rate stream is re-planned when its measured rate moves by more than this.
+constexpr double kRateTolerance = 0.2;
+
+// What the properties set. Read and written under the object lock; copied once per frame.
+struct Settings {
+  gint cell_width = kDefaultCellWidth;
+  gint cell_height = kDefaultCellHeight;
+  gdouble cell_fraction = kDefaultCellFraction;
+  gdouble overlap = kDefaultOverlap;
+  gdouble window = kDefaultWindow;
+  gdouble decay = kDefaultDecay;
+  gdouble min_frequency = kDefaultMinFrequency;
+  gdouble max_frequency = kDefaultMaxFrequency;
+  gboolean common_mode_rejection = kDefaultCommonModeRejection;
+  gboolean detrend = kDefaultDetrend;
+  guint interval = kDefaultInterval;
+  gdouble threshold = kDefaultThreshold;
+  gdouble min_amplitude = kDefaultMinAmplitude;
+  guint max_candidates = kDefaultMaxCandidates;
+  gboolean export_grid = kDefaultExportGrid;
+  gboolean post_messages = kDefaultPostMessages;
+  gboolean post_spectrum = kDefaultPostSpectrum;
+};
+
+// What the caps and the stream create. Rebuilt on caps, reset on flush, gap and discont.
+struct State {
+  GstVideoInfo info;
+  bool have_info = false;
+  divertrack::FourierTracker tracker;
+  divertrack::FrameRateEstimator rate_estimator;
+  double caps_rate = 0.0;  // 0 for variable-rate caps
+  GstClockTime last_pts = GST_CLOCK_TIME_NONE;
+  double band_min = kDefaultMinFrequency, band_max = kDefaultMaxFrequency;  // last valid band
+  bool warned_no_cells = false;
+  bool warned_band = false;
+  bool warned_no_rate = false;
+  std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
+};
+
+}  // namespace
+
+struct _GstFourierGait {
+  GstBaseTransform parent;
+  Settings settings;
+  State *state;
+};
+
+enum {
+  PROP_0,
+  PROP_CELL_WIDTH,
+  PROP_CELL_HEIGHT,
+  PROP_CELL_FRACTION,
+  PROP_OVERLAP,
+  PROP_WINDOW,
+  PROP_DECAY,
+  PROP_MIN_FREQUENCY,
+  PROP_MAX_FREQUENCY,
+  PROP_COMMON_MODE_REJECTION,
+  PROP_DETREND,
+  PROP_INTERVAL,
+  PROP_THRESHOLD,
+  PROP_MIN_AMPLITUDE,
+  PROP_MAX_CANDIDATES,
+  PROP_EXPORT_GRID,
+  PROP_POST_MESSAGES,
+  PROP_POST_SPECTRUM,
+};
+
+#define gst_fourier_gait_parent_class parent_class
+G_DEFINE_TYPE(GstFourierGait, gst_fourier_gait, GST_TYPE_BASE_TRANSFORM);
+GST_ELEMENT_REGISTER_DEFINE(fouriergait, "fouriergait", GST_RANK_NONE, GST_TYPE_FOURIER_GAIT);
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE(
+    "sink", GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
+    "src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
+
+static void reset_state(State *state) {
+  state->tracker.Reset();
+  state->rate_estimator.Reset();
+  state->last_pts = GST_CLOCK_TIME_NONE;
+}
+
+static void gst_fourier_gait_set_property(GObject *object, guint prop_id, const GValue *value,
+                                          GParamSpec *pspec) {
+  GstFourierGait *self = GST_FOURIER_GAIT(object);
+  Settings &s = self->settings;
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_CELL_WIDTH: s.cell_width = g_value_get_int(value); break;
+    case PROP_CELL_HEIGHT: s.cell_height = g_value_get_int(value); break;
+    case PROP_CELL_FRACTION: s.cell_fraction = g_value_get_double(value); break;
+    case PROP_OVERLAP: s.overlap = g_value_get_double(value); break;
+    case PROP_WINDOW: s.window = g_value_get_double(value); break;
+    case PROP_DECAY: s.decay = g_value_get_double(value); break;
+    case PROP_MIN_FREQUENCY: s.min_frequency = g_value_get_double(value); break;
+    case PROP_MAX_FREQUENCY: s.max_frequency = g_value_get_double(value); break;
+    case PROP_COMMON_MODE_REJECTION: s.common_mode_rejection = g_value_get_boolean(value); break;
+    case PROP_DETREND: s.detrend = g_value_get_boolean(value); break;
+    case PROP_INTERVAL: s.interval = g_value_get_uint(value); break;
+    case PROP_THRESHOLD: s.threshold = g_value_get_double(value); break;
+    case PROP_MIN_AMPLITUDE: s.min_amplitude = g_value_get_double(value); break;
+    case PROP_MAX_CANDIDATES: s.max_candidates = g_value_get_uint(value); break;
+    case PROP_EXPORT_GRID: s.export_grid = g_value_get_boolean(value); break;
+    case PROP_POST_MESSAGES: s.post_messages = g_value_get_boolean(value); break;
+    case PROP_POST_SPECTRUM: s.post_spectrum = g_value_get_boolean(value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static void gst_fourier_gait_get_property(GObject *object, guint prop_id, GValue *value,
+                                          GParamSpec *pspec) {
+  GstFourierGait *self = GST_FOURIER_GAIT(object);
+  const Settings &s = self->settings;
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_CELL_WIDTH: g_value_set_int(value, s.cell_width); break;
+    case PROP_CELL_HEIGHT: g_value_set_int(value, s.cell_height); break;
+    case PROP_CELL_FRACTION: g_value_set_double(value, s.cell_fraction); break;
+    case PROP_OVERLAP: g_value_set_double(value, s.overlap); break;
+    case PROP_WINDOW: g_value_set_double(value, s.window); break;
+    case PROP_DECAY: g_value_set_double(value, s.decay); break;
+    case PROP_MIN_FREQUENCY: g_value_set_double(value, s.min_frequency); break;
+    case PROP_MAX_FREQUENCY: g_value_set_double(value, s.max_frequency); break;
+    case PROP_COMMON_MODE_REJECTION: g_value_set_boolean(value, s.common_mode_rejection); break;
+    case PROP_DETREND: g_value_set_boolean(value, s.detrend); break;
+    case PROP_INTERVAL: g_value_set_uint(value, s.interval); break;
+    case PROP_THRESHOLD: g_value_set_double(value, s.threshold); break;
+    case PROP_MIN_AMPLITUDE: g_value_set_double(value, s.min_amplitude); break;
+    case PROP_MAX_CANDIDATES: g_value_set_uint(value, s.max_candidates); break;
+    case PROP_EXPORT_GRID: g_value_set_boolean(value, s.export_grid); break;
+    case PROP_POST_MESSAGES: g_value_set_boolean(value, s.post_messages); break;
+    case PROP_POST_SPECTRUM: g_value_set_boolean(value, s.post_spectrum); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static gboolean gst_fourier_gait_set_caps(GstBaseTransform *trans, GstCaps *incaps,
+                                          GstCaps *outcaps) {
+  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+  State *state = self->state;
+  GstVideoInfo info;
+  if (!gst_video_info_from_caps(&info, incaps)) {
+    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
+    return FALSE;
+  }
+  state->info = info;
+  state->have_info = true;
+  state->caps_rate = (info.fps_n > 0 && info.fps_d > 0) ? double(info.fps_n) / info.fps_d : 0.0;
+  // A new size or rate means a new lattice and new plans: build them on the next frame.
+  state->tracker = divertrack::FourierTracker();
+  state->warned_no_cells = false;
+  reset_state(state);
+  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT ", nominal rate %.3f", incaps,
+                   state->caps_rate);
+  return TRUE;
+}
+
+static gboolean gst_fourier_gait_sink_event(GstBaseTransform *trans, GstEvent *event) {
+  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+  switch (GST_EVENT_TYPE(event)) {
+    case GST_EVENT_FLUSH_STOP:
+    case GST_EVENT_GAP:
+    case GST_EVENT_STREAM_START:
+      // The window must not span the discontinuity: start it again on the next frame.
+      self->state->reset_pending = true;
+      break;
+    default:
+      break;
+  }
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
+}
+
+static gboolean gst_fourier_gait_start(GstBaseTransform *trans) {
+  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+  self->state->have_info = false;
+  reset_state(self->state);
+  return TRUE;
+}
+
+static gboolean gst_fourier_gait_stop(GstBaseTransform *trans) {
+  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+  State *state = self->state;
+  state->tracker = divertrack::FourierTracker();  // releases the plans and buffers
+  state->have_info = false;
+  return TRUE;
+}
+
+// The sample rate the analysis runs at: the caps' rate, else one measured from timestamps.
+static double analysis_rate(GstFourierGait *self, State *state, double time_seconds) {
+  if (state->caps_rate > 0.0) return state->caps_rate;
+  state->rate_estimator.Add(time_seconds);
+  const double measured = state->rate_estimator.rate();
+  if (measured > 0.0) return measured;
+  if (!state->warned_no_rate && !std::isfinite(time_seconds)) {
+    state->warned_no_rate = true;
+    GST_ELEMENT_WARNING(self, STREAM, FORMAT, ("Cannot tell the frame rate"),
+                        ("Variable-rate caps and buffers without timestamps: assuming %.0f fps",
+                         kFallbackFrameRate));
+  }
+  return kFallbackFrameRate;
+}
+
+static void add_gait_meta(GstBuffer *buf, const Settings &s,
+                          const divertrack::FourierTracker &tracker) {
+  const divertrack::GaitResult &result = tracker.result();
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  gst_diver_meta_begin_gait(meta);
+  for (const divertrack::GaitCandidate &c : result.candidates) {
+    GstDiverGaitCandidate gc = {};
+    gc.box.x = c.box.x;
+    gc.box.y = c.box.y;
+    gc.box.w = c.box.width;
+    gc.box.h = c.box.height;
+    gc.score = c.score;
+    gc.frequency = c.frequency;
+    gc.energy = c.energy;
+    gc.column = c.column;
+    gc.row = c.row;
+    if (!gst_diver_meta_add_gait_candidate(meta, &gc)) break;
+  }
+  if (s.export_grid) {
+    const divertrack::CellGrid &g = tracker.grid();
+    GstDiverGaitGrid grid = {};
+    grid.columns = g.columns();
+    grid.rows = g.rows();
+    grid.origin_x = g.origin_x();
+    grid.origin_y = g.origin_y();
+    grid.step_x = g.step_x();
+    grid.step_y = g.step_y();
+    grid.cell_width = g.cell_width();
+    grid.cell_height = g.cell_height();
+    gst_diver_meta_set_gait_grid(meta, &grid, result.score.data());
+  }
+}
+
+static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Settings &s,
+                                const divertrack::FourierTracker &tracker) {
+  const divertrack::GaitResult &result = tracker.result();
+  GstStructure *st = DivertrackMessageStructure("fouriergait", &GST_BASE_TRANSFORM(self)->segment, buf);
+  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(result.candidates.size()),
+                    "sample-rate", G_TYPE_DOUBLE, result.sample_rate, nullptr);
+  if (!result.candidates.empty()) {
+    const divertrack::GaitCandidate &best = result.candidates.front();
+    gst_structure_set(st, "x", G_TYPE_INT, best.box.x, "y", G_TYPE_INT, best.box.y, "w",
+                      G_TYPE_INT, best.box.width, "h", G_TYPE_INT, best.box.height, "score",
+                      G_TYPE_DOUBLE, best.score, "frequency", G_TYPE_DOUBLE, best.frequency,
+                      "energy", G_TYPE_DOUBLE, best.energy, "column", G_TYPE_UINT,
+                      guint(best.column), "row", G_TYPE_UINT, guint(best.row), nullptr);
+  }
+  if (s.post_spectrum && result.best_cell >= 0) {
+    const divertrack::CellBox cell = tracker.grid().cell(result.best_cell);
+    gst_structure_set(st, "spectrum-cell-x", G_TYPE_INT, cell.x, "spectrum-cell-y", G_TYPE_INT,
+                      cell.y, "spectrum-cell-score", G_TYPE_DOUBLE,
+                      double(result.score[result.best_cell]), nullptr);
+    DivertrackSetDoubleArray(st, "frequencies", result.spectrum_frequency.data(),
+                             int(result.spectrum_frequency.size()));
+    DivertrackSetDoubleArray(st, "spectrum", result.best_spectrum.data(),
+                             int(result.best_spectrum.size()));
+  }
+  return gst_message_new_element(GST_OBJECT(self), st);
+}
+
+static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
+  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+  State *state = self->state;
+  if (!state->have_info) return GST_FLOW_NOT_NEGOTIATED;
+
+  GST_OBJECT_LOCK(self);
+  const Settings s = self->settings;
+  GST_OBJECT_UNLOCK(self);
+
+  // Keep the band valid whatever order its two bounds were set in.
+  if (s.min_frequency < s.max_frequency) {
+    state->band_min = s.min_frequency;
+    state->band_max = s.max_frequency;
+    state->warned_band = false;
+  } else if (!state->warned_band) {
+    state->warned_band = true;
+    GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS, ("Invalid kick band"),
+                        ("min-frequency %.3f is not below max-frequency %.3f: keeping %.3f-%.3f Hz",
+                         s.min_frequency, s.max_frequency, state->band_min, state->band_max));
+  }
+
+  const GstClockTime pts = GST_BUFFER_PTS(buf);
+  if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf) ||
+      (GST_CLOCK_TIME_IS_VALID(pts) && GST_CLOCK_TIME_IS_VALID(state->last_pts) &&
+       pts < state->last_pts)) {
+    GST_DEBUG_OBJECT(self, "discontinuity at %" GST_TIME_FORMAT ": window restarts",
+                     GST_TIME_ARGS(pts));
+    reset_state(state);
+  }
+  const double t = GST_CLOCK_TIME_IS_VALID(pts) ? double(pts) / GST_SECOND
+                                                : std::numeric_limits<double>::quiet_NaN();
+  state->last_pts = pts;
+
+  divertrack::CellLayout layout;
+  layout.cell_width = s.cell_width;
+  layout.cell_height = s.cell_height;
+  layout.cell_fraction = s.cell_fraction;
+  layout.overlap = s.overlap;
+  divertrack::GaitParams params;
+  params.sample_rate = analysis_rate(self, state, t);
+  params.window_seconds = s.window;
+  params.decay_seconds = s.decay;
+  params.min_frequency = state->band_min;
+  params.max_frequency = state->band_max;
+  params.common_mode_rejection = s.common_mode_rejection;
+  params.detrend = s.detrend;
+  // A measured rate is kept while it stays within tolerance, so jitter does not re-plan.
+  if (state->caps_rate == 0.0 && state->tracker.detector()) {
+    const double current = state->tracker.detector()->params().sample_rate;
+    if (std::fabs(params.sample_rate - current) <= kRateTolerance * current)
+      params.sample_rate = current;
+  }
+
+  const int width = GST_VIDEO_INFO_WIDTH(&state->info), height = GST_VIDEO_INFO_HEIGHT(&state->info);
+  if (!state->tracker.Configure(width, height, layout, params)) {
+    if (!state->warned_no_cells) {
+      state->warned_no_cells = true;
+      GST_ELEMENT_WARNING(self, STREAM, FORMAT, ("Frame too small for the gait cells"),
+                          ("%dx%d frame: cells of %dx%d px (cell-fraction %.3f) must be at least "
+                           "%d px and fit in the frame; no gait analysis",
+                           width, height, s.cell_width, s.cell_height, s.cell_fraction,
+                           divertrack::kMinCellSize));
+    }
+    return GST_FLOW_OK;
+  }
+  state->warned_no_cells = false;
+
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &state->info, buf, GST_MAP_READ)) {
+    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Cannot read the video frame"),
+                      ("gst_video_frame_map failed for %" GST_PTR_FORMAT, buf));
+    return GST_FLOW_ERROR;
+  }
+  divertrack::GaitSelection selection;
+  selection.threshold = s.threshold;
+  selection.max_candidates = int(MIN(s.max_candidates, guint(GST_DIVER_META_MAX_GAIT_CANDIDATES)));
+  selection.min_amplitude = s.min_amplitude;
+  selection.interval = int(s.interval);
+  const bool analysed = state->tracker.Process(LumaSourceFromFrame(&frame), t, selection);
+  gst_video_frame_unmap(&frame);
+  if (!analysed) return GST_FLOW_OK;
+
+  add_gait_meta(buf, s, state->tracker);
+  if (s.post_messages) {
+    // Posted with no lock held: the application's bus handler may call back into us.
+    gst_element_post_message(GST_ELEMENT(self), gait_message(self, buf, s, state->tracker));
+  }
+  return GST_FLOW_OK;
+}
+
+static void gst_fourier_gait_finalize(GObject *object) {
+  GstFourierGait *self = GST_FOURIER_GAIT(object);
+  delete self->state;
+  self->state = nullptr;
+  G_OBJECT_CLASS(parent_class)->finalize(object);
+}
+
+static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
+  GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+
+  gobject_class->set_property = gst_fourier_gait_set_property;
+  gobject_class->get_property = gst_fourier_gait_get_property;
+  gobject_class->finalize = gst_fourier_gait_finalize;
+
+  const auto flags = GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+                                 GST_PARAM_MUTABLE_PLAYING);
+  g_object_class_install_property(
+      gobject_class, PROP_CELL_WIDTH,
+      g_param_spec_int("cell-width", "Cell width",
+                       "Width of a sampling cell in pixels (0 = cell-fraction of the frame width)",
+                       0, G_MAXINT, kDefaultCellWidth, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CELL_HEIGHT,
+      g_param_spec_int("cell-height", "Cell height",
+                       "Height of a sampling cell in pixels (0 = cell-fraction of the frame height)",
+                       0, G_MAXINT, kDefaultCellHeight, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CELL_FRACTION,
+      g_param_spec_double("cell-fraction", "Cell fraction",
+                          "Cell size as a fraction of the frame, for dimensions set to 0 "
+                          "(the paper: 0.25, 180x120 on 720x480)",
+                          0.01, 1.0, kDefaultCellFraction, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_OVERLAP,
+      g_param_spec_double("overlap", "Overlap",
+                          "Overlap of neighbouring cells as a fraction of a cell (the paper: 0.5)",
+                          0.0, 0.9, kDefaultOverlap, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_WINDOW,
+      g_param_spec_double("window", "Window",
+                          "Length of the temporal window in seconds (frequency resolution is "
+                          "1/window Hz; the paper used 15 frames, 0.5 s)",
+                          0.1, 30.0, kDefaultWindow, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DECAY,
+      g_param_spec_double("decay", "Decay",
+                          "Time constant in seconds of the causal exponential weighting of the "
+                          "window, newest sample heaviest (0 = flat window)",
+                          0.0, 60.0, kDefaultDecay, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MIN_FREQUENCY,
+      g_param_spec_double("min-frequency", "Minimum frequency",
+                          "Lower edge of the kick band in Hz (must be below max-frequency)", 0.01,
+                          100.0, kDefaultMinFrequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MAX_FREQUENCY,
+      g_param_spec_double("max-frequency", "Maximum frequency",
+                          "Upper edge of the kick band in Hz (clipped at the Nyquist frequency)",
+                          0.02, 200.0, kDefaultMaxFrequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_COMMON_MODE_REJECTION,
+      g_param_spec_boolean("common-mode-rejection", "Common-mode rejection",
+                           "Remove the signal all cells share (lighting flicker, exposure) "
+                           "before scoring",
+                           kDefaultCommonModeRejection, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DETREND,
+      g_param_spec_boolean("detrend", "Detrend",
+                           "Remove each cell's linear drift within the window before the FFT",
+                           kDefaultDetrend, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_INTERVAL,
+      g_param_spec_uint("interval", "Interval",
+                        "Analyse every Nth frame once the window is full (1 = every frame; the "
+                        "paper: one output per window)",
+                        1, G_MAXINT, kDefaultInterval, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_THRESHOLD,
+      g_param_spec_double("threshold", "Threshold", "Minimum score (0..1) of a candidate", 0.0,
+                          1.0, kDefaultThreshold, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MIN_AMPLITUDE,
+      g_param_spec_double("min-amplitude", "Minimum amplitude",
+                          "Oscillation amplitude of a cell's mean, in grey levels, that scores "
+                          "half presence; smaller ones fade out as noise",
+                          0.0, 255.0, kDefaultMinAmplitude, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MAX_CANDIDATES,
+      g_param_spec_uint("max-candidates", "Maximum candidates",
+                        "Most candidates reported per frame, best first", 0,
+                        GST_DIVER_META_MAX_GAIT_CANDIDATES, kDefaultMaxCandidates, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_EXPORT_GRID,
+      g_param_spec_boolean("export-grid", "Export grid",
+                           "Attach the whole score grid to the meta (for heat maps)",
+                           kDefaultExportGrid, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_POST_MESSAGES,
+      g_param_spec_boolean("post-messages", "Post messages",
+                           "Post a 'fouriergait' element message for each analysed frame",
+                           kDefaultPostMessages, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_POST_SPECTRUM,
+      g_param_spec_boolean("post-spectrum", "Post spectrum",
+                           "Add the best cell's amplitude spectrum and its frequencies to the "
+                           "message",
+                           kDefaultPostSpectrum, flags));
+
+  gst_element_class_set_static_metadata(
+      element_class, "Fourier gait tracker", "Filter/Analyzer/Video",
+      "Finds periodic kicking motion (a diver's flippers) from local amplitude spectra of luma "
+      "and attaches candidates as GstDiverMeta",
+      "gst-divertrack developers");
+  gst_element_class_add_static_pad_template(element_class, &sink_template);
+  gst_element_class_add_static_pad_template(element_class, &src_template);
+
+  trans_class->passthrough_on_same_caps = FALSE;
+  trans_class->transform_ip_on_passthrough = FALSE;
+  trans_class->set_caps = GST_DEBUG_FUNCPTR(gst_fourier_gait_set_caps);
+  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_fourier_gait_transform_ip);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_fourier_gait_sink_event);
+  trans_class->start = GST_DEBUG_FUNCPTR(gst_fourier_gait_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR(gst_fourier_gait_stop);
+
+  GST_DEBUG_CATEGORY_INIT(gst_fourier_gait_debug, "fouriergait", 0, "Fourier gait tracker");
+}
+
+static void gst_fourier_gait_init(GstFourierGait *self) {
+  new (&self->settings) Settings();
+  self->state = new State();
+  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
+  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), FALSE);
+}

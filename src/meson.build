@@ -1,0 +1,26 @@
+# libdivertrack: the algorithms, plain C++17, no GStreamer or GLib type in the interface.
+divertrack_sources = files(
+  'cell_grid.cpp',
+  'cell_sampler.cpp',
+  'common_mode.cpp',
+  'fourier_tracker.cpp',
+  'frame_rate_estimator.cpp',
+  'gait_detector.cpp',
+  'luma_source.cpp',
+  'spectral_peak.cpp',
+  'spectrum_bank.cpp',
+)
+
+divertrack_core = static_library('divertrack',
+  divertrack_sources,
+  dependencies : [fftw_dep, opencv_dep],
+  # The inner loops are written to vectorise; -O3 lets GCC do it in every build type.
+  override_options : ['optimization=3'],
+  pic : true,
+)
+
+divertrack_core_dep = declare_dependency(
+  link_with : divertrack_core,
+  include_directories : include_directories('.'),
+  dependencies : [fftw_dep, opencv_dep],
+)
