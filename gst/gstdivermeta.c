@@ -103,6 +103,7 @@ static void
 gst_diver_meta_clear (GstDiverMeta * meta)
 {
   g_free (meta->gait_scores);
+  g_free (meta->blob_mask);
   memset ((guint8 *) meta + sizeof (GstMeta), 0, sizeof (GstDiverMeta) - sizeof (GstMeta));
 }
 
@@ -120,6 +121,23 @@ gst_diver_meta_free (GstMeta * meta, GstBuffer * buffer)
   GstDiverMeta *dmeta = (GstDiverMeta *) meta;
   g_free (dmeta->gait_scores);
   dmeta->gait_scores = NULL;
+  g_free (dmeta->blob_mask);
+  dmeta->blob_mask = NULL;
+}
+
+/* Nearest-neighbour resampling of a blob mask to width x height (tightly packed). */
+static guint8 *
+scale_mask (const guint8 * src, guint src_w, guint src_h, guint src_stride, guint width,
+    guint height)
+{
+  guint8 *dst = g_malloc ((gsize) width * height);
+  guint x, y;
+  for (y = 0; y < height; y++) {
+    const guint8 *row = src + (gsize) ((guint64) y * src_h / height) * src_stride;
+    for (x = 0; x < width; x++)
+      dst[(gsize) y * width + x] = row[(guint64) x * src_w / width];
+  }
+  return dst;
 }
 
 static void
@@ -144,8 +162,21 @@ gst_diver_meta_copy_into (GstDiverMeta * dst, const GstDiverMeta * src, gdouble 
       sizeof (GstDiverMeta) - sizeof (GstMeta));
   dst->gait_scores = src->gait_scores ? g_memdup2 (src->gait_scores,
       n_scores * sizeof (gfloat)) : NULL;
+  dst->blob_mask = src->blob_mask ? g_memdup2 (src->blob_mask,
+      (gsize) src->blob_mask_stride * src->blob_mask_height) : NULL;
   if (sx == 1.0 && sy == 1.0)
     return;
+
+  if (src->blob_mask) {
+    /* The mask covers the whole frame at its own resolution: keep its ratio to the frame. */
+    guint w = MAX ((guint) (src->blob_mask_width * sx + 0.5), 1);
+    guint h = MAX ((guint) (src->blob_mask_height * sy + 0.5), 1);
+    g_free (dst->blob_mask);
+    dst->blob_mask = scale_mask (src->blob_mask, src->blob_mask_width, src->blob_mask_height,
+        src->blob_mask_stride, w, h);
+    dst->blob_mask_width = dst->blob_mask_stride = w;
+    dst->blob_mask_height = h;
+  }
 
   for (i = 0; i < dst->n_gait_candidates; i++)
     scale_rect (&dst->gait_candidates[i].box, sx, sy);
@@ -376,6 +407,8 @@ gst_diver_meta_begin_blobs (GstDiverMeta * meta)
   g_return_if_fail (meta != NULL);
   meta->sections |= GST_DIVER_META_SECTION_BLOBS;
   meta->n_blobs = 0;
+  g_clear_pointer (&meta->blob_mask, g_free);
+  meta->blob_mask_width = meta->blob_mask_height = meta->blob_mask_stride = 0;
 }
 
 /**
@@ -415,6 +448,64 @@ gst_diver_meta_get_blob (const GstDiverMeta * meta, guint index)
 {
   g_return_val_if_fail (meta != NULL, NULL);
   return index < meta->n_blobs ? &meta->blobs[index] : NULL;
+}
+
+/**
+ * gst_diver_meta_set_blob_mask:
+ * @meta: a #GstDiverMeta
+ * @width: mask width in mask pixels
+ * @height: mask height in mask pixels
+ * @data: (array) (nullable): @stride x @height bytes, 0 = background, non-zero = in the
+ *   colour thresholds (copied), or NULL to remove the mask
+ * @stride: bytes between mask rows (at least @width)
+ *
+ * Attaches the colour tracker's debug mask to the blobs section. The mask covers the whole
+ * frame at its own resolution (colorblob's is half the frame's in each direction): mask
+ * pixel (i, j) covers frame pixels (i * frame_width / width, j * frame_height / height).
+ * It is copied with the meta and resampled (nearest neighbour) when the frame is scaled.
+ */
+void
+gst_diver_meta_set_blob_mask (GstDiverMeta * meta, guint width, guint height,
+    const guint8 * data, guint stride)
+{
+  guint y;
+  g_return_if_fail (meta != NULL);
+  g_return_if_fail (data == NULL || (width > 0 && height > 0 && stride >= width));
+  meta->sections |= GST_DIVER_META_SECTION_BLOBS;
+  g_clear_pointer (&meta->blob_mask, g_free);
+  meta->blob_mask_width = meta->blob_mask_height = meta->blob_mask_stride = 0;
+  if (!data)
+    return;
+  /* Stored tightly packed, so copies and scales need not care about the caller's stride. */
+  meta->blob_mask = g_malloc ((gsize) width * height);
+  for (y = 0; y < height; y++)
+    memcpy (meta->blob_mask + (gsize) y * width, data + (gsize) y * stride, width);
+  meta->blob_mask_width = meta->blob_mask_stride = width;
+  meta->blob_mask_height = height;
+}
+
+/**
+ * gst_diver_meta_get_blob_mask:
+ * @meta: a #GstDiverMeta
+ * @width: (out) (optional): mask width
+ * @height: (out) (optional): mask height
+ * @stride: (out) (optional): bytes between mask rows
+ *
+ * Returns: (transfer none) (nullable): the mask set with gst_diver_meta_set_blob_mask(), or
+ *   NULL (sizes set to 0) when there is none
+ */
+const guint8 *
+gst_diver_meta_get_blob_mask (const GstDiverMeta * meta, guint * width, guint * height,
+    guint * stride)
+{
+  g_return_val_if_fail (meta != NULL, NULL);
+  if (width)
+    *width = meta->blob_mask ? meta->blob_mask_width : 0;
+  if (height)
+    *height = meta->blob_mask ? meta->blob_mask_height : 0;
+  if (stride)
+    *stride = meta->blob_mask ? meta->blob_mask_stride : 0;
+  return meta->blob_mask;
 }
 
 void

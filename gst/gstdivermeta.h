@@ -191,6 +191,10 @@ typedef struct {
 
   guint n_blobs;
   GstDiverBlob blobs[GST_DIVER_META_MAX_BLOBS];
+  guint blob_mask_width;
+  guint blob_mask_height;
+  guint blob_mask_stride;
+  guint8 *blob_mask; /* owned; blob_mask_stride x blob_mask_height bytes, or NULL */
 
   GstDiverTrack track;
   GstDiverTruth truth;
@@ -234,6 +238,10 @@ GST_DIVERTRACK_API gboolean gst_diver_meta_add_blob (GstDiverMeta * meta,
 GST_DIVERTRACK_API guint gst_diver_meta_get_n_blobs (const GstDiverMeta * meta);
 GST_DIVERTRACK_API const GstDiverBlob *gst_diver_meta_get_blob (const GstDiverMeta * meta,
     guint index);
+GST_DIVERTRACK_API void gst_diver_meta_set_blob_mask (GstDiverMeta * meta, guint width,
+    guint height, const guint8 * data, guint stride);
+GST_DIVERTRACK_API const guint8 *gst_diver_meta_get_blob_mask (const GstDiverMeta * meta,
+    guint * width, guint * height, guint * stride);
 
 /* track */
 GST_DIVERTRACK_API void gst_diver_meta_set_track (GstDiverMeta * meta,

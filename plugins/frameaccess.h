@@ -4,6 +4,7 @@
 
 #include <gst/video/video.h>
 
+#include "color_source.h"
 #include "luma_source.h"
 
 // The 8-bit formats whose luma the analysers read (Y plane, packed Y, or computed from RGB).
@@ -14,3 +15,12 @@
 // Luma of a frame mapped READ. For YUV/GRAY formats a view straight into the Y samples; for
 // RGB formats the byte offsets of R, G and B so the core computes luma as it reads.
 divertrack::LumaSource LumaSourceFromFrame(const GstVideoFrame *frame);
+
+// The 8-bit formats the colour analysers read: 4:2:0 YUV (classified at chroma resolution)
+// and packed RGB.
+#define DIVERTRACK_COLOR_FORMATS \
+  "{ I420, YV12, NV12, NV21, RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR }"
+
+// Colour view of a frame mapped READ, in one of DIVERTRACK_COLOR_FORMATS: plane pointers,
+// strides and the YUV matrix and range as the frame's info gives them.
+divertrack::ColorSource ColorSourceFromFrame(const GstVideoFrame *frame);

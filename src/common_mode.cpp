@@ -4,28 +4,30 @@
 
 namespace divertrack {
 
-CommonModeEstimator::CommonModeEstimator(int cells, double level_frames)
-    : levels_(cells, 0.0), scratch_(cells, 0.0), alpha_(1.0 / std::max(1.0, level_frames)) {}
+namespace {
+// Keeps near-black cells, whose relative deviations are all noise, from dominating.
+constexpr double kDarkOffset = 8.0;
+}  // namespace
 
-void CommonModeEstimator::Reset() { primed_ = false; }
+CommonModeEstimator::CommonModeEstimator(int cells, int window)
+    : cells_(cells), window_(window), means_(cells, 0.0), scratch_(cells, 0.0) {}
 
-double CommonModeEstimator::Update(const float *means) {
-  const size_t n = levels_.size();
-  if (n == 0) return 0.0;
-  if (!primed_) {
-    for (size_t i = 0; i < n; ++i) levels_[i] = means[i];
-    primed_ = true;
+void CommonModeEstimator::Estimate(const float *windows, std::size_t cell_stride,
+                                   double *common) {
+  if (cells_ == 0) return;
+  for (int c = 0; c < cells_; ++c) {
+    const float *x = windows + c * cell_stride;
+    double sum = 0.0;
+    for (int k = 0; k < window_; ++k) sum += x[k];
+    means_[c] = sum / window_;
   }
-  // Relative deviations, so that a multiplicative flicker reads the same in dark and bright
-  // cells; the offset keeps near-black cells from dominating.
-  constexpr double kDarkOffset = 8.0;
-  for (size_t i = 0; i < n; ++i) {
-    scratch_[i] = (means[i] - levels_[i]) / (levels_[i] + kDarkOffset);
-    levels_[i] += alpha_ * (means[i] - levels_[i]);
+  const auto mid = scratch_.begin() + cells_ / 2;
+  for (int k = 0; k < window_; ++k) {
+    for (int c = 0; c < cells_; ++c)
+      scratch_[c] = (windows[c * cell_stride + k] - means_[c]) / (means_[c] + kDarkOffset);
+    std::nth_element(scratch_.begin(), mid, scratch_.end());
+    common[k] = *mid;
   }
-  auto mid = scratch_.begin() + n / 2;
-  std::nth_element(scratch_.begin(), mid, scratch_.end());
-  return *mid;
 }
 
 }  // namespace divertrack

@@ -2,6 +2,7 @@
 // changes, caustic pulses. It is estimated robustly so one kicking diver does not move it.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace divertrack {
@@ -9,19 +10,21 @@ namespace divertrack {
 class CommonModeEstimator {
  public:
   CommonModeEstimator() = default;
-  // level_frames: time constant, in frames, of each cell's running level.
-  CommonModeEstimator(int cells, double level_frames);
+  CommonModeEstimator(int cells, int window);
 
-  void Reset();
-  // The median over cells of each cell's relative deviation from its running level, for this
-  // frame. Allocates nothing.
-  double Update(const float *means);
+  // For each of the window's frames, the median over cells of each cell's relative deviation
+  // from its own window mean. Cell c's window (oldest first) starts at
+  // windows + c * cell_stride. Writes `window` values; allocates nothing.
+  //
+  // Relative deviations make a multiplicative flicker read the same in dark and bright cells;
+  // taking the means over the window itself (not a running level) keeps the estimate an
+  // exact scaled copy of the shared waveform, so a per-cell regression removes it entirely.
+  void Estimate(const float *windows, std::size_t cell_stride, double *common);
 
  private:
-  std::vector<double> levels_;
+  int cells_ = 0, window_ = 0;
+  std::vector<double> means_;
   std::vector<double> scratch_;
-  double alpha_ = 0.1;
-  bool primed_ = false;
 };
 
 }  // namespace divertrack

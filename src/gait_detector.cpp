@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "spectral_peak.h"
+#include "sinusoid_fit.h"
 
 namespace divertrack {
 
@@ -47,11 +48,12 @@ GaitDetector::GaitDetector(const CellGrid &grid, const GaitParams &params)
     weights_[k] = tau > 0.0 ? std::exp(-(window_ - 1 - k) / tau) : 1.0;
 
   rings_.assign(static_cast<size_t>(cells_) * 2 * window_, 0.0f);
-  common_ring_.assign(2 * window_, 0.0);
+  common_.assign(window_, 0.0);
   time_ring_.assign(2 * window_, std::numeric_limits<double>::quiet_NaN());
   common_mode_ = CommonModeEstimator(cells_, window_);
   basis_.assign(3 * window_, 0.0);
-  signal_.assign(window_, 0.0);
+  residuals_.assign(static_cast<size_t>(cells_) * window_, 0.0);
+  fit_ = SinusoidFit(window_);
   power_.assign(bank_.bins(), 0.0);
   total_energy_.assign(cells_, 0.0);
   order_.reserve(cells_);
@@ -68,7 +70,6 @@ void GaitDetector::Reset() {
   count_ = 0;
   write_ = 0;
   since_output_ = 0;
-  common_mode_.Reset();
   result_.candidates.clear();
   result_.best_cell = -1;
 }
@@ -80,8 +81,6 @@ bool GaitDetector::Push(const float *means, double time_seconds, const GaitSelec
     float *ring = &rings_[static_cast<size_t>(c) * 2 * w];
     ring[p] = ring[p + w] = means[c];
   }
-  const double common = params_.common_mode_rejection ? common_mode_.Update(means) : 0.0;
-  common_ring_[p] = common_ring_[p + w] = common;
   time_ring_[p] = time_ring_[p + w] = time_seconds;
   write_ = (p + 1) % w;
   ++count_;
@@ -134,7 +133,9 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
   const double fs = EffectiveSampleRate();
   result_.sample_rate = fs;
   const bool reject_common = params_.common_mode_rejection && cells_ >= kMinCellsForCommonMode;
-  BuildBasis(reject_common ? &common_ring_[write_] : nullptr);
+  if (reject_common)
+    common_mode_.Estimate(&rings_[write_], static_cast<size_t>(2) * w, common_.data());
+  BuildBasis(reject_common ? common_.data() : nullptr);
 
   double sum_w2 = 0.0, sum_w = 0.0;
   for (double v : weights_) {
@@ -146,15 +147,16 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
 
   for (int c = 0; c < cells_; ++c) {
     const float *x = &rings_[static_cast<size_t>(c) * 2 * w + write_];
-    for (int k = 0; k < w; ++k) signal_[k] = x[k];
+    double *r = &residuals_[static_cast<size_t>(c) * w];
+    for (int k = 0; k < w; ++k) r[k] = x[k];
     for (int j = 0; j < basis_count_; ++j) {
       const double *q = &basis_[j * w];
       double dot = 0.0;
-      for (int k = 0; k < w; ++k) dot += weights_[k] * signal_[k] * q[k];
-      for (int k = 0; k < w; ++k) signal_[k] -= dot * q[k];
+      for (int k = 0; k < w; ++k) dot += weights_[k] * r[k] * q[k];
+      for (int k = 0; k < w; ++k) r[k] -= dot * q[k];
     }
     double *in = bank_.input(c);
-    for (int k = 0; k < w; ++k) in[k] = weights_[k] * signal_[k];
+    for (int k = 0; k < w; ++k) in[k] = weights_[k] * r[k];
   }
   bank_.Execute();
 
@@ -197,6 +199,18 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
     result_.best_spectrum[k] = k == 0 ? 0.0 : 2.0 * std::sqrt(power_[k]) / sum_w;
   }
   SelectCandidates(selection);
+  for (GaitCandidate &cand : result_.candidates) {
+    cand.frequency = FitFrequency(grid_.index(cand.column, cand.row));
+    result_.frequency[grid_.index(cand.column, cand.row)] = static_cast<float>(cand.frequency);
+  }
+}
+
+double GaitDetector::FitFrequency(int cell) {
+  // A grid step of a fiftieth of the window's resolution, refined by a parabola.
+  const double step = 0.02 / params_.window_seconds;
+  return fit_.BestFrequency(&residuals_[static_cast<size_t>(cell) * window_], weights_.data(),
+                            basis_.data(), basis_count_, result_.sample_rate,
+                            params_.min_frequency, params_.max_frequency, step);
 }
 
 void GaitDetector::SelectCandidates(const GaitSelection &selection) {

@@ -7,6 +7,7 @@
 
 #include "cell_grid.h"
 #include "common_mode.h"
+#include "sinusoid_fit.h"
 #include "spectrum_bank.h"
 
 namespace divertrack {
@@ -37,14 +38,15 @@ struct GaitCandidate {
   int column = 0, row = 0;  // the grid cell at the peak
   CellBox box;              // a cell-sized box centred on the energy-weighted peak position
   double score = 0.0;       // 0..1
-  double frequency = 0.0;   // dominant frequency in the band, Hz, interpolated between bins
+  double frequency = 0.0;   // dominant frequency in the band, Hz, from a least-squares fit
   double energy = 0.0;      // band power, grey levels squared (A^2/2 for a sinusoid of amplitude A)
 };
 
 struct GaitResult {
   std::vector<float> score;      // per cell, row-major, 0..1
   std::vector<float> energy;     // per cell band power
-  std::vector<float> frequency;  // per cell dominant in-band frequency, Hz
+  std::vector<float> frequency;  // per cell dominant in-band frequency, Hz (spectral peak;
+                                 // least-squares fit for candidate cells)
   std::vector<GaitCandidate> candidates;  // best first
   int best_cell = -1;                     // highest-scoring cell, or -1
   double sample_rate = 0.0;               // effective rate the spectra were computed at
@@ -74,6 +76,7 @@ class GaitDetector {
   double EffectiveSampleRate() const;
   void BuildBasis(const double *common);
   void SelectCandidates(const GaitSelection &selection);
+  double FitFrequency(int cell);
 
   CellGrid grid_;
   GaitParams params_;
@@ -81,7 +84,8 @@ class GaitDetector {
   // Mirrored rings: each sample is written at i and i + window_, so the window, oldest
   // first, is always contiguous at [write_, write_ + window_).
   std::vector<float> rings_;
-  std::vector<double> common_ring_, time_ring_;
+  std::vector<double> time_ring_;
+  std::vector<double> common_;  // the shared signal over the current window
   int write_ = 0;
   int64_t count_ = 0;
   int since_output_ = 0;
@@ -91,7 +95,9 @@ class GaitDetector {
   std::vector<double> weights_;  // causal exponential, oldest first
   std::vector<double> basis_;    // orthonormal (weighted) nuisance regressors, row per regressor
   int basis_count_ = 0;
-  std::vector<double> signal_, power_, total_energy_;
+  std::vector<double> residuals_;  // per cell, the window after nuisance removal
+  std::vector<double> power_, total_energy_;
+  SinusoidFit fit_;
   GaitResult result_;
   std::vector<int> order_;
 };

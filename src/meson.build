@@ -1,12 +1,19 @@
 # libdivertrack: the algorithms, plain C++17, no GStreamer or GLib type in the interface.
 divertrack_sources = files(
+  'blob_extractor.cpp',
   'cell_grid.cpp',
   'cell_sampler.cpp',
+  'color_segmenter.cpp',
+  'color_source.cpp',
   'common_mode.cpp',
   'fourier_tracker.cpp',
   'frame_rate_estimator.cpp',
   'gait_detector.cpp',
+  'gray_world.cpp',
+  'hsv_box.cpp',
+  'hsv_calibration.cpp',
   'luma_source.cpp',
+  'sinusoid_fit.cpp',
   'spectral_peak.cpp',
   'spectrum_bank.cpp',
 )

@@ -1,1 +1,22 @@
-# tests
+# Everything `meson test` runs. Suites: core (algorithms on raw arrays), elements (gst-check,
+# GstHarness), pipeline; benchmarks live in bench/ (meson test --benchmark).
+
+# The environment upstream's tests use (gst-plugins-bad/tests/check/meson.build): no system
+# registry scan, our build's plugin first, then the system's; a private registry per test
+# (add 'GST_REGISTRY' per test).
+gst_test_env_vars = {
+  'GST_PLUGIN_SYSTEM_PATH_1_0' : '',
+  'GST_PLUGIN_PATH_1_0' : plugin_build_dir + ':' + gst_plugins_system_dir,
+  'GST_PLUGIN_SCANNER_1_0' : gst_plugin_scanner,
+  'CK_DEFAULT_TIMEOUT' : '120',
+  'GST_DEBUG' : '*:1',
+}
+
+gtest_dep = dependency('gtest', main : true, required : false)
+test_common_inc = include_directories('common')
+
+subdir('core')
+subdir('elements')
+if get_option('benchmarks').allowed()
+  subdir('bench')
+endif

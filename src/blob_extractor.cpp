@@ -1,0 +1,94 @@
+#include "blob_extractor.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace divertrack {
+
+const cv::Mat &BlobExtractor::Kernel(int size, cv::Mat *kernel, int *kernel_size) {
+  if (*kernel_size != size) {
+    *kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size));
+    *kernel_size = size;
+  }
+  return *kernel;
+}
+
+void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
+                            const BlobParams &params, std::vector<Blob> *blobs) {
+  blobs->clear();
+  const cv::Mat *current = &mask;
+  // Opening removes specks, closing fills pinholes; rectangles keep OpenCV on its fast
+  // separable path.
+  if (params.open_size > 1) {
+    cv::morphologyEx(*current, cleaned_, cv::MORPH_OPEN,
+                     Kernel(params.open_size, &open_kernel_, &open_kernel_size_));
+    current = &cleaned_;
+  }
+  if (params.close_size > 1) {
+    cv::morphologyEx(*current, scratch_, cv::MORPH_CLOSE,
+                     Kernel(params.close_size, &close_kernel_, &close_kernel_size_));
+    std::swap(cleaned_, scratch_);
+    current = &cleaned_;
+  }
+  if (current != &cleaned_) mask.copyTo(cleaned_);
+
+  const int n = cv::connectedComponentsWithStats(cleaned_, labels_, stats_, centroids_, 8,
+                                                 CV_32S);
+  const double blocks = double(cleaned_.rows) * cleaned_.cols;
+  order_.clear();
+  for (int i = 1; i < n; ++i) {
+    const int *st = stats_.ptr<int>(i);
+    const double area = st[cv::CC_STAT_AREA];
+    const double fill = area / (double(st[cv::CC_STAT_WIDTH]) * st[cv::CC_STAT_HEIGHT]);
+    if (area < params.min_area * blocks || area > params.max_area * blocks) continue;
+    if (fill < params.min_fill) continue;
+    order_.push_back(i);
+  }
+  std::sort(order_.begin(), order_.end(), [this](int a, int b) {
+    const int aa = stats_.ptr<int>(a)[cv::CC_STAT_AREA], ab = stats_.ptr<int>(b)[cv::CC_STAT_AREA];
+    return aa != ab ? aa > ab : a < b;
+  });
+  if (int(order_.size()) > params.max_blobs) order_.resize(std::max(params.max_blobs, 0));
+
+  for (const int i : order_) {
+    const int *st = stats_.ptr<int>(i);
+    const int bx = st[cv::CC_STAT_LEFT], by = st[cv::CC_STAT_TOP];
+    const int bw = st[cv::CC_STAT_WIDTH], bh = st[cv::CC_STAT_HEIGHT];
+    Blob blob;
+    blob.x = 2 * bx;
+    blob.y = 2 * by;
+    blob.width = std::min(2 * (bx + bw), src.width) - blob.x;
+    blob.height = std::min(2 * (by + bh), src.height) - blob.y;
+    // Block (bx, by) covers pixels 2bx and 2bx + 1: its centre is at 2bx + 0.5.
+    blob.cx = 2.0 * centroids_.ptr<double>(i)[0] + 0.5;
+    blob.cy = 2.0 * centroids_.ptr<double>(i)[1] + 0.5;
+    blob.area = 4 * st[cv::CC_STAT_AREA];
+    blob.fill = double(st[cv::CC_STAT_AREA]) / (double(bw) * bh);
+
+    // Mean colour: sum the blocks' own values and convert the mean once (YUV to RGB is
+    // affine), visiting only the blob's box.
+    int64_t sum[3] = {0, 0, 0};
+    for (int y = by; y < by + bh; ++y) {
+      const int *lab = labels_.ptr<int>(y);
+      for (int x = bx; x < bx + bw; ++x) {
+        if (lab[x] != i) continue;
+        int m[3];
+        BlockMean(src, x, y, m);
+        sum[0] += m[0];
+        sum[1] += m[1];
+        sum[2] += m[2];
+      }
+    }
+    const double count = st[cv::CC_STAT_AREA];
+    double rgb[3] = {sum[0] / count, sum[1] / count, sum[2] / count};
+    if (src.layout == ColorLayout::kYuv420) YuvToRgb(src.encoding, rgb[0], rgb[1], rgb[2], rgb);
+    blob.r = uint8_t(std::clamp(rgb[0] + 0.5, 0.0, 255.0));
+    blob.g = uint8_t(std::clamp(rgb[1] + 0.5, 0.0, 255.0));
+    blob.b = uint8_t(std::clamp(rgb[2] + 0.5, 0.0, 255.0));
+    blobs->push_back(blob);
+  }
+}
+
+}  // namespace divertrack

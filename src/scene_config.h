@@ -1,0 +1,66 @@
+// What a synthetic dive scene contains: the parameters of divertestsrc as a plain struct, and
+// the scenario presets, each a documented bundle of those parameters.
+#pragma once
+
+#include <cstdint>
+
+namespace divertrack {
+
+enum class Scenario { kOpenWater, kPool, kReef, kSurge, kGlide, kLateral, kExit, kEmpty };
+
+// What lies behind the diver: the optics and the floor.
+enum class Backdrop { kOpenWater, kPool, kReef };
+
+enum class FinColor { kYellow, kOrange, kBlue, kBlack, kWhite };
+
+// Linear reflectance 0..1 per channel.
+struct Albedo {
+  float r, g, b;
+};
+
+// The fin colours as painted (above water, 8-bit sRGB-ish) and their reflectance.
+// yellow #F2D21E, orange #F0641E, blue #1E50C8, black #1C1C1E, white #EBEBE6.
+Albedo FinAlbedo(FinColor color);
+
+struct SceneConfig {
+  uint32_t seed = 0;
+
+  // The diver. `diver` false is an empty scene (distractors only).
+  bool diver = true;
+  double kick_frequency = 1.4;  // Hz, mean flutter-kick frequency
+  double kick_jitter = 0.08;    // relative slow wander of frequency (and of amplitude, x2)
+  FinColor fin_color = FinColor::kYellow;
+  bool lateral = false;  // crosses the view side-on instead of swimming away
+  bool turning = false;  // the heading wanders up to +-60 degrees from straight away
+  bool glide = false;    // kicking pauses for seconds now and then
+  bool exit = false;     // the diver leaves the view for seconds now and then
+  double distance = 3.5;        // m, camera to the diver's hips (mean)
+  double distance_swing = 1.0;  // m, slow approach/recede amplitude around `distance`
+
+  // The water.
+  Backdrop backdrop = Backdrop::kOpenWater;
+  double depth = 12.0;      // m below the surface: red is absorbed first
+  double turbidity = 0.35;  // 0 (pool clear) .. 1 (murky harbour): contrast loss and blur
+
+  // Effects and distractors.
+  bool coral = false;     // static sponges/corals of the fin colour on the floor
+  bool plant = false;     // a swaying plant (olive/brown) at plant_frequency
+  double plant_frequency = 1.6;  // Hz, inside the kick band on purpose
+  bool fish = true;       // fish crossing at various distances
+  bool surge = false;     // the whole view bobs (camera surge) at surge_frequency
+  double surge_frequency = 0.35;  // Hz, 0.2..0.6 is typical of swell
+  bool flicker = false;   // global lighting flicker (sun through waves)
+  bool snow = true;       // marine snow particles
+  bool caustics = true;   // moving bright ripples on lit surfaces (fade with depth)
+  bool noise = true;      // sensor noise
+  bool blocking = false;  // codec-like 8x8 blocking
+};
+
+// Loads `scenario`'s bundle into `config`, leaving seed, kick frequency/jitter and fin colour.
+void ApplyScenario(Scenario scenario, SceneConfig *config);
+
+SceneConfig ScenarioConfig(Scenario scenario);
+
+const char *ScenarioName(Scenario scenario);
+
+}  // namespace divertrack

@@ -1,0 +1,17 @@
+# Algorithm tests on raw arrays: no GStreamer.
+core_tests = [
+  'cell_grid',
+  'cell_sampler',
+  'spectral_peak',
+  'gait_detector',
+  'frame_rate_estimator',
+]
+
+if gtest_dep.found()
+  foreach t : core_tests
+    exe = executable('test_' + t, 'test_' + t + '.cpp',
+      dependencies : [divertrack_core_dep, gtest_dep],
+      include_directories : test_common_inc)
+    test(t, exe, suite : 'core', protocol : 'gtest', timeout : 120)
+  endforeach
+endif

@@ -1,0 +1,196 @@
+// GstDiverMeta: accessors, COPY, and the video SCALE transform through videoscale.
+#include <gst/check/gstcheck.h>
+#include <gst/check/gstharness.h>
+#include <gst/video/video.h>
+
+#include "gstdivermeta.h"
+
+static GstDiverGaitCandidate make_candidate(gint x, gint y, gint w, gint h, gdouble score) {
+  GstDiverGaitCandidate c = {};
+  c.box.x = x;
+  c.box.y = y;
+  c.box.w = w;
+  c.box.h = h;
+  c.score = score;
+  c.frequency = 1.4;
+  c.energy = 2.0;
+  return c;
+}
+
+static void fill_all_sections(GstDiverMeta *meta) {
+  GstDiverGaitCandidate a = make_candidate(270, 180, 180, 120, 0.8);
+  GstDiverGaitCandidate b = make_candidate(0, 0, 180, 120, 0.3);
+  gst_diver_meta_begin_gait(meta);
+  fail_unless(gst_diver_meta_add_gait_candidate(meta, &a));
+  fail_unless(gst_diver_meta_add_gait_candidate(meta, &b));
+  GstDiverGaitGrid grid = {7, 7, 0.0, 0.0, 90.0, 60.0, 180.0, 120.0};
+  gfloat scores[49];
+  for (int i = 0; i < 49; i++) scores[i] = i / 49.0f;
+  gst_diver_meta_set_gait_grid(meta, &grid, scores);
+
+  GstDiverBlob blob = {};
+  blob.box = {310, 230, 40, 26};
+  blob.cx = 330.0;
+  blob.cy = 243.0;
+  blob.area = 800;
+  blob.r = 220;
+  gst_diver_meta_begin_blobs(meta);
+  fail_unless(gst_diver_meta_add_blob(meta, &blob));
+
+  GstDiverTrack track = {};
+  track.state = GST_DIVER_TRACK_STATE_TRACKING;
+  track.box = {300, 180, 90, 70};
+  track.cx = 345.0;
+  track.cy = 215.0;
+  track.vx = 10.0;
+  track.vy = -4.0;
+  track.confidence = 0.9;
+  track.source = GST_DIVER_TRACK_SOURCE_FUSED;
+  track.id = 3;
+  gst_diver_meta_set_track(meta, &track);
+
+  GstDiverTruth truth = {};
+  truth.diver = {280, 160, 120, 200};
+  truth.fins = {290, 300, 100, 60};
+  truth.kicking = TRUE;
+  truth.visible = TRUE;
+  gst_diver_meta_set_truth(meta, &truth);
+}
+
+GST_START_TEST(test_accessors) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, 16, NULL);
+  fail_unless(gst_buffer_get_diver_meta(buf) == NULL);
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  fail_unless(meta != NULL);
+  fail_unless(gst_buffer_add_diver_meta(buf) == meta, "one meta per buffer");
+  fail_if(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT));
+  fail_unless(gst_diver_meta_get_track(meta) == NULL);
+  fill_all_sections(meta);
+  fail_unless(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT));
+  fail_unless(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_TRUTH));
+  fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 2);
+  fail_unless_equals_float(gst_diver_meta_get_gait_candidate(meta, 0)->score, 0.8);
+  fail_unless(gst_diver_meta_get_gait_candidate(meta, 2) == NULL);
+  guint n = 0;
+  const gfloat *scores = gst_diver_meta_get_gait_scores(meta, &n);
+  fail_unless_equals_int(n, 49);
+  fail_unless_equals_float(scores[48], 48 / 49.0f);
+  fail_unless_equals_string(gst_diver_track_state_get_nick(gst_diver_meta_get_track(meta)->state),
+                            "tracking");
+
+  for (int i = 0; i < GST_DIVER_META_MAX_GAIT_CANDIDATES; i++) {
+    GstDiverGaitCandidate c = make_candidate(i, i, 10, 10, 0.1);
+    gst_diver_meta_add_gait_candidate(meta, &c);
+  }
+  fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta),
+                         GST_DIVER_META_MAX_GAIT_CANDIDATES);
+  gst_diver_meta_begin_gait(meta);
+  fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 0);
+  fail_unless(gst_diver_meta_get_gait_grid(meta) == NULL);
+  gst_buffer_unref(buf);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_copy) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, 16, NULL);
+  fill_all_sections(gst_buffer_add_diver_meta(buf));
+  GstBuffer *copy = gst_buffer_copy(buf);
+  gst_buffer_unref(buf);  // the copy must own its grid scores
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(copy);
+  fail_unless(meta != NULL);
+  fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 2);
+  fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 0)->box.x, 270);
+  guint n = 0;
+  const gfloat *scores = gst_diver_meta_get_gait_scores(meta, &n);
+  fail_unless_equals_int(n, 49);
+  fail_unless_equals_float(scores[10], 10 / 49.0f);
+  fail_unless_equals_int(gst_diver_meta_get_track(meta)->id, 3);
+  fail_unless(gst_diver_meta_get_truth(meta)->kicking);
+  gst_buffer_unref(copy);
+}
+GST_END_TEST;
+
+static void check_box(const GstVideoRectangle *r, gint x, gint y, gint w, gint h) {
+  fail_unless(r->x == x && r->y == y && r->w == w && r->h == h,
+              "box %d,%d %dx%d, expected %d,%d %dx%d", r->x, r->y, r->w, r->h, x, y, w, h);
+}
+
+GST_START_TEST(test_videoscale_scales_every_box) {
+  GstHarness *h = gst_harness_new("videoscale");
+  gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=720,height=480,framerate=30/1",
+                           "video/x-raw,format=I420,width=360,height=240,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 720, 480);
+  GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+  gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
+  fill_all_sections(gst_buffer_add_diver_meta(in));
+  fail_unless_equals_int(gst_harness_push(h, in), GST_FLOW_OK);
+
+  GstBuffer *out = gst_harness_pull(h);
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(out);
+  fail_unless(meta != NULL, "videoscale dropped GstDiverMeta");
+  check_box(&gst_diver_meta_get_gait_candidate(meta, 0)->box, 135, 90, 90, 60);
+  check_box(&gst_diver_meta_get_gait_candidate(meta, 1)->box, 0, 0, 90, 60);
+  fail_unless_equals_float(gst_diver_meta_get_gait_candidate(meta, 0)->frequency, 1.4);
+  const GstDiverGaitGrid *grid = gst_diver_meta_get_gait_grid(meta);
+  fail_unless(grid != NULL);
+  fail_unless_equals_float(grid->step_x, 45.0);
+  fail_unless_equals_float(grid->cell_height, 60.0);
+  const GstDiverBlob *blob = gst_diver_meta_get_blob(meta, 0);
+  check_box(&blob->box, 155, 115, 20, 13);
+  fail_unless_equals_float(blob->cx, 165.0);
+  fail_unless_equals_int(blob->area, 200);
+  const GstDiverTrack *track = gst_diver_meta_get_track(meta);
+  check_box(&track->box, 150, 90, 45, 35);
+  fail_unless_equals_float(track->cx, 172.5);
+  fail_unless_equals_float(track->vx, 5.0);
+  fail_unless_equals_float(track->confidence, 0.9);
+  const GstDiverTruth *truth = gst_diver_meta_get_truth(meta);
+  check_box(&truth->diver, 140, 80, 60, 100);
+  check_box(&truth->fins, 145, 150, 50, 30);
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_videoconvert_keeps_meta) {
+  GstHarness *h = gst_harness_new("videoconvert");
+  gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=64,height=48,framerate=30/1",
+                           "video/x-raw,format=BGRx,width=64,height=48,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 64, 48);
+  GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+  fill_all_sections(gst_buffer_add_diver_meta(in));
+  fail_unless_equals_int(gst_harness_push(h, in), GST_FLOW_OK);
+  GstBuffer *out = gst_harness_pull(h);
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(out);
+  fail_unless(meta != NULL, "videoconvert dropped GstDiverMeta");
+  check_box(&gst_diver_meta_get_gait_candidate(meta, 0)->box, 270, 180, 180, 120);
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_api_tags) {
+  fail_unless(gst_meta_api_type_has_tag(GST_DIVER_META_API_TYPE,
+                                        g_quark_from_static_string(GST_META_TAG_VIDEO_STR)));
+  fail_unless(gst_meta_api_type_has_tag(GST_DIVER_META_API_TYPE,
+                                        g_quark_from_static_string(GST_META_TAG_VIDEO_SIZE_STR)));
+  fail_unless(G_TYPE_IS_ENUM(GST_TYPE_DIVER_TRACK_STATE));
+  fail_unless(G_TYPE_IS_FLAGS(GST_TYPE_DIVER_META_SECTIONS));
+}
+GST_END_TEST;
+
+static Suite *diver_meta_suite(void) {
+  Suite *s = suite_create("divermeta");
+  TCase *tc = tcase_create("general");
+  suite_add_tcase(s, tc);
+  tcase_add_test(tc, test_accessors);
+  tcase_add_test(tc, test_copy);
+  tcase_add_test(tc, test_videoscale_scales_every_box);
+  tcase_add_test(tc, test_videoconvert_keeps_meta);
+  tcase_add_test(tc, test_api_tags);
+  return s;
+}
+
+GST_CHECK_MAIN(diver_meta);
