@@ -1,1 +1,22 @@
-# benchmarks
+# Benchmarks: `meson test --benchmark` (or --benchmark --suite NAME). Speed is measured here,
+# never by timed unit tests.
+benchmark_dep = dependency('benchmark', required : false)
+gst_app_dep = dependency('gstreamer-app-1.0', version : gst_req)
+
+if benchmark_dep.found()
+  bench_fouriergait = executable('bench_fouriergait', 'bench_fouriergait.cpp',
+    dependencies : [divertrack_core_dep, benchmark_dep])
+  benchmark('fouriergait-core', bench_fouriergait, suite : 'fouriergait', timeout : 600,
+    args : ['--benchmark_min_time=1'])
+endif
+
+bench_element_pipeline = executable('bench_element_pipeline', 'bench_element_pipeline.cpp',
+  dependencies : [gst_dep, gst_video_dep, gst_app_dep])
+bench_env = environment(gst_test_env_vars + {
+  'GST_REGISTRY' : meson.current_build_dir() / 'bench.registry',
+})
+foreach size : [['720', '480'], ['1920', '1080']]
+  benchmark('fouriergait-pipeline-' + size[0] + 'x' + size[1], bench_element_pipeline,
+    suite : 'fouriergait', env : bench_env, timeout : 600, depends : gstdivertrack_plugin,
+    args : ['fouriergait', 'GRAY8', size[0], size[1]])
+endforeach
