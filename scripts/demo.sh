@@ -61,8 +61,8 @@ gst-launch-1.0 -m -e $pipeline > out/demo-messages.log 2>&1 || {
   exit 1
 }
 
-analysed=$(grep -c 'element message.*"fouriergait"' out/demo-messages.log || true)
-detections=$(grep 'element message.*"fouriergait"' out/demo-messages.log | grep -vc 'candidates=(uint)0' || true)
+analysed=$(grep -c '(element): fouriergait,' out/demo-messages.log || true)
+detections=$(grep '(element): fouriergait,' out/demo-messages.log | grep -vc 'candidates=(uint)0' || true)
 echo "demo: wrote out/demo.webm$( [ -f out/track.jsonl ] && echo ' and out/track.jsonl')"
 echo "demo: gait analyses: $analysed frames, with a kick candidate: $detections"
 if ! have diverfuse || ! have divertestsrc; then

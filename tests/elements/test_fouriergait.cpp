@@ -117,6 +117,54 @@ GST_START_TEST(test_static_and_noise_scenes_give_nothing) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_uniform_frames_score_nothing) {
+  // A uniformly bright or dark scene, however its level moves, has no local structure.
+  for (guint8 level : {guint8(0), guint8(255), guint8(128)}) {
+    GstHarness *h = Harness(Caps("GRAY8", 64, 48, "30/1"));
+    g_object_set(h->element, "export-grid", TRUE, NULL);
+    GstBuffer *o = NULL;
+    for (int i = 0; i < 40; ++i) {
+      GstBuffer *buf = gst_buffer_new_allocate(NULL, 64 * 48, NULL);
+      const guint8 v = level == 128 ? guint8(128 + 60 * std::sin(2 * M_PI * 1.5 * i / 30.0)) : level;
+      gst_buffer_memset(buf, 0, v, 64 * 48);
+      GST_BUFFER_PTS(buf) = i * GST_SECOND / 30;
+      gst_harness_push(h, buf);
+      if (o) gst_buffer_unref(o);
+      o = gst_harness_pull(h);
+    }
+    GstDiverMeta *meta = gst_buffer_get_diver_meta(o);
+    fail_unless(meta != NULL);
+    fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 0);
+    guint n = 0;
+    const gfloat *scores = gst_diver_meta_get_gait_scores(meta, &n);
+    for (guint i = 0; i < n; ++i) fail_unless(scores[i] < 0.05f, "level %u cell %u: %f", level, i, scores[i]);
+    gst_buffer_unref(o);
+    gst_harness_teardown(h);
+  }
+}
+GST_END_TEST;
+
+GST_START_TEST(test_gap_and_renegotiation_restart_the_window) {
+  GaitScene scene = KickScene();
+  GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
+  fail_unless_equals_int(Run(h, scene, "GRAY8", 31).analysed, 2);
+  fail_unless(gst_harness_push_event(h, gst_event_new_gap(40 * GST_SECOND / 30, GST_SECOND)));
+  Frames a = Run(h, scene, "GRAY8", 29, 30.0,
+                 [](int i) { return GstClockTime((70 + i) * GST_SECOND / 30); });
+  fail_unless_equals_int(a.analysed, 0);
+  // New caps, new size: a new lattice, and the kick is found again at the new size.
+  GaitScene small = KickScene(360, 240);
+  small.patches[0] = {165 - 15, 120 - 20, 30, 40, 1.5, 40.0};
+  gst_harness_set_src_caps_str(h, Caps("I420", 360, 240, "30/1").c_str());
+  Frames b = Run(h, small, "I420", 40, 30.0,
+                 [](int i) { return GstClockTime((100 + i) * GST_SECOND / 30); });
+  fail_unless_equals_int(b.analysed, 40 - 30 + 1);
+  fail_unless(b.have_best && Contains(b.best.box, 165, 120));
+  fail_unless_equals_int(b.best.box.w, 90);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_global_flicker_rejected) {
   for (gboolean cmr : {gboolean(TRUE), gboolean(FALSE)}) {
     GaitScene scene(kWidth, kHeight, 4);
@@ -413,6 +461,8 @@ static Suite *fouriergait_suite(void) {
   suite_add_tcase(s, tc);
   tcase_add_test(tc, test_finds_the_kicking_patch);
   tcase_add_test(tc, test_static_and_noise_scenes_give_nothing);
+  tcase_add_test(tc, test_uniform_frames_score_nothing);
+  tcase_add_test(tc, test_gap_and_renegotiation_restart_the_window);
   tcase_add_test(tc, test_global_flicker_rejected);
   tcase_add_test(tc, test_every_format_gives_the_same_best_cell);
   tcase_add_test(tc, test_interval_reproduces_the_paper);
