@@ -6,58 +6,46 @@
 
 #include <string.h>
 
-GType
-gst_diver_meta_sections_get_type (void)
-{
+GType gst_diver_meta_sections_get_type(void) {
   static gsize id = 0;
-  static const GFlagsValue values[] = {
-    {GST_DIVER_META_SECTION_GAIT, "Gait candidates", "gait"},
-    {GST_DIVER_META_SECTION_BLOBS, "Colour blobs", "blobs"},
-    {GST_DIVER_META_SECTION_TRACK, "Fused diver track", "track"},
-    {GST_DIVER_META_SECTION_TRUTH, "Ground truth", "truth"},
-    {0, NULL, NULL}
-  };
-  if (g_once_init_enter (&id))
-    g_once_init_leave (&id, g_flags_register_static ("GstDiverMetaSections", values));
-  return (GType) id;
+  static const GFlagsValue values[] = {{GST_DIVER_META_SECTION_GAIT, "Gait candidates", "gait"},
+                                       {GST_DIVER_META_SECTION_BLOBS, "Colour blobs", "blobs"},
+                                       {GST_DIVER_META_SECTION_TRACK, "Fused diver track", "track"},
+                                       {GST_DIVER_META_SECTION_TRUTH, "Ground truth", "truth"},
+                                       {0, NULL, NULL}};
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_flags_register_static("GstDiverMetaSections", values));
+  return (GType)id;
 }
 
 static const GEnumValue track_state_values[] = {
-  {GST_DIVER_TRACK_STATE_SEARCHING, "Searching", "searching"},
-  {GST_DIVER_TRACK_STATE_TRACKING, "Tracking", "tracking"},
-  {GST_DIVER_TRACK_STATE_COASTING, "Coasting", "coasting"},
-  {GST_DIVER_TRACK_STATE_LOST, "Lost", "lost"},
-  {0, NULL, NULL}
-};
+    {GST_DIVER_TRACK_STATE_SEARCHING, "Searching", "searching"},
+    {GST_DIVER_TRACK_STATE_TRACKING, "Tracking", "tracking"},
+    {GST_DIVER_TRACK_STATE_COASTING, "Coasting", "coasting"},
+    {GST_DIVER_TRACK_STATE_LOST, "Lost", "lost"},
+    {0, NULL, NULL}};
 
 static const GEnumValue track_source_values[] = {
-  {GST_DIVER_TRACK_SOURCE_FUSED, "Gait and colour", "fused"},
-  {GST_DIVER_TRACK_SOURCE_GAIT, "Gait only", "gait"},
-  {GST_DIVER_TRACK_SOURCE_COLOR, "Colour only", "color"},
-  {0, NULL, NULL}
-};
+    {GST_DIVER_TRACK_SOURCE_FUSED, "Gait and colour", "fused"},
+    {GST_DIVER_TRACK_SOURCE_GAIT, "Gait only", "gait"},
+    {GST_DIVER_TRACK_SOURCE_COLOR, "Colour only", "color"},
+    {0, NULL, NULL}};
 
-GType
-gst_diver_track_state_get_type (void)
-{
+GType gst_diver_track_state_get_type(void) {
   static gsize id = 0;
-  if (g_once_init_enter (&id))
-    g_once_init_leave (&id, g_enum_register_static ("GstDiverTrackState", track_state_values));
-  return (GType) id;
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstDiverTrackState", track_state_values));
+  return (GType)id;
 }
 
-GType
-gst_diver_track_source_get_type (void)
-{
+GType gst_diver_track_source_get_type(void) {
   static gsize id = 0;
-  if (g_once_init_enter (&id))
-    g_once_init_leave (&id, g_enum_register_static ("GstDiverTrackSource", track_source_values));
-  return (GType) id;
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstDiverTrackSource", track_source_values));
+  return (GType)id;
 }
 
-static const gchar *
-nick_of (const GEnumValue * values, gint value)
-{
+static const gchar *nick_of(const GEnumValue *values, gint value) {
   for (; values->value_nick; values++)
     if (values->value == value)
       return values->value_nick;
@@ -70,10 +58,8 @@ nick_of (const GEnumValue * values, gint value)
  *
  * Returns: (nullable): "searching", "tracking", "coasting" or "lost"; NULL when invalid
  */
-const gchar *
-gst_diver_track_state_get_nick (GstDiverTrackState state)
-{
-  return nick_of (track_state_values, state);
+const gchar *gst_diver_track_state_get_nick(GstDiverTrackState state) {
+  return nick_of(track_state_values, state);
 }
 
 /**
@@ -82,104 +68,90 @@ gst_diver_track_state_get_nick (GstDiverTrackState state)
  *
  * Returns: (nullable): "fused", "gait" or "color"; NULL when invalid
  */
-const gchar *
-gst_diver_track_source_get_nick (GstDiverTrackSource source)
-{
-  return nick_of (track_source_values, source);
+const gchar *gst_diver_track_source_get_nick(GstDiverTrackSource source) {
+  return nick_of(track_source_values, source);
 }
 
-GType
-gst_diver_meta_api_get_type (void)
-{
+GType gst_diver_meta_api_get_type(void) {
   static gsize type = 0;
   /* video + size: videoconvert and videoscale keep the meta and call our SCALE transform. */
-  static const gchar *tags[] = { GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR, NULL };
-  if (g_once_init_enter (&type))
-    g_once_init_leave (&type, gst_meta_api_type_register ("GstDiverMetaAPI", tags));
-  return (GType) type;
+  static const gchar *tags[] = {GST_META_TAG_VIDEO_STR, GST_META_TAG_VIDEO_SIZE_STR, NULL};
+  if (g_once_init_enter(&type))
+    g_once_init_leave(&type, gst_meta_api_type_register("GstDiverMetaAPI", tags));
+  return (GType)type;
 }
 
-static void
-gst_diver_meta_clear (GstDiverMeta * meta)
-{
-  g_free (meta->gait_scores);
-  g_free (meta->blob_mask);
-  memset ((guint8 *) meta + sizeof (GstMeta), 0, sizeof (GstDiverMeta) - sizeof (GstMeta));
+static void gst_diver_meta_clear(GstDiverMeta *meta) {
+  g_free(meta->gait_scores);
+  g_free(meta->blob_mask);
+  memset((guint8 *)meta + sizeof(GstMeta), 0, sizeof(GstDiverMeta) - sizeof(GstMeta));
 }
 
-static gboolean
-gst_diver_meta_init (GstMeta * meta, gpointer params, GstBuffer * buffer)
-{
-  GstDiverMeta *dmeta = (GstDiverMeta *) meta;
-  memset ((guint8 *) dmeta + sizeof (GstMeta), 0, sizeof (GstDiverMeta) - sizeof (GstMeta));
+static gboolean gst_diver_meta_init(GstMeta *meta, gpointer params, GstBuffer *buffer) {
+  GstDiverMeta *dmeta = (GstDiverMeta *)meta;
+  memset((guint8 *)dmeta + sizeof(GstMeta), 0, sizeof(GstDiverMeta) - sizeof(GstMeta));
   return TRUE;
 }
 
-static void
-gst_diver_meta_free (GstMeta * meta, GstBuffer * buffer)
-{
-  GstDiverMeta *dmeta = (GstDiverMeta *) meta;
-  g_free (dmeta->gait_scores);
+static void gst_diver_meta_free(GstMeta *meta, GstBuffer *buffer) {
+  GstDiverMeta *dmeta = (GstDiverMeta *)meta;
+  g_free(dmeta->gait_scores);
   dmeta->gait_scores = NULL;
-  g_free (dmeta->blob_mask);
+  g_free(dmeta->blob_mask);
   dmeta->blob_mask = NULL;
 }
 
 /* Nearest-neighbour resampling of a blob mask to width x height (tightly packed). */
-static guint8 *
-scale_mask (const guint8 * src, guint src_w, guint src_h, guint src_stride, guint width,
-    guint height)
-{
-  guint8 *dst = g_malloc ((gsize) width * height);
+static guint8 *scale_mask(const guint8 *src, guint src_w, guint src_h, guint src_stride,
+                          guint width, guint height) {
+  guint8 *dst = g_malloc((gsize)width * height);
   guint x, y;
   for (y = 0; y < height; y++) {
-    const guint8 *row = src + (gsize) ((guint64) y * src_h / height) * src_stride;
+    const guint8 *row = src + (gsize)((guint64)y * src_h / height) * src_stride;
     for (x = 0; x < width; x++)
-      dst[(gsize) y * width + x] = row[(guint64) x * src_w / width];
+      dst[(gsize)y * width + x] = row[(guint64)x * src_w / width];
   }
   return dst;
 }
 
-static void
-scale_rect (GstVideoRectangle * r, gdouble sx, gdouble sy)
-{
+static void scale_rect(GstVideoRectangle *r, gdouble sx, gdouble sy) {
   /* Scale the edges, not the size, so adjacent boxes stay adjacent. */
-  gint x0 = (gint) (r->x * sx + 0.5), y0 = (gint) (r->y * sy + 0.5);
-  gint x1 = (gint) ((r->x + r->w) * sx + 0.5), y1 = (gint) ((r->y + r->h) * sy + 0.5);
+  gint x0 = (gint)(r->x * sx + 0.5), y0 = (gint)(r->y * sy + 0.5);
+  gint x1 = (gint)((r->x + r->w) * sx + 0.5), y1 = (gint)((r->y + r->h) * sy + 0.5);
   r->x = x0;
   r->y = y0;
   r->w = x1 - x0;
   r->h = y1 - y0;
 }
 
-static void
-gst_diver_meta_copy_into (GstDiverMeta * dst, const GstDiverMeta * src, gdouble sx, gdouble sy)
-{
+static void gst_diver_meta_copy_into(GstDiverMeta *dst, const GstDiverMeta *src, gdouble sx,
+                                     gdouble sy) {
   guint i, n_scores = src->gait_grid.columns * src->gait_grid.rows;
 
-  gst_diver_meta_clear (dst);
-  memcpy ((guint8 *) dst + sizeof (GstMeta), (const guint8 *) src + sizeof (GstMeta),
-      sizeof (GstDiverMeta) - sizeof (GstMeta));
-  dst->gait_scores = src->gait_scores ? g_memdup2 (src->gait_scores,
-      n_scores * sizeof (gfloat)) : NULL;
-  dst->blob_mask = src->blob_mask ? g_memdup2 (src->blob_mask,
-      (gsize) src->blob_mask_stride * src->blob_mask_height) : NULL;
+  gst_diver_meta_clear(dst);
+  memcpy((guint8 *)dst + sizeof(GstMeta), (const guint8 *)src + sizeof(GstMeta),
+         sizeof(GstDiverMeta) - sizeof(GstMeta));
+  dst->gait_scores =
+      src->gait_scores ? g_memdup2(src->gait_scores, n_scores * sizeof(gfloat)) : NULL;
+  dst->blob_mask = src->blob_mask ? g_memdup2(src->blob_mask,
+                                              (gsize)src->blob_mask_stride * src->blob_mask_height)
+                                  : NULL;
   if (sx == 1.0 && sy == 1.0)
     return;
 
   if (src->blob_mask) {
     /* The mask covers the whole frame at its own resolution: keep its ratio to the frame. */
-    guint w = MAX ((guint) (src->blob_mask_width * sx + 0.5), 1);
-    guint h = MAX ((guint) (src->blob_mask_height * sy + 0.5), 1);
-    g_free (dst->blob_mask);
-    dst->blob_mask = scale_mask (src->blob_mask, src->blob_mask_width, src->blob_mask_height,
-        src->blob_mask_stride, w, h);
+    guint w = MAX((guint)(src->blob_mask_width * sx + 0.5), 1);
+    guint h = MAX((guint)(src->blob_mask_height * sy + 0.5), 1);
+    g_free(dst->blob_mask);
+    dst->blob_mask = scale_mask(src->blob_mask, src->blob_mask_width, src->blob_mask_height,
+                                src->blob_mask_stride, w, h);
     dst->blob_mask_width = dst->blob_mask_stride = w;
     dst->blob_mask_height = h;
   }
 
   for (i = 0; i < dst->n_gait_candidates; i++)
-    scale_rect (&dst->gait_candidates[i].box, sx, sy);
+    scale_rect(&dst->gait_candidates[i].box, sx, sy);
   dst->gait_grid.origin_x *= sx;
   dst->gait_grid.origin_y *= sy;
   dst->gait_grid.step_x *= sx;
@@ -189,61 +161,57 @@ gst_diver_meta_copy_into (GstDiverMeta * dst, const GstDiverMeta * src, gdouble 
 
   for (i = 0; i < dst->n_blobs; i++) {
     GstDiverBlob *b = &dst->blobs[i];
-    scale_rect (&b->box, sx, sy);
+    scale_rect(&b->box, sx, sy);
     b->cx *= sx;
     b->cy *= sy;
-    b->area = (guint) (b->area * sx * sy + 0.5);
+    b->area = (guint)(b->area * sx * sy + 0.5);
   }
 
-  scale_rect (&dst->track.box, sx, sy);
+  scale_rect(&dst->track.box, sx, sy);
   dst->track.cx *= sx;
   dst->track.cy *= sy;
   dst->track.vx *= sx;
   dst->track.vy *= sy;
 
-  scale_rect (&dst->truth.diver, sx, sy);
-  scale_rect (&dst->truth.fins, sx, sy);
+  scale_rect(&dst->truth.diver, sx, sy);
+  scale_rect(&dst->truth.fins, sx, sy);
 }
 
-static gboolean
-gst_diver_meta_transform (GstBuffer * dest, GstMeta * meta, GstBuffer * buffer,
-    GQuark type, gpointer data)
-{
-  GstDiverMeta *src = (GstDiverMeta *) meta, *dst;
+static gboolean gst_diver_meta_transform(GstBuffer *dest, GstMeta *meta, GstBuffer *buffer,
+                                         GQuark type, gpointer data) {
+  GstDiverMeta *src = (GstDiverMeta *)meta, *dst;
   gdouble sx = 1.0, sy = 1.0;
 
-  if (GST_META_TRANSFORM_IS_COPY (type)) {
+  if (GST_META_TRANSFORM_IS_COPY(type)) {
     /* A region copy keeps the same pixels' coordinates: copy as is. */
-  } else if (GST_VIDEO_META_TRANSFORM_IS_SCALE (type)) {
-    GstVideoMetaTransform *trans = (GstVideoMetaTransform *) data;
-    gint in_w = GST_VIDEO_INFO_WIDTH (trans->in_info);
-    gint in_h = GST_VIDEO_INFO_HEIGHT (trans->in_info);
+  } else if (GST_VIDEO_META_TRANSFORM_IS_SCALE(type)) {
+    GstVideoMetaTransform *trans = (GstVideoMetaTransform *)data;
+    gint in_w = GST_VIDEO_INFO_WIDTH(trans->in_info);
+    gint in_h = GST_VIDEO_INFO_HEIGHT(trans->in_info);
     if (in_w <= 0 || in_h <= 0)
       return FALSE;
-    sx = (gdouble) GST_VIDEO_INFO_WIDTH (trans->out_info) / in_w;
-    sy = (gdouble) GST_VIDEO_INFO_HEIGHT (trans->out_info) / in_h;
+    sx = (gdouble)GST_VIDEO_INFO_WIDTH(trans->out_info) / in_w;
+    sy = (gdouble)GST_VIDEO_INFO_HEIGHT(trans->out_info) / in_h;
   } else {
-    return FALSE;               /* other transforms would move pixels we cannot follow */
+    return FALSE; /* other transforms would move pixels we cannot follow */
   }
 
-  dst = gst_buffer_get_diver_meta (dest);
+  dst = gst_buffer_get_diver_meta(dest);
   if (!dst)
-    dst = (GstDiverMeta *) gst_buffer_add_meta (dest, GST_DIVER_META_INFO, NULL);
+    dst = (GstDiverMeta *)gst_buffer_add_meta(dest, GST_DIVER_META_INFO, NULL);
   if (!dst)
     return FALSE;
-  gst_diver_meta_copy_into (dst, src, sx, sy);
+  gst_diver_meta_copy_into(dst, src, sx, sy);
   return TRUE;
 }
 
-const GstMetaInfo *
-gst_diver_meta_get_info (void)
-{
+const GstMetaInfo *gst_diver_meta_get_info(void) {
   static const GstMetaInfo *info = NULL;
-  if (g_once_init_enter ((GstMetaInfo **) & info)) {
-    const GstMetaInfo *mi = gst_meta_register (GST_DIVER_META_API_TYPE, "GstDiverMeta",
-        sizeof (GstDiverMeta), gst_diver_meta_init, gst_diver_meta_free,
-        gst_diver_meta_transform);
-    g_once_init_leave ((GstMetaInfo **) & info, (GstMetaInfo *) mi);
+  if (g_once_init_enter((GstMetaInfo **)&info)) {
+    const GstMetaInfo *mi =
+        gst_meta_register(GST_DIVER_META_API_TYPE, "GstDiverMeta", sizeof(GstDiverMeta),
+                          gst_diver_meta_init, gst_diver_meta_free, gst_diver_meta_transform);
+    g_once_init_leave((GstMetaInfo **)&info, (GstMetaInfo *)mi);
   }
   return info;
 }
@@ -254,11 +222,9 @@ gst_diver_meta_get_info (void)
  *
  * Returns: (transfer none) (nullable): the buffer's #GstDiverMeta, or NULL
  */
-GstDiverMeta *
-gst_buffer_get_diver_meta (GstBuffer * buffer)
-{
-  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
-  return (GstDiverMeta *) gst_buffer_get_meta (buffer, GST_DIVER_META_API_TYPE);
+GstDiverMeta *gst_buffer_get_diver_meta(GstBuffer *buffer) {
+  g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
+  return (GstDiverMeta *)gst_buffer_get_meta(buffer, GST_DIVER_META_API_TYPE);
 }
 
 /**
@@ -270,22 +236,18 @@ gst_buffer_get_diver_meta (GstBuffer * buffer)
  *
  * Returns: (transfer none): the buffer's #GstDiverMeta
  */
-GstDiverMeta *
-gst_buffer_add_diver_meta (GstBuffer * buffer)
-{
+GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer) {
   GstDiverMeta *meta;
-  g_return_val_if_fail (GST_IS_BUFFER (buffer), NULL);
-  meta = gst_buffer_get_diver_meta (buffer);
+  g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
+  meta = gst_buffer_get_diver_meta(buffer);
   if (meta)
     return meta;
-  g_return_val_if_fail (gst_buffer_is_writable (buffer), NULL);
-  return (GstDiverMeta *) gst_buffer_add_meta (buffer, GST_DIVER_META_INFO, NULL);
+  g_return_val_if_fail(gst_buffer_is_writable(buffer), NULL);
+  return (GstDiverMeta *)gst_buffer_add_meta(buffer, GST_DIVER_META_INFO, NULL);
 }
 
-gboolean
-gst_diver_meta_has_section (const GstDiverMeta * meta, GstDiverMetaSections section)
-{
-  g_return_val_if_fail (meta != NULL, FALSE);
+gboolean gst_diver_meta_has_section(const GstDiverMeta *meta, GstDiverMetaSections section) {
+  g_return_val_if_fail(meta != NULL, FALSE);
   return (meta->sections & section) == section && section != 0;
 }
 
@@ -295,14 +257,12 @@ gst_diver_meta_has_section (const GstDiverMeta * meta, GstDiverMetaSections sect
  *
  * Marks the gait section present and empties it (candidates and grid).
  */
-void
-gst_diver_meta_begin_gait (GstDiverMeta * meta)
-{
-  g_return_if_fail (meta != NULL);
+void gst_diver_meta_begin_gait(GstDiverMeta *meta) {
+  g_return_if_fail(meta != NULL);
   meta->sections |= GST_DIVER_META_SECTION_GAIT;
   meta->n_gait_candidates = 0;
-  memset (&meta->gait_grid, 0, sizeof (meta->gait_grid));
-  g_clear_pointer (&meta->gait_scores, g_free);
+  memset(&meta->gait_grid, 0, sizeof(meta->gait_grid));
+  g_clear_pointer(&meta->gait_scores, g_free);
 }
 
 /**
@@ -314,10 +274,9 @@ gst_diver_meta_begin_gait (GstDiverMeta * meta)
  *
  * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_GAIT_CANDIDATES
  */
-gboolean
-gst_diver_meta_add_gait_candidate (GstDiverMeta * meta, const GstDiverGaitCandidate * candidate)
-{
-  g_return_val_if_fail (meta != NULL && candidate != NULL, FALSE);
+gboolean gst_diver_meta_add_gait_candidate(GstDiverMeta *meta,
+                                           const GstDiverGaitCandidate *candidate) {
+  g_return_val_if_fail(meta != NULL && candidate != NULL, FALSE);
   meta->sections |= GST_DIVER_META_SECTION_GAIT;
   if (meta->n_gait_candidates >= GST_DIVER_META_MAX_GAIT_CANDIDATES)
     return FALSE;
@@ -325,10 +284,8 @@ gst_diver_meta_add_gait_candidate (GstDiverMeta * meta, const GstDiverGaitCandid
   return TRUE;
 }
 
-guint
-gst_diver_meta_get_n_gait_candidates (const GstDiverMeta * meta)
-{
-  g_return_val_if_fail (meta != NULL, 0);
+guint gst_diver_meta_get_n_gait_candidates(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, 0);
   return meta->n_gait_candidates;
 }
 
@@ -339,10 +296,9 @@ gst_diver_meta_get_n_gait_candidates (const GstDiverMeta * meta)
  *
  * Returns: (transfer none) (nullable): the candidate, or NULL when @index is out of range
  */
-const GstDiverGaitCandidate *
-gst_diver_meta_get_gait_candidate (const GstDiverMeta * meta, guint index)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate(const GstDiverMeta *meta,
+                                                               guint index) {
+  g_return_val_if_fail(meta != NULL, NULL);
   return index < meta->n_gait_candidates ? &meta->gait_candidates[index] : NULL;
 }
 
@@ -354,16 +310,14 @@ gst_diver_meta_get_gait_candidate (const GstDiverMeta * meta, guint index)
  *
  * Sets the whole score grid of the gait section.
  */
-void
-gst_diver_meta_set_gait_grid (GstDiverMeta * meta, const GstDiverGaitGrid * grid,
-    const gfloat * scores)
-{
-  g_return_if_fail (meta != NULL && grid != NULL);
+void gst_diver_meta_set_gait_grid(GstDiverMeta *meta, const GstDiverGaitGrid *grid,
+                                  const gfloat *scores) {
+  g_return_if_fail(meta != NULL && grid != NULL);
   meta->sections |= GST_DIVER_META_SECTION_GAIT;
   meta->gait_grid = *grid;
-  g_clear_pointer (&meta->gait_scores, g_free);
+  g_clear_pointer(&meta->gait_scores, g_free);
   if (scores && grid->columns > 0 && grid->rows > 0)
-    meta->gait_scores = g_memdup2 (scores, (gsize) grid->columns * grid->rows * sizeof (gfloat));
+    meta->gait_scores = g_memdup2(scores, (gsize)grid->columns * grid->rows * sizeof(gfloat));
 }
 
 /**
@@ -372,10 +326,8 @@ gst_diver_meta_set_gait_grid (GstDiverMeta * meta, const GstDiverGaitGrid * grid
  *
  * Returns: (transfer none) (nullable): the lattice geometry, or NULL when no grid was set
  */
-const GstDiverGaitGrid *
-gst_diver_meta_get_gait_grid (const GstDiverMeta * meta)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, NULL);
   return meta->gait_grid.columns > 0 ? &meta->gait_grid : NULL;
 }
 
@@ -386,10 +338,8 @@ gst_diver_meta_get_gait_grid (const GstDiverMeta * meta)
  *
  * Returns: (transfer none) (array length=n_scores) (nullable): the row-major score grid
  */
-const gfloat *
-gst_diver_meta_get_gait_scores (const GstDiverMeta * meta, guint * n_scores)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const gfloat *gst_diver_meta_get_gait_scores(const GstDiverMeta *meta, guint *n_scores) {
+  g_return_val_if_fail(meta != NULL, NULL);
   if (n_scores)
     *n_scores = meta->gait_scores ? meta->gait_grid.columns * meta->gait_grid.rows : 0;
   return meta->gait_scores;
@@ -401,13 +351,11 @@ gst_diver_meta_get_gait_scores (const GstDiverMeta * meta, guint * n_scores)
  *
  * Marks the blobs section present and empties it.
  */
-void
-gst_diver_meta_begin_blobs (GstDiverMeta * meta)
-{
-  g_return_if_fail (meta != NULL);
+void gst_diver_meta_begin_blobs(GstDiverMeta *meta) {
+  g_return_if_fail(meta != NULL);
   meta->sections |= GST_DIVER_META_SECTION_BLOBS;
   meta->n_blobs = 0;
-  g_clear_pointer (&meta->blob_mask, g_free);
+  g_clear_pointer(&meta->blob_mask, g_free);
   meta->blob_mask_width = meta->blob_mask_height = meta->blob_mask_stride = 0;
 }
 
@@ -418,10 +366,8 @@ gst_diver_meta_begin_blobs (GstDiverMeta * meta)
  *
  * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_BLOBS
  */
-gboolean
-gst_diver_meta_add_blob (GstDiverMeta * meta, const GstDiverBlob * blob)
-{
-  g_return_val_if_fail (meta != NULL && blob != NULL, FALSE);
+gboolean gst_diver_meta_add_blob(GstDiverMeta *meta, const GstDiverBlob *blob) {
+  g_return_val_if_fail(meta != NULL && blob != NULL, FALSE);
   meta->sections |= GST_DIVER_META_SECTION_BLOBS;
   if (meta->n_blobs >= GST_DIVER_META_MAX_BLOBS)
     return FALSE;
@@ -429,10 +375,8 @@ gst_diver_meta_add_blob (GstDiverMeta * meta, const GstDiverBlob * blob)
   return TRUE;
 }
 
-guint
-gst_diver_meta_get_n_blobs (const GstDiverMeta * meta)
-{
-  g_return_val_if_fail (meta != NULL, 0);
+guint gst_diver_meta_get_n_blobs(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, 0);
   return meta->n_blobs;
 }
 
@@ -443,10 +387,8 @@ gst_diver_meta_get_n_blobs (const GstDiverMeta * meta)
  *
  * Returns: (transfer none) (nullable): the blob, or NULL when @index is out of range
  */
-const GstDiverBlob *
-gst_diver_meta_get_blob (const GstDiverMeta * meta, guint index)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta, guint index) {
+  g_return_val_if_fail(meta != NULL, NULL);
   return index < meta->n_blobs ? &meta->blobs[index] : NULL;
 }
 
@@ -464,22 +406,20 @@ gst_diver_meta_get_blob (const GstDiverMeta * meta, guint index)
  * pixel (i, j) covers frame pixels (i * frame_width / width, j * frame_height / height).
  * It is copied with the meta and resampled (nearest neighbour) when the frame is scaled.
  */
-void
-gst_diver_meta_set_blob_mask (GstDiverMeta * meta, guint width, guint height,
-    const guint8 * data, guint stride)
-{
+void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height, const guint8 *data,
+                                  guint stride) {
   guint y;
-  g_return_if_fail (meta != NULL);
-  g_return_if_fail (data == NULL || (width > 0 && height > 0 && stride >= width));
+  g_return_if_fail(meta != NULL);
+  g_return_if_fail(data == NULL || (width > 0 && height > 0 && stride >= width));
   meta->sections |= GST_DIVER_META_SECTION_BLOBS;
-  g_clear_pointer (&meta->blob_mask, g_free);
+  g_clear_pointer(&meta->blob_mask, g_free);
   meta->blob_mask_width = meta->blob_mask_height = meta->blob_mask_stride = 0;
   if (!data)
     return;
   /* Stored tightly packed, so copies and scales need not care about the caller's stride. */
-  meta->blob_mask = g_malloc ((gsize) width * height);
+  meta->blob_mask = g_malloc((gsize)width * height);
   for (y = 0; y < height; y++)
-    memcpy (meta->blob_mask + (gsize) y * width, data + (gsize) y * stride, width);
+    memcpy(meta->blob_mask + (gsize)y * width, data + (gsize)y * stride, width);
   meta->blob_mask_width = meta->blob_mask_stride = width;
   meta->blob_mask_height = height;
 }
@@ -494,11 +434,9 @@ gst_diver_meta_set_blob_mask (GstDiverMeta * meta, guint width, guint height,
  * Returns: (transfer none) (nullable): the mask set with gst_diver_meta_set_blob_mask(), or
  *   NULL (sizes set to 0) when there is none
  */
-const guint8 *
-gst_diver_meta_get_blob_mask (const GstDiverMeta * meta, guint * width, guint * height,
-    guint * stride)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta, guint *width, guint *height,
+                                           guint *stride) {
+  g_return_val_if_fail(meta != NULL, NULL);
   if (width)
     *width = meta->blob_mask ? meta->blob_mask_width : 0;
   if (height)
@@ -508,10 +446,8 @@ gst_diver_meta_get_blob_mask (const GstDiverMeta * meta, guint * width, guint * 
   return meta->blob_mask;
 }
 
-void
-gst_diver_meta_set_track (GstDiverMeta * meta, const GstDiverTrack * track)
-{
-  g_return_if_fail (meta != NULL && track != NULL);
+void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track) {
+  g_return_if_fail(meta != NULL && track != NULL);
   meta->sections |= GST_DIVER_META_SECTION_TRACK;
   meta->track = *track;
 }
@@ -522,17 +458,13 @@ gst_diver_meta_set_track (GstDiverMeta * meta, const GstDiverTrack * track)
  *
  * Returns: (transfer none) (nullable): the track, or NULL when the section is absent
  */
-const GstDiverTrack *
-gst_diver_meta_get_track (const GstDiverMeta * meta)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, NULL);
   return (meta->sections & GST_DIVER_META_SECTION_TRACK) ? &meta->track : NULL;
 }
 
-void
-gst_diver_meta_set_truth (GstDiverMeta * meta, const GstDiverTruth * truth)
-{
-  g_return_if_fail (meta != NULL && truth != NULL);
+void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth) {
+  g_return_if_fail(meta != NULL && truth != NULL);
   meta->sections |= GST_DIVER_META_SECTION_TRUTH;
   meta->truth = *truth;
 }
@@ -543,9 +475,7 @@ gst_diver_meta_set_truth (GstDiverMeta * meta, const GstDiverTruth * truth)
  *
  * Returns: (transfer none) (nullable): the truth, or NULL when the section is absent
  */
-const GstDiverTruth *
-gst_diver_meta_get_truth (const GstDiverMeta * meta)
-{
-  g_return_val_if_fail (meta != NULL, NULL);
+const GstDiverTruth *gst_diver_meta_get_truth(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, NULL);
   return (meta->sections & GST_DIVER_META_SECTION_TRUTH) ? &meta->truth : NULL;
 }

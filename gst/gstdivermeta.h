@@ -14,14 +14,14 @@ G_BEGIN_DECLS
 
 #ifndef GST_DIVERTRACK_API
 #if defined(BUILDING_GST_DIVERTRACK) && defined(__GNUC__)
-#define GST_DIVERTRACK_API __attribute__ ((visibility ("default"))) extern
+#define GST_DIVERTRACK_API __attribute__((visibility("default"))) extern
 #else
 #define GST_DIVERTRACK_API extern
 #endif
 #endif
 
-#define GST_DIVER_META_API_TYPE (gst_diver_meta_api_get_type ())
-#define GST_DIVER_META_INFO (gst_diver_meta_get_info ())
+#define GST_DIVER_META_API_TYPE (gst_diver_meta_api_get_type())
+#define GST_DIVER_META_INFO (gst_diver_meta_get_info())
 
 /* Capacities of the fixed sections: a meta never allocates for candidates or blobs. */
 #define GST_DIVER_META_MAX_GAIT_CANDIDATES 16
@@ -202,59 +202,58 @@ typedef struct {
   gpointer _gst_reserved[GST_PADDING];
 } GstDiverMeta;
 
-GST_DIVERTRACK_API GType gst_diver_meta_sections_get_type (void);
-GST_DIVERTRACK_API GType gst_diver_track_state_get_type (void);
-GST_DIVERTRACK_API GType gst_diver_track_source_get_type (void);
-#define GST_TYPE_DIVER_META_SECTIONS (gst_diver_meta_sections_get_type ())
-#define GST_TYPE_DIVER_TRACK_STATE (gst_diver_track_state_get_type ())
-#define GST_TYPE_DIVER_TRACK_SOURCE (gst_diver_track_source_get_type ())
+GST_DIVERTRACK_API GType gst_diver_meta_sections_get_type(void);
+GST_DIVERTRACK_API GType gst_diver_track_state_get_type(void);
+GST_DIVERTRACK_API GType gst_diver_track_source_get_type(void);
+#define GST_TYPE_DIVER_META_SECTIONS (gst_diver_meta_sections_get_type())
+#define GST_TYPE_DIVER_TRACK_STATE (gst_diver_track_state_get_type())
+#define GST_TYPE_DIVER_TRACK_SOURCE (gst_diver_track_source_get_type())
 
-GST_DIVERTRACK_API GType gst_diver_meta_api_get_type (void);
-GST_DIVERTRACK_API const GstMetaInfo *gst_diver_meta_get_info (void);
+GST_DIVERTRACK_API GType gst_diver_meta_api_get_type(void);
+GST_DIVERTRACK_API const GstMetaInfo *gst_diver_meta_get_info(void);
 
-GST_DIVERTRACK_API GstDiverMeta *gst_buffer_get_diver_meta (GstBuffer * buffer);
-GST_DIVERTRACK_API GstDiverMeta *gst_buffer_add_diver_meta (GstBuffer * buffer);
+GST_DIVERTRACK_API GstDiverMeta *gst_buffer_get_diver_meta(GstBuffer *buffer);
+GST_DIVERTRACK_API GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer);
 
-GST_DIVERTRACK_API gboolean gst_diver_meta_has_section (const GstDiverMeta * meta,
-    GstDiverMetaSections section);
+GST_DIVERTRACK_API gboolean gst_diver_meta_has_section(const GstDiverMeta *meta,
+                                                       GstDiverMetaSections section);
 
 /* gait */
-GST_DIVERTRACK_API void gst_diver_meta_begin_gait (GstDiverMeta * meta);
-GST_DIVERTRACK_API gboolean gst_diver_meta_add_gait_candidate (GstDiverMeta * meta,
-    const GstDiverGaitCandidate * candidate);
-GST_DIVERTRACK_API guint gst_diver_meta_get_n_gait_candidates (const GstDiverMeta * meta);
-GST_DIVERTRACK_API const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate (
-    const GstDiverMeta * meta, guint index);
-GST_DIVERTRACK_API void gst_diver_meta_set_gait_grid (GstDiverMeta * meta,
-    const GstDiverGaitGrid * grid, const gfloat * scores);
-GST_DIVERTRACK_API const GstDiverGaitGrid *gst_diver_meta_get_gait_grid (const GstDiverMeta * meta);
-GST_DIVERTRACK_API const gfloat *gst_diver_meta_get_gait_scores (const GstDiverMeta * meta,
-    guint * n_scores);
+GST_DIVERTRACK_API void gst_diver_meta_begin_gait(GstDiverMeta *meta);
+GST_DIVERTRACK_API gboolean
+gst_diver_meta_add_gait_candidate(GstDiverMeta *meta, const GstDiverGaitCandidate *candidate);
+GST_DIVERTRACK_API guint gst_diver_meta_get_n_gait_candidates(const GstDiverMeta *meta);
+GST_DIVERTRACK_API const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate(
+    const GstDiverMeta *meta, guint index);
+GST_DIVERTRACK_API void gst_diver_meta_set_gait_grid(GstDiverMeta *meta,
+                                                     const GstDiverGaitGrid *grid,
+                                                     const gfloat *scores);
+GST_DIVERTRACK_API const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta);
+GST_DIVERTRACK_API const gfloat *gst_diver_meta_get_gait_scores(const GstDiverMeta *meta,
+                                                                guint *n_scores);
 
 /* blobs */
-GST_DIVERTRACK_API void gst_diver_meta_begin_blobs (GstDiverMeta * meta);
-GST_DIVERTRACK_API gboolean gst_diver_meta_add_blob (GstDiverMeta * meta,
-    const GstDiverBlob * blob);
-GST_DIVERTRACK_API guint gst_diver_meta_get_n_blobs (const GstDiverMeta * meta);
-GST_DIVERTRACK_API const GstDiverBlob *gst_diver_meta_get_blob (const GstDiverMeta * meta,
-    guint index);
-GST_DIVERTRACK_API void gst_diver_meta_set_blob_mask (GstDiverMeta * meta, guint width,
-    guint height, const guint8 * data, guint stride);
-GST_DIVERTRACK_API const guint8 *gst_diver_meta_get_blob_mask (const GstDiverMeta * meta,
-    guint * width, guint * height, guint * stride);
+GST_DIVERTRACK_API void gst_diver_meta_begin_blobs(GstDiverMeta *meta);
+GST_DIVERTRACK_API gboolean gst_diver_meta_add_blob(GstDiverMeta *meta, const GstDiverBlob *blob);
+GST_DIVERTRACK_API guint gst_diver_meta_get_n_blobs(const GstDiverMeta *meta);
+GST_DIVERTRACK_API const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta,
+                                                               guint index);
+GST_DIVERTRACK_API void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height,
+                                                     const guint8 *data, guint stride);
+GST_DIVERTRACK_API const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta,
+                                                              guint *width, guint *height,
+                                                              guint *stride);
 
 /* track */
-GST_DIVERTRACK_API void gst_diver_meta_set_track (GstDiverMeta * meta,
-    const GstDiverTrack * track);
-GST_DIVERTRACK_API const GstDiverTrack *gst_diver_meta_get_track (const GstDiverMeta * meta);
+GST_DIVERTRACK_API void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track);
+GST_DIVERTRACK_API const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta);
 
 /* truth */
-GST_DIVERTRACK_API void gst_diver_meta_set_truth (GstDiverMeta * meta,
-    const GstDiverTruth * truth);
-GST_DIVERTRACK_API const GstDiverTruth *gst_diver_meta_get_truth (const GstDiverMeta * meta);
+GST_DIVERTRACK_API void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth);
+GST_DIVERTRACK_API const GstDiverTruth *gst_diver_meta_get_truth(const GstDiverMeta *meta);
 
-GST_DIVERTRACK_API const gchar *gst_diver_track_state_get_nick (GstDiverTrackState state);
-GST_DIVERTRACK_API const gchar *gst_diver_track_source_get_nick (GstDiverTrackSource source);
+GST_DIVERTRACK_API const gchar *gst_diver_track_state_get_nick(GstDiverTrackState state);
+GST_DIVERTRACK_API const gchar *gst_diver_track_source_get_nick(GstDiverTrackSource source);
 
 G_END_DECLS
 

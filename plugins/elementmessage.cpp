@@ -9,8 +9,8 @@ GstStructure *DivertrackMessageStructure(const char *name, const GstSegment *seg
     running_time = gst_segment_to_running_time(segment, GST_FORMAT_TIME, pts);
   }
   return gst_structure_new(name, "timestamp", G_TYPE_UINT64, pts, "stream-time", G_TYPE_UINT64,
-                           stream_time, "running-time", G_TYPE_UINT64, running_time,
-                           "duration", G_TYPE_UINT64, GST_BUFFER_DURATION(buffer), nullptr);
+                           stream_time, "running-time", G_TYPE_UINT64, running_time, "duration",
+                           G_TYPE_UINT64, GST_BUFFER_DURATION(buffer), nullptr);
 }
 
 void DivertrackSetDoubleArray(GstStructure *s, const char *field, const double *values, int n) {

@@ -111,10 +111,12 @@ enum {
 G_DEFINE_TYPE(GstFourierGait, gst_fourier_gait, GST_TYPE_BASE_TRANSFORM);
 GST_ELEMENT_REGISTER_DEFINE(fouriergait, "fouriergait", GST_RANK_NONE, GST_TYPE_FOURIER_GAIT);
 
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE(
-    "sink", GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
-    "src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
+static GstStaticPadTemplate sink_template =
+    GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
+static GstStaticPadTemplate src_template =
+    GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_LUMA_FORMATS)));
 
 static void reset_state(State *state) {
   state->tracker.Reset();
@@ -128,24 +130,60 @@ static void gst_fourier_gait_set_property(GObject *object, guint prop_id, const 
   Settings &s = self->settings;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_CELL_WIDTH: s.cell_width = g_value_get_int(value); break;
-    case PROP_CELL_HEIGHT: s.cell_height = g_value_get_int(value); break;
-    case PROP_CELL_FRACTION: s.cell_fraction = g_value_get_double(value); break;
-    case PROP_OVERLAP: s.overlap = g_value_get_double(value); break;
-    case PROP_WINDOW: s.window = g_value_get_double(value); break;
-    case PROP_DECAY: s.decay = g_value_get_double(value); break;
-    case PROP_MIN_FREQUENCY: s.min_frequency = g_value_get_double(value); break;
-    case PROP_MAX_FREQUENCY: s.max_frequency = g_value_get_double(value); break;
-    case PROP_COMMON_MODE_REJECTION: s.common_mode_rejection = g_value_get_boolean(value); break;
-    case PROP_DETREND: s.detrend = g_value_get_boolean(value); break;
-    case PROP_INTERVAL: s.interval = g_value_get_uint(value); break;
-    case PROP_THRESHOLD: s.threshold = g_value_get_double(value); break;
-    case PROP_MIN_AMPLITUDE: s.min_amplitude = g_value_get_double(value); break;
-    case PROP_MAX_CANDIDATES: s.max_candidates = g_value_get_uint(value); break;
-    case PROP_EXPORT_GRID: s.export_grid = g_value_get_boolean(value); break;
-    case PROP_POST_MESSAGES: s.post_messages = g_value_get_boolean(value); break;
-    case PROP_POST_SPECTRUM: s.post_spectrum = g_value_get_boolean(value); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_CELL_WIDTH:
+      s.cell_width = g_value_get_int(value);
+      break;
+    case PROP_CELL_HEIGHT:
+      s.cell_height = g_value_get_int(value);
+      break;
+    case PROP_CELL_FRACTION:
+      s.cell_fraction = g_value_get_double(value);
+      break;
+    case PROP_OVERLAP:
+      s.overlap = g_value_get_double(value);
+      break;
+    case PROP_WINDOW:
+      s.window = g_value_get_double(value);
+      break;
+    case PROP_DECAY:
+      s.decay = g_value_get_double(value);
+      break;
+    case PROP_MIN_FREQUENCY:
+      s.min_frequency = g_value_get_double(value);
+      break;
+    case PROP_MAX_FREQUENCY:
+      s.max_frequency = g_value_get_double(value);
+      break;
+    case PROP_COMMON_MODE_REJECTION:
+      s.common_mode_rejection = g_value_get_boolean(value);
+      break;
+    case PROP_DETREND:
+      s.detrend = g_value_get_boolean(value);
+      break;
+    case PROP_INTERVAL:
+      s.interval = g_value_get_uint(value);
+      break;
+    case PROP_THRESHOLD:
+      s.threshold = g_value_get_double(value);
+      break;
+    case PROP_MIN_AMPLITUDE:
+      s.min_amplitude = g_value_get_double(value);
+      break;
+    case PROP_MAX_CANDIDATES:
+      s.max_candidates = g_value_get_uint(value);
+      break;
+    case PROP_EXPORT_GRID:
+      s.export_grid = g_value_get_boolean(value);
+      break;
+    case PROP_POST_MESSAGES:
+      s.post_messages = g_value_get_boolean(value);
+      break;
+    case PROP_POST_SPECTRUM:
+      s.post_spectrum = g_value_get_boolean(value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -156,24 +194,60 @@ static void gst_fourier_gait_get_property(GObject *object, guint prop_id, GValue
   const Settings &s = self->settings;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_CELL_WIDTH: g_value_set_int(value, s.cell_width); break;
-    case PROP_CELL_HEIGHT: g_value_set_int(value, s.cell_height); break;
-    case PROP_CELL_FRACTION: g_value_set_double(value, s.cell_fraction); break;
-    case PROP_OVERLAP: g_value_set_double(value, s.overlap); break;
-    case PROP_WINDOW: g_value_set_double(value, s.window); break;
-    case PROP_DECAY: g_value_set_double(value, s.decay); break;
-    case PROP_MIN_FREQUENCY: g_value_set_double(value, s.min_frequency); break;
-    case PROP_MAX_FREQUENCY: g_value_set_double(value, s.max_frequency); break;
-    case PROP_COMMON_MODE_REJECTION: g_value_set_boolean(value, s.common_mode_rejection); break;
-    case PROP_DETREND: g_value_set_boolean(value, s.detrend); break;
-    case PROP_INTERVAL: g_value_set_uint(value, s.interval); break;
-    case PROP_THRESHOLD: g_value_set_double(value, s.threshold); break;
-    case PROP_MIN_AMPLITUDE: g_value_set_double(value, s.min_amplitude); break;
-    case PROP_MAX_CANDIDATES: g_value_set_uint(value, s.max_candidates); break;
-    case PROP_EXPORT_GRID: g_value_set_boolean(value, s.export_grid); break;
-    case PROP_POST_MESSAGES: g_value_set_boolean(value, s.post_messages); break;
-    case PROP_POST_SPECTRUM: g_value_set_boolean(value, s.post_spectrum); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_CELL_WIDTH:
+      g_value_set_int(value, s.cell_width);
+      break;
+    case PROP_CELL_HEIGHT:
+      g_value_set_int(value, s.cell_height);
+      break;
+    case PROP_CELL_FRACTION:
+      g_value_set_double(value, s.cell_fraction);
+      break;
+    case PROP_OVERLAP:
+      g_value_set_double(value, s.overlap);
+      break;
+    case PROP_WINDOW:
+      g_value_set_double(value, s.window);
+      break;
+    case PROP_DECAY:
+      g_value_set_double(value, s.decay);
+      break;
+    case PROP_MIN_FREQUENCY:
+      g_value_set_double(value, s.min_frequency);
+      break;
+    case PROP_MAX_FREQUENCY:
+      g_value_set_double(value, s.max_frequency);
+      break;
+    case PROP_COMMON_MODE_REJECTION:
+      g_value_set_boolean(value, s.common_mode_rejection);
+      break;
+    case PROP_DETREND:
+      g_value_set_boolean(value, s.detrend);
+      break;
+    case PROP_INTERVAL:
+      g_value_set_uint(value, s.interval);
+      break;
+    case PROP_THRESHOLD:
+      g_value_set_double(value, s.threshold);
+      break;
+    case PROP_MIN_AMPLITUDE:
+      g_value_set_double(value, s.min_amplitude);
+      break;
+    case PROP_MAX_CANDIDATES:
+      g_value_set_uint(value, s.max_candidates);
+      break;
+    case PROP_EXPORT_GRID:
+      g_value_set_boolean(value, s.export_grid);
+      break;
+    case PROP_POST_MESSAGES:
+      g_value_set_boolean(value, s.post_messages);
+      break;
+    case PROP_POST_SPECTRUM:
+      g_value_set_boolean(value, s.post_spectrum);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -194,8 +268,7 @@ static gboolean gst_fourier_gait_set_caps(GstBaseTransform *trans, GstCaps *inca
   state->tracker = divertrack::FourierTracker();
   state->warned_no_cells = false;
   reset_state(state);
-  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT ", nominal rate %.3f", incaps,
-                   state->caps_rate);
+  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT ", nominal rate %.3f", incaps, state->caps_rate);
   return TRUE;
 }
 
@@ -231,10 +304,12 @@ static gboolean gst_fourier_gait_stop(GstBaseTransform *trans) {
 
 // The sample rate the analysis runs at: the caps' rate, else one measured from timestamps.
 static double analysis_rate(GstFourierGait *self, State *state, double time_seconds) {
-  if (state->caps_rate > 0.0) return state->caps_rate;
+  if (state->caps_rate > 0.0)
+    return state->caps_rate;
   state->rate_estimator.Add(time_seconds);
   const double measured = state->rate_estimator.rate();
-  if (measured > 0.0) return measured;
+  if (measured > 0.0)
+    return measured;
   if (!state->warned_no_rate && !std::isfinite(time_seconds)) {
     state->warned_no_rate = true;
     GST_ELEMENT_WARNING(self, STREAM, FORMAT, ("Cannot tell the frame rate"),
@@ -260,7 +335,8 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s,
     gc.energy = c.energy;
     gc.column = c.column;
     gc.row = c.row;
-    if (!gst_diver_meta_add_gait_candidate(meta, &gc)) break;
+    if (!gst_diver_meta_add_gait_candidate(meta, &gc))
+      break;
   }
   if (s.export_grid) {
     const divertrack::CellGrid &g = tracker.grid();
@@ -280,16 +356,17 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s,
 static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Settings &s,
                                 const divertrack::FourierTracker &tracker) {
   const divertrack::GaitResult &result = tracker.result();
-  GstStructure *st = DivertrackMessageStructure("fouriergait", &GST_BASE_TRANSFORM(self)->segment, buf);
-  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(result.candidates.size()),
-                    "sample-rate", G_TYPE_DOUBLE, result.sample_rate, nullptr);
+  GstStructure *st =
+      DivertrackMessageStructure("fouriergait", &GST_BASE_TRANSFORM(self)->segment, buf);
+  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(result.candidates.size()), "sample-rate",
+                    G_TYPE_DOUBLE, result.sample_rate, nullptr);
   if (!result.candidates.empty()) {
     const divertrack::GaitCandidate &best = result.candidates.front();
-    gst_structure_set(st, "x", G_TYPE_INT, best.box.x, "y", G_TYPE_INT, best.box.y, "w",
-                      G_TYPE_INT, best.box.width, "h", G_TYPE_INT, best.box.height, "score",
-                      G_TYPE_DOUBLE, best.score, "frequency", G_TYPE_DOUBLE, best.frequency,
-                      "energy", G_TYPE_DOUBLE, best.energy, "column", G_TYPE_UINT,
-                      guint(best.column), "row", G_TYPE_UINT, guint(best.row), nullptr);
+    gst_structure_set(st, "x", G_TYPE_INT, best.box.x, "y", G_TYPE_INT, best.box.y, "w", G_TYPE_INT,
+                      best.box.width, "h", G_TYPE_INT, best.box.height, "score", G_TYPE_DOUBLE,
+                      best.score, "frequency", G_TYPE_DOUBLE, best.frequency, "energy",
+                      G_TYPE_DOUBLE, best.energy, "column", G_TYPE_UINT, guint(best.column), "row",
+                      G_TYPE_UINT, guint(best.row), nullptr);
   }
   if (s.post_spectrum && result.best_cell >= 0) {
     const divertrack::CellBox cell = tracker.grid().cell(result.best_cell);
@@ -307,7 +384,8 @@ static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Sett
 static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
   GstFourierGait *self = GST_FOURIER_GAIT(trans);
   State *state = self->state;
-  if (!state->have_info) return GST_FLOW_NOT_NEGOTIATED;
+  if (!state->have_info)
+    return GST_FLOW_NOT_NEGOTIATED;
 
   GST_OBJECT_LOCK(self);
   const Settings s = self->settings;
@@ -357,15 +435,16 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
       params.sample_rate = current;
   }
 
-  const int width = GST_VIDEO_INFO_WIDTH(&state->info), height = GST_VIDEO_INFO_HEIGHT(&state->info);
+  const int width = GST_VIDEO_INFO_WIDTH(&state->info),
+            height = GST_VIDEO_INFO_HEIGHT(&state->info);
   if (!state->tracker.Configure(width, height, layout, params)) {
     if (!state->warned_no_cells) {
       state->warned_no_cells = true;
-      GST_ELEMENT_WARNING(self, STREAM, FORMAT, ("Frame too small for the gait cells"),
-                          ("%dx%d frame: cells of %dx%d px (cell-fraction %.3f) must be at least "
-                           "%d px and fit in the frame; no gait analysis",
-                           width, height, s.cell_width, s.cell_height, s.cell_fraction,
-                           divertrack::kMinCellSize));
+      GST_ELEMENT_WARNING(
+          self, STREAM, FORMAT, ("Frame too small for the gait cells"),
+          ("%dx%d frame: cells of %dx%d px (cell-fraction %.3f) must be at least "
+           "%d px and fit in the frame; no gait analysis",
+           width, height, s.cell_width, s.cell_height, s.cell_fraction, divertrack::kMinCellSize));
     }
     return GST_FLOW_OK;
   }
@@ -384,7 +463,8 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   selection.interval = int(s.interval);
   const bool analysed = state->tracker.Process(LumaSourceFromFrame(&frame), t, selection);
   gst_video_frame_unmap(&frame);
-  if (!analysed) return GST_FLOW_OK;
+  if (!analysed)
+    return GST_FLOW_OK;
 
   add_gait_meta(buf, s, state->tracker);
   if (s.post_messages) {
@@ -410,8 +490,8 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
   gobject_class->get_property = gst_fourier_gait_get_property;
   gobject_class->finalize = gst_fourier_gait_finalize;
 
-  const auto flags = GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-                                 GST_PARAM_MUTABLE_PLAYING);
+  const auto flags =
+      GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
   g_object_class_install_property(
       gobject_class, PROP_CELL_WIDTH,
       g_param_spec_int("cell-width", "Cell width",
@@ -419,9 +499,10 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
                        0, G_MAXINT, kDefaultCellWidth, flags));
   g_object_class_install_property(
       gobject_class, PROP_CELL_HEIGHT,
-      g_param_spec_int("cell-height", "Cell height",
-                       "Height of a sampling cell in pixels (0 = cell-fraction of the frame height)",
-                       0, G_MAXINT, kDefaultCellHeight, flags));
+      g_param_spec_int(
+          "cell-height", "Cell height",
+          "Height of a sampling cell in pixels (0 = cell-fraction of the frame height)", 0,
+          G_MAXINT, kDefaultCellHeight, flags));
   g_object_class_install_property(
       gobject_class, PROP_CELL_FRACTION,
       g_param_spec_double("cell-fraction", "Cell fraction",
@@ -474,8 +555,8 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
                         1, G_MAXINT, kDefaultInterval, flags));
   g_object_class_install_property(
       gobject_class, PROP_THRESHOLD,
-      g_param_spec_double("threshold", "Threshold", "Minimum score (0..1) of a candidate", 0.0,
-                          1.0, kDefaultThreshold, flags));
+      g_param_spec_double("threshold", "Threshold", "Minimum score (0..1) of a candidate", 0.0, 1.0,
+                          kDefaultThreshold, flags));
   g_object_class_install_property(
       gobject_class, PROP_MIN_AMPLITUDE,
       g_param_spec_double("min-amplitude", "Minimum amplitude",

@@ -8,7 +8,7 @@
 #include "luma_source.h"
 
 // The 8-bit formats whose luma the analysers read (Y plane, packed Y, or computed from RGB).
-#define DIVERTRACK_LUMA_FORMATS                                                              \
+#define DIVERTRACK_LUMA_FORMATS                                                           \
   "{ GRAY8, I420, YV12, NV12, NV21, Y42B, Y444, Y41B, YUY2, UYVY, YVYU, RGB, BGR, RGBx, " \
   "BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR }"
 

@@ -13,7 +13,8 @@ struct Axis {
 
 Axis LayOut(int frame, int cell, double overlap) {
   Axis a;
-  if (cell <= 0 || cell > frame) return a;
+  if (cell <= 0 || cell > frame)
+    return a;
   a.step = std::max(1, static_cast<int>(std::lround(cell * (1.0 - overlap))));
   a.count = (frame - cell) / a.step + 1;
   const int span = (a.count - 1) * a.step + cell;
@@ -32,7 +33,8 @@ CellGrid::CellGrid(int frame_width, int frame_height, int cell_width, int cell_h
   overlap = std::clamp(overlap, 0.0, 0.95);
   const Axis h = LayOut(frame_width, cell_width, overlap);
   const Axis v = LayOut(frame_height, cell_height, overlap);
-  if (h.count == 0 || v.count == 0) return;
+  if (h.count == 0 || v.count == 0)
+    return;
   columns_ = h.count;
   rows_ = v.count;
   step_x_ = h.step;

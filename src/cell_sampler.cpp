@@ -22,19 +22,23 @@ std::vector<double> Gaussian(int n, double sigma_fraction) {
 // 8-bit pixels times 16-bit weights summed in 32 bits: GCC turns this into pmaddwd.
 int32_t WeightedRowSum(const int16_t *weights, const uint8_t *pixels, int n) {
   int32_t acc = 0;
-  for (int i = 0; i < n; ++i) acc += static_cast<int32_t>(weights[i]) * pixels[i];
+  for (int i = 0; i < n; ++i)
+    acc += static_cast<int32_t>(weights[i]) * pixels[i];
   return acc;
 }
 
 }  // namespace
 
 CellSampler::CellSampler(const CellGrid &grid, double sigma_fraction) : grid_(grid) {
-  if (grid_.empty()) return;
+  if (grid_.empty())
+    return;
   const std::vector<double> gx = Gaussian(grid_.cell_width(), sigma_fraction);
   double gx_sum = 0.0;
-  for (double v : gx) gx_sum += v;
+  for (double v : gx)
+    gx_sum += v;
   // Largest scale that keeps a weight in int16 and a full row of 255s in int32.
-  const double scale = std::min(16384.0, 0.99 * std::numeric_limits<int32_t>::max() / 255.0 / gx_sum);
+  const double scale =
+      std::min(16384.0, 0.99 * std::numeric_limits<int32_t>::max() / 255.0 / gx_sum);
   column_weights_.resize(gx.size());
   column_weight_sum_ = 0;
   for (size_t i = 0; i < gx.size(); ++i) {
@@ -45,8 +49,10 @@ CellSampler::CellSampler(const CellGrid &grid, double sigma_fraction) : grid_(gr
 
   row_weights_ = Gaussian(grid_.cell_height(), sigma_fraction);
   double gy_sum = 0.0;
-  for (double v : row_weights_) gy_sum += v;
-  for (double &v : row_weights_) v /= gy_sum;
+  for (double v : row_weights_)
+    gy_sum += v;
+  for (double &v : row_weights_)
+    v /= gy_sum;
 
   luma_row_.resize(grid_.frame_width());
   row_sums_.resize(grid_.columns());
@@ -54,7 +60,8 @@ CellSampler::CellSampler(const CellGrid &grid, double sigma_fraction) : grid_(gr
 }
 
 void CellSampler::Sample(const LumaSource &src, float *means) {
-  if (grid_.empty()) return;
+  if (grid_.empty())
+    return;
   std::fill(accumulators_.begin(), accumulators_.end(), 0.0);
   const int columns = grid_.columns(), rows = grid_.rows();
   const int cw = grid_.cell_width(), ch = grid_.cell_height();
@@ -80,11 +87,13 @@ void CellSampler::Sample(const LumaSource &src, float *means) {
     for (int r = r_first; r <= r_last; ++r) {
       const double wy = row_weights_[rel - r * sy];
       double *acc = &accumulators_[r * columns];
-      for (int c = 0; c < columns; ++c) acc[c] += wy * row_sums_[c];
+      for (int c = 0; c < columns; ++c)
+        acc[c] += wy * row_sums_[c];
     }
   }
   const double norm = 1.0 / static_cast<double>(column_weight_sum_);
-  for (int i = 0; i < grid_.size(); ++i) means[i] = static_cast<float>(accumulators_[i] * norm);
+  for (int i = 0; i < grid_.size(); ++i)
+    means[i] = static_cast<float>(accumulators_[i] * norm);
 }
 
 }  // namespace divertrack

@@ -11,9 +11,10 @@ int CellExtent(int frame_extent, int pixels, double fraction) {
 
 bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayout &layout,
                                const GaitParams &params) {
-  const bool geometry_same = sampler_ && frame_width == frame_width_ &&
-                             frame_height == frame_height_ && layout == layout_;
-  if (geometry_same && detector_ && detector_->params() == params) return true;
+  const bool geometry_same =
+      sampler_ && frame_width == frame_width_ && frame_height == frame_height_ && layout == layout_;
+  if (geometry_same && detector_ && detector_->params() == params)
+    return true;
 
   if (!geometry_same) {
     frame_width_ = frame_width;
@@ -31,13 +32,13 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
 }
 
 void FourierTracker::Reset() {
-  if (detector_) detector_->Reset();
+  if (detector_)
+    detector_->Reset();
 }
 
 bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
                              const GaitSelection &selection) {
-  if (!detector_ || !frame.valid() || frame.width != frame_width_ ||
-      frame.height != frame_height_)
+  if (!detector_ || !frame.valid() || frame.width != frame_width_ || frame.height != frame_height_)
     return false;
   sampler_->Sample(frame, means_.data());
   return detector_->Push(means_.data(), time_seconds, selection);

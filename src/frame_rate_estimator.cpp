@@ -5,11 +5,15 @@
 
 namespace divertrack {
 
-void FrameRateEstimator::Reset() { *this = FrameRateEstimator(); }
+void FrameRateEstimator::Reset() {
+  *this = FrameRateEstimator();
+}
 
 void FrameRateEstimator::Add(double t) {
-  if (!std::isfinite(t)) return;
-  if (have_last_ && t <= last_) return;
+  if (!std::isfinite(t))
+    return;
+  if (have_last_ && t <= last_)
+    return;
   if (have_last_) {
     intervals_[next_] = t - last_;
     next_ = (next_ + 1) % kIntervals;
@@ -17,7 +21,8 @@ void FrameRateEstimator::Add(double t) {
   }
   last_ = t;
   have_last_ = true;
-  if (count_ < 2) return;
+  if (count_ < 2)
+    return;
   std::array<double, kIntervals> sorted = intervals_;
   auto end = sorted.begin() + count_;
   auto mid = sorted.begin() + count_ / 2;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "spectral_peak.h"
 #include "sinusoid_fit.h"
+#include "spectral_peak.h"
 
 namespace divertrack {
 
@@ -13,7 +13,8 @@ namespace {
 
 int NextPowerOfTwo(int n) {
   int p = 1;
-  while (p < n) p <<= 1;
+  while (p < n)
+    p <<= 1;
   return p;
 }
 
@@ -75,7 +76,8 @@ void GaitDetector::Reset() {
 }
 
 bool GaitDetector::Push(const float *means, double time_seconds, const GaitSelection &selection) {
-  if (cells_ == 0) return false;
+  if (cells_ == 0)
+    return false;
   const int w = window_, p = write_;
   for (int c = 0; c < cells_; ++c) {
     float *ring = &rings_[static_cast<size_t>(c) * 2 * w];
@@ -85,8 +87,10 @@ bool GaitDetector::Push(const float *means, double time_seconds, const GaitSelec
   write_ = (p + 1) % w;
   ++count_;
 
-  if (count_ < w) return false;
-  if (count_ > w && ++since_output_ < std::max(1, selection.interval)) return false;
+  if (count_ < w)
+    return false;
+  if (count_ > w && ++since_output_ < std::max(1, selection.interval))
+    return false;
   since_output_ = 0;
   Analyse(selection);
   return true;
@@ -95,7 +99,8 @@ bool GaitDetector::Push(const float *means, double time_seconds, const GaitSelec
 double GaitDetector::EffectiveSampleRate() const {
   const double nominal = params_.sample_rate;
   const double first = time_ring_[write_], last = time_ring_[write_ + window_ - 1];
-  if (!std::isfinite(first) || !std::isfinite(last) || last <= first) return nominal;
+  if (!std::isfinite(first) || !std::isfinite(last) || last <= first)
+    return nominal;
   const double measured = (window_ - 1) / (last - first);
   // Timestamps that disagree wildly with the nominal rate are more likely broken than right.
   return (measured > 0.5 * nominal && measured < 2.0 * nominal) ? measured : nominal;
@@ -107,25 +112,34 @@ void GaitDetector::BuildBasis(const double *common) {
   basis_count_ = 0;
   auto add = [&](auto value_at) {
     double *q = &basis_[basis_count_ * w];
-    for (int k = 0; k < w; ++k) q[k] = value_at(k);
+    for (int k = 0; k < w; ++k)
+      q[k] = value_at(k);
     double original = 0.0;
-    for (int k = 0; k < w; ++k) original += weights_[k] * q[k] * q[k];
+    for (int k = 0; k < w; ++k)
+      original += weights_[k] * q[k] * q[k];
     for (int j = 0; j < basis_count_; ++j) {
       const double *b = &basis_[j * w];
       double dot = 0.0;
-      for (int k = 0; k < w; ++k) dot += weights_[k] * q[k] * b[k];
-      for (int k = 0; k < w; ++k) q[k] -= dot * b[k];
+      for (int k = 0; k < w; ++k)
+        dot += weights_[k] * q[k] * b[k];
+      for (int k = 0; k < w; ++k)
+        q[k] -= dot * b[k];
     }
     double norm = 0.0;
-    for (int k = 0; k < w; ++k) norm += weights_[k] * q[k] * q[k];
-    if (!(norm > 1e-12 * original) || !(norm > 1e-30)) return;  // degenerate: contributes nothing
+    for (int k = 0; k < w; ++k)
+      norm += weights_[k] * q[k] * q[k];
+    if (!(norm > 1e-12 * original) || !(norm > 1e-30))
+      return;  // degenerate: contributes nothing
     const double inv = 1.0 / std::sqrt(norm);
-    for (int k = 0; k < w; ++k) q[k] *= inv;
+    for (int k = 0; k < w; ++k)
+      q[k] *= inv;
     ++basis_count_;
   };
   add([](int) { return 1.0; });
-  if (params_.detrend) add([w](int k) { return (k - 0.5 * (w - 1)) / w; });
-  if (common) add([common](int k) { return common[k]; });
+  if (params_.detrend)
+    add([w](int k) { return (k - 0.5 * (w - 1)) / w; });
+  if (common)
+    add([common](int k) { return common[k]; });
 }
 
 void GaitDetector::Analyse(const GaitSelection &selection) {
@@ -148,15 +162,19 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
   for (int c = 0; c < cells_; ++c) {
     const float *x = &rings_[static_cast<size_t>(c) * 2 * w + write_];
     double *r = &residuals_[static_cast<size_t>(c) * w];
-    for (int k = 0; k < w; ++k) r[k] = x[k];
+    for (int k = 0; k < w; ++k)
+      r[k] = x[k];
     for (int j = 0; j < basis_count_; ++j) {
       const double *q = &basis_[j * w];
       double dot = 0.0;
-      for (int k = 0; k < w; ++k) dot += weights_[k] * r[k] * q[k];
-      for (int k = 0; k < w; ++k) r[k] -= dot * q[k];
+      for (int k = 0; k < w; ++k)
+        dot += weights_[k] * r[k] * q[k];
+      for (int k = 0; k < w; ++k)
+        r[k] -= dot * q[k];
     }
     double *in = bank_.input(c);
-    for (int k = 0; k < w; ++k) in[k] = weights_[k] * r[k];
+    for (int k = 0; k < w; ++k)
+      in[k] = weights_[k] * r[k];
   }
   bank_.Execute();
 
@@ -165,8 +183,10 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
   for (int c = 0; c < cells_; ++c) {
     bank_.Power(c, power_.data());
     double total = 0.0, band = 0.0;
-    for (int k = 1; k < bins; ++k) total += power_[k];
-    for (int k = lo; k <= hi; ++k) band += power_[k];
+    for (int k = 1; k < bins; ++k)
+      total += power_[k];
+    for (int k = lo; k <= hi; ++k)
+      band += power_[k];
     const double peak = InterpolatedPeak(power_.data(), bins, lo, hi);
     result_.energy[c] = static_cast<float>(band * to_power);
     result_.frequency[c] = static_cast<float>(peak > 0.0 ? peak * fs / m : 0.0);
@@ -176,7 +196,8 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
   // Score = purity (share of the cell's non-DC power in the band) x presence (band power
   // against the amplitude floor) x salience (against the typical cell of this frame).
   order_.clear();
-  for (int c = 0; c < cells_; ++c) order_.push_back(c);
+  for (int c = 0; c < cells_; ++c)
+    order_.push_back(c);
   auto mid = order_.begin() + cells_ / 2;
   std::nth_element(order_.begin(), mid, order_.end(),
                    [&](int a, int b) { return result_.energy[a] < result_.energy[b]; });
@@ -190,7 +211,8 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
     const double salience = e / (e + kSalienceMedianWeight * median + 1e-12);
     const double score = (lo <= hi) ? purity * presence * salience : 0.0;
     result_.score[c] = static_cast<float>(score);
-    if (result_.best_cell < 0 || score > result_.score[result_.best_cell]) result_.best_cell = c;
+    if (result_.best_cell < 0 || score > result_.score[result_.best_cell])
+      result_.best_cell = c;
   }
 
   bank_.Power(result_.best_cell, power_.data());
@@ -209,8 +231,8 @@ double GaitDetector::FitFrequency(int cell) {
   // A grid step of a fiftieth of the window's resolution, refined by a parabola.
   const double step = 0.02 / params_.window_seconds;
   return fit_.BestFrequency(&residuals_[static_cast<size_t>(cell) * window_], weights_.data(),
-                            basis_.data(), basis_count_, result_.sample_rate,
-                            params_.min_frequency, params_.max_frequency, step);
+                            basis_.data(), basis_count_, result_.sample_rate, params_.min_frequency,
+                            params_.max_frequency, step);
 }
 
 void GaitDetector::SelectCandidates(const GaitSelection &selection) {
@@ -221,17 +243,20 @@ void GaitDetector::SelectCandidates(const GaitSelection &selection) {
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const int i = grid_.index(c, r);
-      if (score[i] < selection.threshold || score[i] <= 0.0f) continue;
+      if (score[i] < selection.threshold || score[i] <= 0.0f)
+        continue;
       // A local maximum of the 8-neighbourhood; ties go to the earlier cell.
       bool peak = true;
       for (int dr = -1; dr <= 1 && peak; ++dr)
         for (int dc = -1; dc <= 1 && peak; ++dc) {
           const int nc = c + dc, nr = r + dr;
-          if ((dc == 0 && dr == 0) || nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
+          if ((dc == 0 && dr == 0) || nc < 0 || nr < 0 || nc >= cols || nr >= rows)
+            continue;
           const int j = grid_.index(nc, nr);
           peak = j < i ? score[j] < score[i] : score[j] <= score[i];
         }
-      if (peak) order_.push_back(i);
+      if (peak)
+        order_.push_back(i);
     }
   }
   std::sort(order_.begin(), order_.end(), [&](int a, int b) { return score[a] > score[b]; });
@@ -244,9 +269,11 @@ void GaitDetector::SelectCandidates(const GaitSelection &selection) {
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         const int nc = c + dc, nr = r + dr;
-        if (nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
+        if (nc < 0 || nr < 0 || nc >= cols || nr >= rows)
+          continue;
         const int j = grid_.index(nc, nr);
-        if (score[j] < 0.5f * score[i]) continue;
+        if (score[j] < 0.5f * score[i])
+          continue;
         const CellBox b = grid_.cell(nc, nr);
         const double wt = result_.energy[j];
         wsum += wt;

@@ -14,10 +14,10 @@ namespace divertrack {
 
 // What shapes the analysis; changing any of it restarts the window.
 struct GaitParams {
-  double sample_rate = 30.0;     // frames per second of the cell signals
-  double window_seconds = 1.0;   // length of the temporal window
-  double decay_seconds = 1.0;    // time constant of the causal exponential weighting; 0 = flat
-  double min_frequency = 0.5;    // kick band, Hz
+  double sample_rate = 30.0;    // frames per second of the cell signals
+  double window_seconds = 1.0;  // length of the temporal window
+  double decay_seconds = 1.0;   // time constant of the causal exponential weighting; 0 = flat
+  double min_frequency = 0.5;   // kick band, Hz
   double max_frequency = 3.0;
   bool common_mode_rejection = true;  // remove what all cells share (flicker, exposure)
   bool detrend = true;                // remove each cell's linear drift in the window
@@ -28,7 +28,7 @@ struct GaitParams {
 
 // How scores become candidates; may change on any frame.
 struct GaitSelection {
-  double threshold = 0.25;     // minimum score of a candidate, 0..1
+  double threshold = 0.25;  // minimum score of a candidate, 0..1
   int max_candidates = 5;
   double min_amplitude = 0.25;  // grey levels: an oscillation this large gets half the presence
   int interval = 1;             // analyse every Nth frame once the window is full
@@ -43,10 +43,10 @@ struct GaitCandidate {
 };
 
 struct GaitResult {
-  std::vector<float> score;      // per cell, row-major, 0..1
-  std::vector<float> energy;     // per cell band power
-  std::vector<float> frequency;  // per cell dominant in-band frequency, Hz (spectral peak;
-                                 // least-squares fit for candidate cells)
+  std::vector<float> score;               // per cell, row-major, 0..1
+  std::vector<float> energy;              // per cell band power
+  std::vector<float> frequency;           // per cell dominant in-band frequency, Hz (spectral peak;
+                                          // least-squares fit for candidate cells)
   std::vector<GaitCandidate> candidates;  // best first
   int best_cell = -1;                     // highest-scoring cell, or -1
   double sample_rate = 0.0;               // effective rate the spectra were computed at

@@ -6,7 +6,8 @@ void ExtractLumaRow(const LumaSource &src, int y, uint8_t *out) {
   const uint8_t *p = src.row(y);
   const int step = src.pixel_step;
   if (src.layout == LumaLayout::kPlanar) {
-    for (int x = 0; x < src.width; ++x) out[x] = p[x * step];
+    for (int x = 0; x < src.width; ++x)
+      out[x] = p[x * step];
     return;
   }
   const uint8_t *r = p + src.r_offset, *g = p + src.g_offset, *b = p + src.b_offset;

@@ -86,6 +86,27 @@ void FillSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pt
   cv::fillConvexPoly(img, s->fixed.data(), int(s->fixed.size()), color, cv::LINE_AA, kShift);
 }
 
+void FillShadedSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pts,
+                     const cv::Scalar &color, const cv::Scalar &highlight, HullScratch *s,
+                     cv::Rect2f *bounds) {
+  FillSolid(img, cam, pts, color, s, bounds);
+  if (bounds->width <= 0 || pts.empty()) return;
+  Vec3 c;
+  for (const Vec3 &p : pts) c = c + p;
+  c = c * (1.0 / double(pts.size()));
+  // Pull the upper half towards the topmost sample: the cap hugs the lit top and leaves the
+  // shadow at the bottom.
+  Vec3 top = pts[0];
+  for (const Vec3 &p : pts)
+    if (p.y < top.y) top = p;
+  s->cap.clear();
+  for (const Vec3 &p : pts)
+    if (p.y <= c.y) s->cap.push_back(top + (p - top) * 0.85);
+  if (s->cap.size() < 3) return;
+  cv::Rect2f cap_bounds;
+  FillSolid(img, cam, s->cap, highlight, s, &cap_bounds);
+}
+
 cv::Rect2f ProjectBounds(const SceneCamera &cam, const std::vector<Vec3> &pts,
                          HullScratch *s) {
   if (!ProjectAll(cam, pts, s)) return cv::Rect2f();

@@ -64,9 +64,15 @@ void AddCapsule(Vec3 p0, Vec3 p1, double r0, double r1, Vec3 side, std::vector<V
 struct HullScratch {
   std::vector<cv::Point2f> projected, hull;
   std::vector<cv::Point> fixed;
+  std::vector<Vec3> cap;
 };
 void FillSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pts,
                const cv::Scalar &color, HullScratch *scratch, cv::Rect2f *bounds);
+// As FillSolid, then a lighter cap over the upper half (light comes from the surface): the
+// top-half samples pulled 15% towards the topmost one, so the cap stays inside the silhouette.
+void FillShadedSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pts,
+                     const cv::Scalar &color, const cv::Scalar &highlight, HullScratch *scratch,
+                     cv::Rect2f *bounds);
 // Bounding box only (for the truth of parts that are not drawn, e.g. outside the frame).
 cv::Rect2f ProjectBounds(const SceneCamera &cam, const std::vector<Vec3> &pts,
                          HullScratch *scratch);

@@ -148,7 +148,7 @@ SceneLayout LayoutFor(const SceneConfig &c) {
     case Backdrop::kReef: l.floor_depth = 2.2; break;
     case Backdrop::kOpenWater: l.floor_depth = 3.2; break;
   }
-  l.pitch = 10.0 * M_PI / 180.0;
+  l.pitch = 14.0 * M_PI / 180.0;
   return l;
 }
 
@@ -219,7 +219,8 @@ void RenderSeafloor(const SceneConfig &c, const SceneLayout &l, const WaterOptic
   HullScratch scratch;
   cv::Rect2f bounds;
   for (const Prop &p : props) {
-    FillSolid(rgb, cam, p.pts, optics.Shade(p.albedo, p.range, p.light), &scratch, &bounds);
+    FillShadedSolid(rgb, cam, p.pts, optics.Shade(p.albedo, p.range, 0.6 * p.light),
+                    optics.Shade(p.albedo, p.range, 1.1 * p.light), &scratch, &bounds);
     FillSolid(surface, cam, p.pts, cv::Scalar(255.0 * optics.Transmission(p.range)), &scratch,
               &bounds);
   }

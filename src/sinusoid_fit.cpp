@@ -37,18 +37,20 @@ double SinusoidFit::ExplainedPower(const double *r, const double *w, const doubl
     rs += w[k] * r[k] * sin_[k];
   }
   const double det = cc * ss - cs * cs;
-  if (!(det > 1e-12 * (cc * ss + 1e-300))) return 0.0;
+  if (!(det > 1e-12 * (cc * ss + 1e-300)))
+    return 0.0;
   // [rc rs] G^-1 [rc rs]^T: the weighted power of the projection onto span{cos, sin}.
   return (ss * rc * rc - 2.0 * cs * rc * rs + cc * rs * rs) / det;
 }
 
 double SinusoidFit::BestFrequency(const double *residual, const double *weights,
                                   const double *basis, int basis_count, double sample_rate,
-                                  double min_hz, double max_hz, double step_hz,
-                                  double *explained) {
-  if (explained) *explained = 0.0;
+                                  double min_hz, double max_hz, double step_hz, double *explained) {
+  if (explained)
+    *explained = 0.0;
   max_hz = std::min(max_hz, 0.5 * sample_rate * 0.98);
-  if (window_ == 0 || !(max_hz > min_hz) || !(step_hz > 0.0)) return 0.0;
+  if (window_ == 0 || !(max_hz > min_hz) || !(step_hz > 0.0))
+    return 0.0;
   const int steps = std::max(2, static_cast<int>(std::ceil((max_hz - min_hz) / step_hz)));
   const double h = (max_hz - min_hz) / steps;
   int best = 0;
@@ -69,9 +71,11 @@ double SinusoidFit::BestFrequency(const double *residual, const double *weights,
   double f = min_hz + best * h;
   if (best > 0 && best < steps) {
     const double denom = before - 2.0 * best_power + after;
-    if (denom < 0.0) f += h * std::clamp(0.5 * (before - after) / denom, -0.5, 0.5);
+    if (denom < 0.0)
+      f += h * std::clamp(0.5 * (before - after) / denom, -0.5, 0.5);
   }
-  if (explained) *explained = best_power;
+  if (explained)
+    *explained = best_power;
   return f;
 }
 

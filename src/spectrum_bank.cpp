@@ -24,16 +24,22 @@ SpectrumBank::SpectrumBank(int signals, int fft_size) : signals_(signals), fft_s
   std::lock_guard<std::mutex> lock(PlannerMutex());
   input_ = fftw_alloc_real(static_cast<size_t>(signals) * fft_size);
   output_ = fftw_alloc_complex(static_cast<size_t>(signals) * bins);
-  if (!input_ || !output_) throw std::bad_alloc();
+  if (!input_ || !output_)
+    throw std::bad_alloc();
   int n[] = {fft_size};
   plan_ = fftw_plan_many_dft_r2c(1, n, signals, input_, nullptr, 1, fft_size, output_, nullptr, 1,
                                  bins, FFTW_ESTIMATE);
-  for (long i = 0; i < static_cast<long>(signals) * fft_size; ++i) input_[i] = 0.0;
+  for (long i = 0; i < static_cast<long>(signals) * fft_size; ++i)
+    input_[i] = 0.0;
 }
 
-SpectrumBank::~SpectrumBank() { Release(); }
+SpectrumBank::~SpectrumBank() {
+  Release();
+}
 
-SpectrumBank::SpectrumBank(SpectrumBank &&o) noexcept { *this = std::move(o); }
+SpectrumBank::SpectrumBank(SpectrumBank &&o) noexcept {
+  *this = std::move(o);
+}
 
 SpectrumBank &SpectrumBank::operator=(SpectrumBank &&o) noexcept {
   if (this != &o) {
@@ -48,9 +54,11 @@ SpectrumBank &SpectrumBank::operator=(SpectrumBank &&o) noexcept {
 }
 
 void SpectrumBank::Release() {
-  if (!plan_ && !input_ && !output_) return;
+  if (!plan_ && !input_ && !output_)
+    return;
   std::lock_guard<std::mutex> lock(PlannerMutex());
-  if (plan_) fftw_destroy_plan(plan_);
+  if (plan_)
+    fftw_destroy_plan(plan_);
   fftw_free(input_);
   fftw_free(output_);
   plan_ = nullptr;
@@ -60,12 +68,14 @@ void SpectrumBank::Release() {
 }
 
 void SpectrumBank::Execute() {
-  if (plan_) fftw_execute(plan_);
+  if (plan_)
+    fftw_execute(plan_);
 }
 
 void SpectrumBank::Power(int signal, double *power) const {
   const fftw_complex *x = output_ + static_cast<long>(signal) * bins();
-  for (int k = 0; k < bins(); ++k) power[k] = x[k][0] * x[k][0] + x[k][1] * x[k][1];
+  for (int k = 0; k < bins(); ++k)
+    power[k] = x[k][0] * x[k][0] + x[k][1] * x[k][1];
 }
 
 }  // namespace divertrack

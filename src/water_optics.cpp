@@ -12,9 +12,11 @@ void WaterOptics::Configure(const SceneConfig &c) {
   // absorb a little more blue (yellowing murky water).
   const bool pool = c.backdrop == Backdrop::kPool;
   const double kd[3] = {0.30 + 0.10 * tur, 0.070 + 0.12 * tur, 0.050 + 0.16 * tur};
-  const double beam[3] = {0.38 + 0.9 * tur, 0.09 + 0.8 * tur, 0.07 + 0.9 * tur};
+  const double beam[3] = {0.36 + 0.6 * tur, 0.075 + 0.45 * tur, 0.06 + 0.5 * tur};
   // Single-scattering colour of the water body (what the haze looks like).
-  const double water[3] = {pool ? 0.10 : 0.06, pool ? 0.42 : 0.36, pool ? 0.50 : 0.36};
+  const bool reef = c.backdrop == Backdrop::kReef;
+  const double water[3] = {pool ? 0.10 : 0.04, pool ? 0.40 : (reef ? 0.34 : 0.28),
+                           pool ? 0.55 : (reef ? 0.40 : 0.44)};
   double e[3];
   for (int i = 0; i < 3; ++i) {
     e[i] = std::exp(-kd[i] * depth);
@@ -37,7 +39,7 @@ void WaterOptics::Configure(const SceneConfig &c) {
 
 void WaterOptics::VeilLinear(double up, float out[3]) const {
   // Brighter towards the surface, darker looking down.
-  const float k = float(std::clamp(0.75 + 0.9 * up, 0.35, 1.8));
+  const float k = float(std::clamp(1.0 + 0.9 * up, 0.45, 1.8));
   for (int i = 0; i < 3; ++i) out[i] = veil_[i] * k;
 }
 

@@ -79,13 +79,16 @@ int main(int argc, char **argv) {
     GstBuffer *buf = gst_buffer_new_allocate(nullptr, GST_VIDEO_INFO_SIZE(&info), nullptr);
     GstMapInfo map;
     gst_buffer_map(buf, &map, GST_MAP_WRITE);
-    for (gsize b = 0; b < map.size; ++b) map.data[b] = guint8(rng());
+    for (gsize b = 0; b < map.size; ++b)
+      map.data[b] = guint8(rng());
     gst_buffer_unmap(buf, &map);
     pool.push_back(buf);
   }
   gchar *caps = gst_caps_to_string(gst_video_info_to_caps(&info));
-  const std::string head = std::string("appsrc name=src is-live=false format=time block=true "
-                                       "max-bytes=0 max-buffers=16 caps=\"") + caps + "\" ! ";
+  const std::string head = std::string(
+                               "appsrc name=src is-live=false format=time block=true "
+                               "max-bytes=0 max-buffers=16 caps=\"") +
+                           caps + "\" ! ";
   g_free(caps);
   const std::string with = head + element + " ! fakesink sync=false";
   const std::string without = head + "fakesink sync=false";
@@ -97,10 +100,11 @@ int main(int argc, char **argv) {
     t_with.push_back(RunOnce(with, pool, frames, fps));
   }
   const double base = Median(t_without) / frames * 1e9, full = Median(t_with) / frames * 1e9;
-  std::printf("%s %s %dx%d: pipeline %.0f ns/frame, without it %.0f ns/frame, element %.0f "
-              "ns/frame (%d frames, median of %d passes)\n",
-              element.c_str(), format.c_str(), width, height, full, base, full - base, frames,
-              passes);
-  for (GstBuffer *b : pool) gst_buffer_unref(b);
+  std::printf(
+      "%s %s %dx%d: pipeline %.0f ns/frame, without it %.0f ns/frame, element %.0f "
+      "ns/frame (%d frames, median of %d passes)\n",
+      element.c_str(), format.c_str(), width, height, full, base, full - base, frames, passes);
+  for (GstBuffer *b : pool)
+    gst_buffer_unref(b);
   return 0;
 }

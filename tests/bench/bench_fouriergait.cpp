@@ -19,7 +19,8 @@ void BM_FourierTrackerGray8(benchmark::State &state) {
   std::mt19937 rng(1);
   std::vector<std::vector<uint8_t>> frames(kFrames, std::vector<uint8_t>(stride * h));
   for (auto &f : frames)
-    for (auto &p : f) p = uint8_t(rng());
+    for (auto &p : f)
+      p = uint8_t(rng());
 
   divertrack::FourierTracker tracker;
   tracker.Configure(w, h, divertrack::CellLayout(), divertrack::GaitParams());
@@ -66,7 +67,10 @@ void BM_CellSamplerGray8(benchmark::State &state) {
 
 }  // namespace
 
-BENCHMARK(BM_FourierTrackerGray8)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FourierTrackerGray8)
+    ->Args({720, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CellSamplerGray8)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

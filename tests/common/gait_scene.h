@@ -40,9 +40,9 @@ class GaitScene {
   // Renders the frame at time t seconds into a GRAY8 plane with the given stride.
   void Render(double t, uint8_t *dst, long stride) {
     std::normal_distribution<double> noise(0.0, noise_sigma > 0.0 ? noise_sigma : 1.0);
-    const double gain =
-        flicker_frequency > 0.0 ? 1.0 + flicker_depth * std::sin(2 * M_PI * flicker_frequency * t)
-                                : 1.0;
+    const double gain = flicker_frequency > 0.0
+                            ? 1.0 + flicker_depth * std::sin(2 * M_PI * flicker_frequency * t)
+                            : 1.0;
     for (int y = 0; y < height_; ++y) {
       uint8_t *row = dst + y * stride;
       for (int x = 0; x < width_; ++x) {
@@ -51,7 +51,8 @@ class GaitScene {
           if (x >= p.x && x < p.x + p.width && y >= p.y && y < p.y + p.height)
             v += p.amplitude * std::sin(2 * M_PI * p.frequency * t);
         v *= gain;
-        if (noise_sigma > 0.0) v += noise(rng_);
+        if (noise_sigma > 0.0)
+          v += noise(rng_);
         row[x] = static_cast<uint8_t>(std::lround(std::fmin(255.0, std::fmax(0.0, v))));
       }
     }

@@ -22,7 +22,8 @@ inline void FillFrameFromGray(GstVideoFrame *frame, const uint8_t *gray, long gr
     for (int y = 0; y < ch; ++y)
       for (int x = 0; x < cw; ++x) {
         uint8_t v = alpha ? 255 : 128;
-        if (carries_gray) v = gray[(y * height / ch) * gray_stride + x * width / cw];
+        if (carries_gray)
+          v = gray[(y * height / ch) * gray_stride + x * width / cw];
         data[y * stride + x * pstride] = v;
       }
   }

@@ -14,7 +14,8 @@ std::vector<uint8_t> RandomImage(int w, int h, long stride, uint32_t seed) {
   std::vector<uint8_t> img(static_cast<size_t>(stride) * h, 0xEE);
   std::mt19937 rng(seed);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) img[y * stride + x] = rng() & 0xFF;
+    for (int x = 0; x < w; ++x)
+      img[y * stride + x] = rng() & 0xFF;
   return img;
 }
 
@@ -35,7 +36,8 @@ TEST(CellSampler, UniformFrameGivesItsValueEverywhere) {
   CellSampler sampler(CellGrid(w, h, 180, 120, 0.5));
   std::vector<float> means(sampler.grid().size());
   sampler.Sample(Planar(img, w, h, w), means.data());
-  for (float m : means) EXPECT_NEAR(m, 100.0f, 0.01f);
+  for (float m : means)
+    EXPECT_NEAR(m, 100.0f, 0.01f);
 }
 
 TEST(CellSampler, StrideIsHonoured) {
@@ -44,12 +46,14 @@ TEST(CellSampler, StrideIsHonoured) {
   auto tight = RandomImage(w, h, w, 7);
   std::vector<uint8_t> pad(padded * h, 0xFF);  // padding bytes must never be read
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) pad[y * padded + x] = tight[y * w + x];
+    for (int x = 0; x < w; ++x)
+      pad[y * padded + x] = tight[y * w + x];
   CellSampler sampler(CellGrid(w, h, 60, 50, 0.5));
   std::vector<float> a(sampler.grid().size()), b(sampler.grid().size());
   sampler.Sample(Planar(tight, w, h, w), a.data());
   sampler.Sample(Planar(pad, w, h, padded), b.data());
-  for (size_t i = 0; i < a.size(); ++i) EXPECT_FLOAT_EQ(a[i], b[i]);
+  for (size_t i = 0; i < a.size(); ++i)
+    EXPECT_FLOAT_EQ(a[i], b[i]);
 }
 
 TEST(CellSampler, CentreWeighsMoreThanEdge) {
@@ -57,9 +61,11 @@ TEST(CellSampler, CentreWeighsMoreThanEdge) {
   CellSampler sampler(CellGrid(w, h, 200, 200, 0.0));
   std::vector<uint8_t> centre(w * h, 0), corner(w * h, 0);
   for (int y = 90; y < 110; ++y)
-    for (int x = 90; x < 110; ++x) centre[y * w + x] = 200;
+    for (int x = 90; x < 110; ++x)
+      centre[y * w + x] = 200;
   for (int y = 0; y < 20; ++y)
-    for (int x = 0; x < 20; ++x) corner[y * w + x] = 200;
+    for (int x = 0; x < 20; ++x)
+      corner[y * w + x] = 200;
   float mc = 0, mk = 0;
   sampler.Sample(Planar(centre, w, h, w), &mc);
   sampler.Sample(Planar(corner, w, h, w), &mk);
@@ -73,7 +79,8 @@ TEST(CellSampler, PackedAndRgbLayoutsMatchPlanar) {
   for (int i = 0; i < w * h; ++i) {
     yuy2[2 * i] = gray[i];
     yuy2[2 * i + 1] = 128;
-    for (int c = 0; c < 3; ++c) bgrx[4 * i + c] = gray[i];
+    for (int c = 0; c < 3; ++c)
+      bgrx[4 * i + c] = gray[i];
     bgrx[4 * i + 3] = 0;
   }
   CellSampler sampler(CellGrid(w, h, 24, 16, 0.5));

@@ -16,7 +16,8 @@ TEST(FrameRateEstimator, UnknownUntilTwoIntervals) {
 TEST(FrameRateEstimator, RobustToADroppedFrameAndStaleTimes) {
   FrameRateEstimator e;
   double t = 0.0;
-  for (int i = 0; i < 10; ++i, t += 0.04) e.Add(t);
+  for (int i = 0; i < 10; ++i, t += 0.04)
+    e.Add(t);
   e.Add(t + 0.04);  // one frame dropped
   e.Add(t);         // going backwards: ignored
   EXPECT_NEAR(e.rate(), 25.0, 1e-6);

@@ -21,7 +21,8 @@ struct SignalBench {
 
   SignalBench() {
     std::uniform_real_distribution<float> u(60.0f, 190.0f);
-    for (int i = 0; i < grid.size(); ++i) levels.push_back(u(rng));
+    for (int i = 0; i < grid.size(); ++i)
+      levels.push_back(u(rng));
   }
 
   // Runs `frames` frames at `fps`; value(cell, t) adds to each cell's level.
@@ -32,7 +33,8 @@ struct SignalBench {
     int outputs = 0;
     for (int f = 0; f < frames; ++f) {
       const double t = f / fps;
-      for (int c = 0; c < grid.size(); ++c) means[c] = levels[c] + float(value(c, t)) + n(rng);
+      for (int c = 0; c < grid.size(); ++c)
+        means[c] = levels[c] + float(value(c, t)) + n(rng);
       outputs += d.Push(means.data(), t, selection);
     }
     return outputs;
@@ -44,7 +46,8 @@ struct SignalBench {
 TEST(GaitDetector, FindsTheKickingCellAndItsFrequency) {
   SignalBench b;
   GaitDetector d(b.grid, b.params);
-  b.Run(d, 60, 30.0, [](int c, double t) { return c == 24 ? 1.5 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
+  b.Run(d, 60, 30.0,
+        [](int c, double t) { return c == 24 ? 1.5 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
   const GaitResult &r = d.result();
   ASSERT_FALSE(r.candidates.empty());
   EXPECT_EQ(r.candidates[0].row * 7 + r.candidates[0].column, 24);
@@ -58,7 +61,8 @@ TEST(GaitDetector, BandPowerOfASinusoidIsHalfItsSquaredAmplitude) {
   b.params.window_seconds = 4.0;
   b.params.decay_seconds = 0.0;
   GaitDetector d(b.grid, b.params);
-  b.Run(d, 150, 30.0, [](int c, double t) { return c == 24 ? 1.5 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
+  b.Run(d, 150, 30.0,
+        [](int c, double t) { return c == 24 ? 1.5 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
   ASSERT_FALSE(d.result().candidates.empty());
   EXPECT_NEAR(d.result().candidates[0].energy, 1.5 * 1.5 / 2, 0.1);
 }
@@ -68,7 +72,8 @@ TEST(GaitDetector, FrequencyAcrossTheBand) {
     SignalBench b;
     b.params.window_seconds = 2.0;
     GaitDetector d(b.grid, b.params);
-    b.Run(d, 90, 30.0, [f](int c, double t) { return c == 10 ? 2.0 * std::sin(2 * M_PI * f * t) : 0.0; });
+    b.Run(d, 90, 30.0,
+          [f](int c, double t) { return c == 10 ? 2.0 * std::sin(2 * M_PI * f * t) : 0.0; });
     ASSERT_FALSE(d.result().candidates.empty()) << f;
     EXPECT_NEAR(d.result().candidates[0].frequency, f, 0.1) << f;
   }
@@ -79,13 +84,15 @@ TEST(GaitDetector, QuietScenesGiveNoCandidates) {
   GaitDetector d(b.grid, b.params);
   b.Run(d, 90, 30.0, [](int, double) { return 0.0; });
   EXPECT_TRUE(d.result().candidates.empty());
-  for (float s : d.result().score) EXPECT_LT(s, b.selection.threshold);
+  for (float s : d.result().score)
+    EXPECT_LT(s, b.selection.threshold);
 }
 
 TEST(GaitDetector, OutOfBandFlickerScoresLow) {
   SignalBench b;
   GaitDetector d(b.grid, b.params);
-  b.Run(d, 60, 30.0, [](int c, double t) { return c == 30 ? 3.0 * std::sin(2 * M_PI * 8.0 * t) : 0.0; });
+  b.Run(d, 60, 30.0,
+        [](int c, double t) { return c == 30 ? 3.0 * std::sin(2 * M_PI * 8.0 * t) : 0.0; });
   EXPECT_LT(d.result().score[30], b.selection.threshold);
 }
 
@@ -144,7 +151,8 @@ TEST(GaitDetector, FrequencyAxisFollowsTimestamps) {
   SignalBench b;
   b.params.window_seconds = 1.5;
   GaitDetector d(b.grid, b.params);
-  b.Run(d, 80, 24.0, [](int c, double t) { return c == 3 ? 2.0 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
+  b.Run(d, 80, 24.0,
+        [](int c, double t) { return c == 3 ? 2.0 * std::sin(2 * M_PI * 1.5 * t) : 0.0; });
   ASSERT_FALSE(d.result().candidates.empty());
   EXPECT_NEAR(d.result().candidates[0].frequency, 1.5, 0.1);
   EXPECT_NEAR(d.result().sample_rate, 24.0, 0.01);
@@ -153,12 +161,14 @@ TEST(GaitDetector, FrequencyAxisFollowsTimestamps) {
 TEST(GaitDetector, BestSpectrumPeaksAtTheKick) {
   SignalBench b;
   GaitDetector d(b.grid, b.params);
-  b.Run(d, 60, 30.0, [](int c, double t) { return c == 24 ? 2.0 * std::sin(2 * M_PI * 2.0 * t) : 0.0; });
+  b.Run(d, 60, 30.0,
+        [](int c, double t) { return c == 24 ? 2.0 * std::sin(2 * M_PI * 2.0 * t) : 0.0; });
   const GaitResult &r = d.result();
   ASSERT_EQ(r.best_cell, 24);
   size_t peak = 1;
   for (size_t k = 1; k < r.best_spectrum.size(); ++k)
-    if (r.best_spectrum[k] > r.best_spectrum[peak]) peak = k;
+    if (r.best_spectrum[k] > r.best_spectrum[peak])
+      peak = k;
   EXPECT_NEAR(r.spectrum_frequency[peak], 2.0, 0.25);
   EXPECT_EQ(r.best_spectrum[0], 0.0);  // DC removed
 }

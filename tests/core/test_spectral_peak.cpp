@@ -14,7 +14,8 @@ TEST(SpectralPeak, InterpolatesBetweenBins) {
   for (double bin : {20.0, 23.3, 41.7, 60.5}) {
     const double f = bin / m;  // cycles per sample
     double *in = bank.input(0);
-    for (int k = 0; k < m; ++k) in[k] = 0.0;
+    for (int k = 0; k < m; ++k)
+      in[k] = 0.0;
     for (int k = 0; k < n; ++k) {
       const double hann = 0.5 - 0.5 * std::cos(2 * M_PI * k / (n - 1));
       in[k] = hann * std::sin(2 * M_PI * f * k);
@@ -43,6 +44,7 @@ TEST(SpectrumBank, ParsevalHolds) {
   std::vector<double> p(bank.bins());
   bank.Power(1, p.data());
   double sum = p[0] + p[m / 2];
-  for (int k = 1; k < m / 2; ++k) sum += 2 * p[k];
+  for (int k = 1; k < m / 2; ++k)
+    sum += 2 * p[k];
   EXPECT_NEAR(sum / m, energy, 1e-6 * energy);
 }

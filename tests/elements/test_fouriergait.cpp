@@ -29,10 +29,10 @@ GaitScene KickScene(int width = kWidth, int height = kHeight) {
 }
 
 struct Frames {
-  int analysed = 0;                        // buffers that carried a gait section
+  int analysed = 0;  // buffers that carried a gait section
   std::vector<int> analysed_indices;
   bool have_best = false;
-  GstDiverGaitCandidate best = {};         // best candidate on the last analysed buffer
+  GstDiverGaitCandidate best = {};  // best candidate on the last analysed buffer
   guint last_candidates = 0;
 };
 
@@ -66,7 +66,8 @@ Frames Run(GstHarness *h, GaitScene &scene, const char *format, int n, double fp
       out.analysed_indices.push_back(i);
       out.last_candidates = gst_diver_meta_get_n_gait_candidates(meta);
       out.have_best = out.last_candidates > 0;
-      if (out.have_best) out.best = *gst_diver_meta_get_gait_candidate(meta, 0);
+      if (out.have_best)
+        out.best = *gst_diver_meta_get_gait_candidate(meta, 0);
     }
     gst_buffer_unref(o);
   }
@@ -125,11 +126,13 @@ GST_START_TEST(test_uniform_frames_score_nothing) {
     GstBuffer *o = NULL;
     for (int i = 0; i < 40; ++i) {
       GstBuffer *buf = gst_buffer_new_allocate(NULL, 64 * 48, NULL);
-      const guint8 v = level == 128 ? guint8(128 + 60 * std::sin(2 * M_PI * 1.5 * i / 30.0)) : level;
+      const guint8 v =
+          level == 128 ? guint8(128 + 60 * std::sin(2 * M_PI * 1.5 * i / 30.0)) : level;
       gst_buffer_memset(buf, 0, v, 64 * 48);
       GST_BUFFER_PTS(buf) = i * GST_SECOND / 30;
       gst_harness_push(h, buf);
-      if (o) gst_buffer_unref(o);
+      if (o)
+        gst_buffer_unref(o);
       o = gst_harness_pull(h);
     }
     GstDiverMeta *meta = gst_buffer_get_diver_meta(o);
@@ -137,7 +140,8 @@ GST_START_TEST(test_uniform_frames_score_nothing) {
     fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 0);
     guint n = 0;
     const gfloat *scores = gst_diver_meta_get_gait_scores(meta, &n);
-    for (guint i = 0; i < n; ++i) fail_unless(scores[i] < 0.05f, "level %u cell %u: %f", level, i, scores[i]);
+    for (guint i = 0; i < n; ++i)
+      fail_unless(scores[i] < 0.05f, "level %u cell %u: %f", level, i, scores[i]);
     gst_buffer_unref(o);
     gst_harness_teardown(h);
   }
@@ -217,7 +221,8 @@ GST_START_TEST(test_interval_reproduces_the_paper) {
   Frames f = Run(h, scene, "GRAY8", 60);
   fail_unless_equals_int(f.analysed, 4);
   const int expected[] = {14, 29, 44, 59};
-  for (int i = 0; i < 4; ++i) fail_unless_equals_int(f.analysed_indices[i], expected[i]);
+  for (int i = 0; i < 4; ++i)
+    fail_unless_equals_int(f.analysed_indices[i], expected[i]);
   fail_unless(f.have_best && Contains(f.best.box, kKickX, kKickY));
   gst_harness_teardown(h);
 }
@@ -334,7 +339,8 @@ GST_START_TEST(test_pixels_pass_through_without_a_copy) {
   fail_unless(gst_buffer_peek_memory(out, 0) == mem, "pixels were copied");
   GstMapInfo map;
   fail_unless(gst_buffer_map(out, &map, GST_MAP_READ));
-  for (gsize i = 0; i < map.size; i++) fail_unless_equals_int(map.data[i], 0x42);
+  for (gsize i = 0; i < map.size; i++)
+    fail_unless_equals_int(map.data[i], 0x42);
   gst_buffer_unmap(out, &map);
   gst_buffer_unref(out);
   gst_buffer_unref(in);
@@ -356,7 +362,8 @@ GST_START_TEST(test_message_and_spectrum) {
   while ((msg = gst_bus_pop_filtered(bus, GST_MESSAGE_ELEMENT))) {
     if (gst_structure_has_name(gst_message_get_structure(msg), "fouriergait")) {
       messages++;
-      if (last_msg) gst_message_unref(last_msg);
+      if (last_msg)
+        gst_message_unref(last_msg);
       last_msg = msg;
       last = gst_message_get_structure(msg);
     } else {
@@ -394,8 +401,8 @@ GST_END_TEST;
 GST_START_TEST(test_grid_export) {
   GaitScene scene = KickScene();
   GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
-  g_object_set(h->element, "export-grid", TRUE, "cell-width", 120, "cell-height", 96,
-               "overlap", 0.25, NULL);
+  g_object_set(h->element, "export-grid", TRUE, "cell-width", 120, "cell-height", 96, "overlap",
+               0.25, NULL);
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, kWidth, kHeight);
   std::vector<uint8_t> gray(kWidth * kHeight);
@@ -406,7 +413,8 @@ GST_START_TEST(test_grid_export) {
     GstBuffer *buf = gst_buffer_new_wrapped(g_memdup2(gray.data(), gray.size()), gray.size());
     GST_BUFFER_PTS(buf) = i * GST_SECOND / 30;
     gst_harness_push(h, buf);
-    if (o) gst_buffer_unref(o);
+    if (o)
+      gst_buffer_unref(o);
     o = gst_harness_pull(h);
   }
   meta = gst_buffer_get_diver_meta(o);
@@ -434,18 +442,18 @@ GST_START_TEST(test_properties_round_trip) {
   GstElement *e = gst_element_factory_make("fouriergait", NULL);
   g_object_set(e, "cell-width", 96, "cell-height", 64, "cell-fraction", 0.2, "overlap", 0.25,
                "window", 2.0, "decay", 0.5, "min-frequency", 0.8, "max-frequency", 2.5,
-               "common-mode-rejection", FALSE, "detrend", FALSE, "interval", 7u, "threshold",
-               0.4, "min-amplitude", 1.5, "max-candidates", 3u, "export-grid", TRUE,
-               "post-messages", FALSE, "post-spectrum", TRUE, NULL);
+               "common-mode-rejection", FALSE, "detrend", FALSE, "interval", 7u, "threshold", 0.4,
+               "min-amplitude", 1.5, "max-candidates", 3u, "export-grid", TRUE, "post-messages",
+               FALSE, "post-spectrum", TRUE, NULL);
   gint cw, ch;
   gdouble cf, ov, win, dec, fmin, fmax, thr, amp;
   gboolean cmr, det, grid, msgs, spec;
   guint interval, maxc;
   g_object_get(e, "cell-width", &cw, "cell-height", &ch, "cell-fraction", &cf, "overlap", &ov,
                "window", &win, "decay", &dec, "min-frequency", &fmin, "max-frequency", &fmax,
-               "common-mode-rejection", &cmr, "detrend", &det, "interval", &interval,
-               "threshold", &thr, "min-amplitude", &amp, "max-candidates", &maxc, "export-grid",
-               &grid, "post-messages", &msgs, "post-spectrum", &spec, NULL);
+               "common-mode-rejection", &cmr, "detrend", &det, "interval", &interval, "threshold",
+               &thr, "min-amplitude", &amp, "max-candidates", &maxc, "export-grid", &grid,
+               "post-messages", &msgs, "post-spectrum", &spec, NULL);
   fail_unless(cw == 96 && ch == 64 && interval == 7 && maxc == 3);
   fail_unless(cf == 0.2 && ov == 0.25 && win == 2.0 && dec == 0.5 && fmin == 0.8 && fmax == 2.5);
   fail_unless(thr == 0.4 && amp == 1.5);

@@ -25,7 +25,8 @@ static void fill_all_sections(GstDiverMeta *meta) {
   fail_unless(gst_diver_meta_add_gait_candidate(meta, &b));
   GstDiverGaitGrid grid = {7, 7, 0.0, 0.0, 90.0, 60.0, 180.0, 120.0};
   gfloat scores[49];
-  for (int i = 0; i < 49; i++) scores[i] = i / 49.0f;
+  for (int i = 0; i < 49; i++)
+    scores[i] = i / 49.0f;
   gst_diver_meta_set_gait_grid(meta, &grid, scores);
 
   GstDiverBlob blob = {};

@@ -23,10 +23,9 @@ GST_START_TEST(test_state_changes_up_and_down) {
     GST_INFO("cycling %s", name);
     GstElement *e = gst_element_factory_make(name, NULL);
     fail_unless(e != NULL, "cannot make %s", name);
-    const GstState states[] = {GST_STATE_READY, GST_STATE_PAUSED, GST_STATE_PLAYING,
-                               GST_STATE_PAUSED, GST_STATE_READY, GST_STATE_NULL,
-                               GST_STATE_PAUSED, GST_STATE_NULL,  GST_STATE_PLAYING,
-                               GST_STATE_NULL};
+    const GstState states[] = {
+        GST_STATE_READY, GST_STATE_PAUSED, GST_STATE_PLAYING, GST_STATE_PAUSED,  GST_STATE_READY,
+        GST_STATE_NULL,  GST_STATE_PAUSED, GST_STATE_NULL,    GST_STATE_PLAYING, GST_STATE_NULL};
     for (GstState s : states) {
       GstStateChangeReturn r = gst_element_set_state(e, s);
       fail_if(r == GST_STATE_CHANGE_FAILURE, "%s failed going to %s", name,
