@@ -1,11 +1,11 @@
 // The lattice of overlapping rectangular subwindows (cells) the gait tracker samples.
 #pragma once
 
+#include "box.h"
+
 namespace divertrack {
 
-struct CellBox {
-  int x = 0, y = 0, width = 0, height = 0;
-};
+using CellBox = Box;
 
 // Cells of one size, `step` pixels apart, centred in the frame. The paper's default:
 // cells of a quarter of the frame with 50% overlap, 7x7 cells on 720x480.

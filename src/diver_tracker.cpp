@@ -1,0 +1,258 @@
+#include "diver_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace divertrack {
+
+namespace {
+
+// Evidence of one cue carries less weight than the two agreeing.
+constexpr double kGaitOnlyWeight = 0.6;
+constexpr double kColorOnlyWeight = 0.45;
+// Confidence follows the evidence with this time constant, seconds.
+constexpr double kConfidenceTime = 0.5;
+// A tentative track must be hit again within this many seconds, and within this fraction
+// of the frame diagonal, to keep counting.
+constexpr double kTentativeTimeout = 0.6;
+constexpr double kTentativeReach = 0.12;
+
+double Diagonal(const FrameEvidence &f) {
+  return std::hypot(double(f.width), double(f.height));
+}
+
+// 0..1: how large a blob is, saturating at a few thousandths of the frame.
+double BlobQuality(double area, double frame_area, double min_fraction) {
+  const double a = area / std::max(1.0, frame_area);
+  if (a < min_fraction)
+    return 0.0;
+  return std::min(1.0, std::sqrt(a / (8.0 * min_fraction)));
+}
+
+}  // namespace
+
+DiverTracker::DiverTracker() {
+  memory_.reserve(32);
+  measurements_.reserve(64);
+  blob_used_.reserve(64);
+}
+
+void DiverTracker::Reset() {
+  memory_.clear();
+  have_track_ = false;
+  tentative_ = Tentative();
+  challenger_ = Tentative();
+  last_fused_time_ = -1e9;
+  out_.state = ever_tracked_ ? TrackState::kLost : TrackState::kSearching;
+  out_.confidence = 0.0;
+}
+
+void DiverTracker::Remember(const FrameEvidence &f, const DiverTrackerParams &p) {
+  if (f.gait_analysed) {
+    memory_.clear();
+    for (int i = 0; i < f.gait_count && memory_.size() < memory_.capacity(); ++i)
+      memory_.push_back({f.gait[i], f.time});
+  }
+  memory_.erase(std::remove_if(memory_.begin(), memory_.end(),
+                               [&](const RememberedGait &g) {
+                                 return f.time - g.time > p.gait_memory || f.time < g.time;
+                               }),
+                memory_.end());
+}
+
+void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p) {
+  measurements_.clear();
+  const double frame_area = double(f.width) * f.height;
+  const int blobs = f.blobs_analysed ? f.blob_count : 0;
+  blob_used_.assign(blobs, 0);
+  const bool use_gait = p.mode != FusionMode::kColorOnly;
+  const bool use_color = p.mode != FusionMode::kGaitOnly;
+
+  if (use_gait) {
+    for (const RememberedGait &g : memory_) {
+      const double age_weight = 1.0 - (f.time - g.time) / std::max(1e-3, p.gait_memory);
+      const bool fresh = g.time == f.time;
+      // Fused: the blobs inside (a margin around) a gait region are the diver's fins.
+      double wx = 0, wy = 0, wsum = 0, quality = 0;
+      Box fins;
+      if (use_color && p.mode == FusionMode::kFused) {
+        const Box region = g.gait.box.Grown(0.25);
+        for (int b = 0; b < blobs; ++b) {
+          const BlobEvidence &blob = f.blobs[b];
+          const double q = BlobQuality(blob.area, frame_area, p.min_blob_area);
+          if (q <= 0.0 || !region.Contains(blob.cx, blob.cy))
+            continue;
+          blob_used_[b] = 1;
+          wx += blob.area * blob.cx;
+          wy += blob.area * blob.cy;
+          wsum += blob.area;
+          quality = std::max(quality, q);
+          fins = fins.Union(blob.box);
+        }
+      }
+      if (wsum > 0.0) {
+        const double strength = g.gait.score * age_weight * (0.5 + 0.5 * quality);
+        measurements_.push_back({wx / wsum, wy / wsum,
+                                 std::max<double>(fins.width, 0.5 * g.gait.box.width),
+                                 std::max<double>(fins.height, 0.5 * g.gait.box.height),
+                                 std::min(1.0, strength), EvidenceSource::kFused, true});
+      } else if (fresh) {
+        // Gait alone does not start a track when colour was looked for and did not agree:
+        // a swaying plant kicks too. It keeps an existing track alive.
+        const bool can_start = !(p.mode == FusionMode::kFused && f.blobs_analysed);
+        measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
+                                 double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
+                                 EvidenceSource::kGait, can_start});
+      }
+    }
+  }
+  if (use_color) {
+    for (int b = 0; b < blobs; ++b) {
+      if (blob_used_[b])
+        continue;
+      const BlobEvidence &blob = f.blobs[b];
+      const double q = BlobQuality(blob.area, frame_area, p.min_blob_area);
+      if (q <= 0.0)
+        continue;
+      // Colour alone is fooled by reefs: in fused mode it only keeps a track alive.
+      const bool alone = p.mode == FusionMode::kColorOnly;
+      const Box grown = blob.box.Grown(0.5);
+      measurements_.push_back({blob.cx, blob.cy, double(grown.width), double(grown.height),
+                               (alone ? 1.0 : kColorOnlyWeight) * q, EvidenceSource::kColor,
+                               alone});
+    }
+  }
+}
+
+bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, double reach,
+                            int hits_needed) {
+  const bool near = t.active && std::hypot(m.cx - t.cx, m.cy - t.cy) < reach &&
+                    time - t.last_time < kTentativeTimeout;
+  if (!near) {
+    t = Tentative();
+    t.active = true;
+    t.hits = 0;
+  }
+  t.hits++;
+  t.cx = m.cx;
+  t.cy = m.cy;
+  t.w = m.w;
+  t.h = m.h;
+  t.strength = near ? 0.5 * (t.strength + m.strength) : m.strength;
+  t.source = m.source;
+  t.last_time = time;
+  return t.hits >= hits_needed;
+}
+
+void DiverTracker::StartTrack(const Tentative &t, const FrameEvidence &f) {
+  filter_.Init(t.cx, t.cy, t.w, t.h, Diagonal(f), TrackFilterParams());
+  have_track_ = true;
+  ever_tracked_ = true;
+  last_hit_time_ = f.time;
+  out_.id = next_id_++;
+  out_.source = t.source;
+  out_.confidence = t.strength;
+  out_.state = TrackState::kTracking;
+}
+
+const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrackerParams &p) {
+  const double dt = have_track_ ? std::max(0.0, f.time - last_time_) : 0.0;
+  if (have_track_ && f.time < last_time_)
+    Reset();  // time went backwards
+  last_time_ = f.time;
+  Remember(f, p);
+  BuildMeasurements(f, p);
+  const double reach = kTentativeReach * Diagonal(f);
+
+  if (!have_track_) {
+    // Searching (or lost): confirm the strongest startable evidence over a few frames.
+    const Measurement *best = nullptr;
+    for (const Measurement &m : measurements_)
+      if (m.can_start && (!best || m.strength > best->strength))
+        best = &m;
+    if (best && Nominate(tentative_, *best, f.time, reach, p.confirm_hits)) {
+      StartTrack(tentative_, f);
+      tentative_ = Tentative();
+    }
+    if (!have_track_) {
+      out_.state = ever_tracked_ ? TrackState::kLost : TrackState::kSearching;
+      out_.confidence = 0.0;
+    }
+    Publish(f);
+    return out_;
+  }
+
+  filter_.Predict(dt);
+  // The gated measurement with the most support, discounted by its distance.
+  const Measurement *hit = nullptr;
+  double hit_value = 0.0;
+  const double gate2 = p.gate * p.gate;
+  for (const Measurement &m : measurements_) {
+    const double d2 = filter_.Distance2(m.cx, m.cy, m.w, m.h);
+    if (d2 > gate2)
+      continue;
+    const double value = m.strength * std::exp(-0.5 * d2 / gate2);
+    if (value > hit_value) {
+      hit = &m;
+      hit_value = value;
+    }
+  }
+  // A fused detection outside the gate that persists while this track has had no fused
+  // support for a while means we are following the wrong thing: hand over.
+  const Measurement *rival = nullptr;
+  for (const Measurement &m : measurements_)
+    if (m.source == EvidenceSource::kFused && &m != hit &&
+        filter_.Distance2(m.cx, m.cy, m.w, m.h) > gate2 && (!rival || m.strength > rival->strength))
+      rival = &m;
+  if (rival && f.time - last_fused_time_ > 1.0) {
+    if (Nominate(challenger_, *rival, f.time, reach, 2 * p.confirm_hits)) {
+      StartTrack(challenger_, f);
+      challenger_ = Tentative();
+      last_fused_time_ = f.time;
+      Publish(f);
+      return out_;
+    }
+  }
+
+  const double alpha = 1.0 - std::exp(-std::max(dt, 1e-3) / kConfidenceTime);
+  if (hit) {
+    filter_.Update(hit->cx, hit->cy, hit->w, hit->h, dt);
+    last_hit_time_ = f.time;
+    if (hit->source == EvidenceSource::kFused)
+      last_fused_time_ = f.time;
+    out_.state = TrackState::kTracking;
+    out_.source = hit->source;
+    out_.confidence += alpha * (hit->strength - out_.confidence);
+  } else if (f.time - last_hit_time_ > p.coast_time) {
+    have_track_ = false;
+    out_.state = TrackState::kLost;
+    out_.confidence = 0.0;
+  } else {
+    out_.state = TrackState::kCoasting;
+    out_.confidence *= std::exp(-std::max(dt, 0.0) / std::max(1e-3, 0.5 * p.coast_time));
+  }
+  Publish(f);
+  return out_;
+}
+
+void DiverTracker::Publish(const FrameEvidence &f) {
+  if (!have_track_) {
+    out_.box = Box();
+    out_.vx = out_.vy = 0.0;
+    return;
+  }
+  out_.cx = filter_.cx();
+  out_.cy = filter_.cy();
+  out_.vx = filter_.vx();
+  out_.vy = filter_.vy();
+  const int w = std::max(1, int(std::lround(filter_.width())));
+  const int h = std::max(1, int(std::lround(filter_.height())));
+  Box b{int(std::lround(out_.cx - 0.5 * w)), int(std::lround(out_.cy - 0.5 * h)), w, h};
+  // Clip to the frame; a coasting track may drift past the edge.
+  const int x0 = std::clamp(b.x, 0, f.width), y0 = std::clamp(b.y, 0, f.height);
+  const int x1 = std::clamp(b.x + b.width, 0, f.width),
+            y1 = std::clamp(b.y + b.height, 0, f.height);
+  out_.box = {x0, y0, x1 - x0, y1 - y0};
+}
+
+}  // namespace divertrack

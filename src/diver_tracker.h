@@ -1,0 +1,107 @@
+// Fuses gait and colour evidence into one diver track over time (paper, Sec. III-B and V):
+// regions both trackers agree on win; gait evidence weights the colour blobs; colour keeps
+// the diver while the kicking pauses; a constant-velocity filter with gating keeps one
+// stray candidate from moving the track.
+#pragma once
+
+#include <vector>
+
+#include "box.h"
+#include "track_filter.h"
+
+namespace divertrack {
+
+enum class FusionMode { kFused, kGaitOnly, kColorOnly };
+enum class TrackState { kSearching, kTracking, kCoasting, kLost };
+enum class EvidenceSource { kFused, kGait, kColor };
+
+struct GaitEvidence {
+  Box box;
+  double score = 0.0;  // 0..1
+};
+
+struct BlobEvidence {
+  Box box;
+  double cx = 0.0, cy = 0.0;
+  double area = 0.0;  // pixels
+};
+
+// What the analysers said about one frame. A section that was not analysed this frame (the
+// gait tracker running every Nth frame, or absent from the pipeline) is marked so.
+struct FrameEvidence {
+  double time = 0.0;  // seconds, monotonic within a stream
+  int width = 0, height = 0;
+  bool gait_analysed = false;
+  const GaitEvidence *gait = nullptr;
+  int gait_count = 0;
+  bool blobs_analysed = false;
+  const BlobEvidence *blobs = nullptr;
+  int blob_count = 0;
+};
+
+struct DiverTrackerParams {
+  FusionMode mode = FusionMode::kFused;
+  double coast_time = 2.0;        // seconds a track survives without evidence
+  double gate = 4.0;              // association gate, in standard deviations of the prediction
+  double gait_memory = 1.0;       // seconds a gait detection keeps weighting the blobs
+  int confirm_hits = 3;           // consistent detections that start a track
+  double min_blob_area = 0.0005;  // fraction of the frame: blobs below weigh nothing
+};
+
+struct TrackOutput {
+  TrackState state = TrackState::kSearching;
+  Box box;
+  double cx = 0.0, cy = 0.0;  // pixels
+  double vx = 0.0, vy = 0.0;  // pixels per second
+  double confidence = 0.0;    // 0..1, see diverfuse's documentation
+  EvidenceSource source = EvidenceSource::kFused;
+  unsigned id = 0;  // new for every confirmed track, 0 before the first
+  // A position worth acting on: tracking, or coasting on a recent one.
+  bool valid() const { return state == TrackState::kTracking || state == TrackState::kCoasting; }
+};
+
+class DiverTracker {
+ public:
+  DiverTracker();
+  void Reset();  // forgets the track and the evidence (flush, discontinuity)
+  const TrackOutput &Update(const FrameEvidence &frame, const DiverTrackerParams &params);
+  const TrackOutput &output() const { return out_; }
+
+ private:
+  struct Measurement {
+    double cx, cy, w, h;
+    double strength;  // 0..1: how much this measurement says "diver here"
+    EvidenceSource source;
+    bool can_start;  // may start a track (one cue alone never does in fused mode)
+  };
+  struct RememberedGait {
+    GaitEvidence gait;
+    double time;
+  };
+  struct Tentative {
+    bool active = false;
+    double cx = 0, cy = 0, w = 0, h = 0, last_time = 0, strength = 0;
+    int hits = 0;
+    EvidenceSource source = EvidenceSource::kFused;
+  };
+
+  void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
+  void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
+  // Feeds the tentative (a not yet confirmed track): true when it is confirmed.
+  bool Nominate(Tentative &t, const Measurement &m, double time, double reach, int hits_needed);
+  void StartTrack(const Tentative &t, const FrameEvidence &f);
+  void Publish(const FrameEvidence &f);
+
+  std::vector<RememberedGait> memory_;
+  std::vector<Measurement> measurements_;
+  std::vector<char> blob_used_;
+  TrackFilter filter_;
+  bool have_track_ = false, ever_tracked_ = false;
+  double last_time_ = 0.0, last_hit_time_ = 0.0, last_fused_time_ = -1e9;
+  Tentative tentative_;   // a candidate track while searching
+  Tentative challenger_;  // a better-supported candidate elsewhere while tracking
+  unsigned next_id_ = 1;
+  TrackOutput out_;
+};
+
+}  // namespace divertrack

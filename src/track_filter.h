@@ -1,0 +1,46 @@
+// A constant-velocity Kalman filter over the diver's centre, with a smoothed box size.
+#pragma once
+
+namespace divertrack {
+
+struct TrackFilterParams {
+  double position_noise = 0.05;  // measurement sigma as a fraction of the box size
+  double acceleration = 400.0;   // process noise: sigma of acceleration, px/s^2 per 1000 px
+  double size_smoothing = 0.3;   // time constant of the box size, seconds
+};
+
+// State x = [cx, cy, vx, vy] in pixels and pixels per second; each axis is filtered on its
+// own (they are independent under this model), so the covariance is two 2x2 blocks.
+class TrackFilter {
+ public:
+  void Init(double cx, double cy, double w, double h, double frame_diagonal,
+            const TrackFilterParams &params);
+  // Advances the state by dt seconds (no measurement).
+  void Predict(double dt);
+  // Squared Mahalanobis distance of a measured centre from the predicted one.
+  double Distance2(double cx, double cy, double w, double h) const;
+  // Folds in a measured centre and box (call after Predict for this frame).
+  void Update(double cx, double cy, double w, double h, double dt);
+
+  double cx() const { return x_[0]; }
+  double cy() const { return y_[0]; }
+  double vx() const { return x_[1]; }
+  double vy() const { return y_[1]; }
+  double width() const { return w_; }
+  double height() const { return h_; }
+  // Standard deviation of the predicted position, pixels (the larger axis).
+  double position_sigma() const;
+
+ private:
+  void PredictAxis(double *s, double *c, double dt) const;
+  static void UpdateAxis(double *s, double *c, double z, double r);
+  double MeasurementVariance(double w, double h) const;
+
+  TrackFilterParams params_;
+  double x_[2] = {0, 0}, y_[2] = {0, 0};                  // position, velocity per axis
+  double cx_cov_[3] = {0, 0, 0}, cy_cov_[3] = {0, 0, 0};  // var(p), cov(p, v), var(v)
+  double w_ = 0, h_ = 0;
+  double accel_ = 400.0;
+};
+
+}  // namespace divertrack

@@ -1,0 +1,189 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "diver_tracker.h"
+
+using namespace divertrack;
+
+namespace {
+
+constexpr int kW = 720, kH = 480;
+constexpr double kFps = 30.0;
+
+// Evidence for one frame, built by hand: what the gait and colour trackers would report.
+struct Scene {
+  std::vector<GaitEvidence> gait;
+  std::vector<BlobEvidence> blobs;
+  bool gait_analysed = true, blobs_analysed = true;
+
+  FrameEvidence At(int frame) const {
+    FrameEvidence f;
+    f.time = frame / kFps;
+    f.width = kW;
+    f.height = kH;
+    f.gait_analysed = gait_analysed;
+    f.gait = gait.data();
+    f.gait_count = int(gait.size());
+    f.blobs_analysed = blobs_analysed;
+    f.blobs = blobs.data();
+    f.blob_count = int(blobs.size());
+    return f;
+  }
+};
+
+GaitEvidence Gait(int cx, int cy, double score) {
+  return {{cx - 90, cy - 60, 180, 120}, score};
+}
+BlobEvidence Blob(int cx, int cy, int w, int h) {
+  return {{cx - w / 2, cy - h / 2, w, h}, double(cx), double(cy), 0.8 * w * h};
+}
+
+// The diver's fins at (300, 300), kicking; a plant swaying at (600, 100) in the kick band
+// but of the wrong colour; a sponge of the fin colour at (100, 420) that does not kick.
+Scene Disagreeing() {
+  Scene s;
+  s.gait = {Gait(600, 100, 0.8), Gait(300, 290, 0.7)};
+  s.blobs = {Blob(100, 420, 50, 40), Blob(305, 305, 40, 26), Blob(285, 300, 36, 24)};
+  return s;
+}
+
+}  // namespace
+
+TEST(DiverTracker, FusedPicksTheDiverWhenTheCuesDisagree) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  const Scene s = Disagreeing();
+  for (int i = 0; i < 30; ++i)
+    t.Update(s.At(i), p);
+  const TrackOutput &o = t.output();
+  ASSERT_EQ(o.state, TrackState::kTracking);
+  EXPECT_EQ(o.source, EvidenceSource::kFused);
+  EXPECT_NEAR(o.cx, 296, 10);
+  EXPECT_NEAR(o.cy, 303, 10);
+  EXPECT_GT(o.confidence, 0.5);
+  EXPECT_EQ(o.id, 1u);
+}
+
+TEST(DiverTracker, SingleCuesAreFooledWhereFusionIsNot) {
+  const Scene s = Disagreeing();
+  DiverTrackerParams gait_only, color_only;
+  gait_only.mode = FusionMode::kGaitOnly;
+  color_only.mode = FusionMode::kColorOnly;
+  DiverTracker a, b;
+  for (int i = 0; i < 30; ++i) {
+    a.Update(s.At(i), gait_only);
+    b.Update(s.At(i), color_only);
+  }
+  ASSERT_TRUE(a.output().valid());
+  EXPECT_NEAR(a.output().cx, 600, 10);  // the plant: the stronger periodic signal
+  ASSERT_TRUE(b.output().valid());
+  EXPECT_NEAR(b.output().cx, 100, 10);  // the sponge: the largest blob
+}
+
+TEST(DiverTracker, ColourHoldsTheTrackWhileTheKickingPauses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  Scene glide = s;
+  glide.gait = {Gait(600, 100, 0.8)};  // only the plant still "kicks"
+  for (; i < 90; ++i) {
+    t.Update(glide.At(i), p);
+    ASSERT_EQ(t.output().state, TrackState::kTracking) << "frame " << i;
+    EXPECT_NEAR(t.output().cx, 296, 15);
+  }
+  EXPECT_EQ(t.output().source, EvidenceSource::kColor);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  p.coast_time = 1.0;
+  const Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  Scene empty;
+  empty.gait = {Gait(600, 100, 0.8)};
+  empty.blobs = {Blob(100, 420, 50, 40)};
+  int coasting = 0;
+  for (; i < 30 + 60; ++i) {
+    t.Update(empty.At(i), p);
+    if (t.output().state == TrackState::kCoasting)
+      coasting++;
+  }
+  EXPECT_NEAR(coasting, 30, 2);  // one second of coasting at 30 fps
+  EXPECT_EQ(t.output().state, TrackState::kLost);
+  EXPECT_FALSE(t.output().valid());
+  // Back again: re-acquired with a new id.
+  for (; i < 150; ++i)
+    t.Update(s.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_EQ(t.output().id, 2u);
+}
+
+TEST(DiverTracker, OneOutlierFrameDoesNotMoveTheTrack) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  const Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 60; ++i)
+    t.Update(s.At(i), p);
+  const double cx = t.output().cx, cy = t.output().cy;
+  Scene jump;  // one frame where both cues jump across the frame
+  jump.gait = {Gait(620, 380, 0.9)};
+  jump.blobs = {Blob(620, 390, 40, 26)};
+  t.Update(jump.At(i++), p);
+  EXPECT_LT(std::hypot(t.output().cx - cx, t.output().cy - cy), 5.0);
+  for (; i < 70; ++i)
+    t.Update(s.At(i), p);
+  EXPECT_NEAR(t.output().cx, cx, 5.0);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, GaitEveryNthFrameStillFuses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  const Scene s = Disagreeing();
+  Scene between = s;
+  between.gait_analysed = false;
+  between.gait.clear();
+  for (int i = 0; i < 90; ++i) {
+    t.Update(i % 15 == 14 ? s.At(i) : between.At(i), p);
+    if (i > 60) {
+      ASSERT_EQ(t.output().state, TrackState::kTracking) << i;
+      EXPECT_NEAR(t.output().cx, 296, 10);
+    }
+  }
+}
+
+TEST(DiverTracker, FollowsAMovingDiver) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  for (int i = 0; i < 120; ++i) {
+    const int x = 200 + 2 * i;  // 60 px/s to the right
+    Scene s;
+    s.gait = {Gait(x, 290, 0.7)};
+    s.blobs = {Blob(x, 300, 40, 26)};
+    t.Update(s.At(i), p);
+  }
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_NEAR(t.output().cx, 200 + 2 * 119, 8);
+  EXPECT_NEAR(t.output().vx, 60.0, 15.0);
+}
+
+TEST(DiverTracker, NothingToTrackKeepsSearching) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene reef;
+  reef.blobs = {Blob(100, 420, 50, 40), Blob(500, 400, 60, 30)};
+  for (int i = 0; i < 90; ++i)
+    t.Update(reef.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kSearching);
+  EXPECT_EQ(t.output().id, 0u);
+}
