@@ -1,5 +1,9 @@
 # The divertrack plugin: one .cpp/.h pair per element; thin wrappers over src/.
 plugin_sources = files(
+  'colorblob.cpp',
+  'divercontrolsink.cpp',
+  'diverfuse.cpp',
+  'divertestsrc.cpp',
   'elementmessage.cpp',
   'fouriergait.cpp',
   'frameaccess.cpp',

@@ -15,8 +15,8 @@ const cv::Mat &BlobExtractor::Kernel(int size, cv::Mat *kernel, int *kernel_size
   return *kernel;
 }
 
-void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
-                            const BlobParams &params, std::vector<Blob> *blobs) {
+void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const BlobParams &params,
+                            std::vector<Blob> *blobs) {
   blobs->clear();
   const cv::Mat *current = &mask;
   // Opening removes specks, closing fills pinholes; rectangles keep OpenCV on its fast
@@ -32,29 +32,38 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
     std::swap(cleaned_, scratch_);
     current = &cleaned_;
   }
-  if (current != &cleaned_) mask.copyTo(cleaned_);
+  if (current != &cleaned_)
+    mask.copyTo(cleaned_);
 
-  const int n = cv::connectedComponentsWithStats(cleaned_, labels_, stats_, centroids_, 8,
-                                                 CV_32S);
+  // OpenCV 4.6's labelling with stats costs ~7 ns per pixel whatever the content: label
+  // only the box around the set pixels (found with a fast SIMD scan), usually a small part.
+  const cv::Rect roi = cv::boundingRect(cleaned_);
+  if (roi.empty())
+    return;
+  const int n =
+      cv::connectedComponentsWithStats(cleaned_(roi), labels_, stats_, centroids_, 8, CV_32S);
   const double blocks = double(cleaned_.rows) * cleaned_.cols;
   order_.clear();
   for (int i = 1; i < n; ++i) {
     const int *st = stats_.ptr<int>(i);
     const double area = st[cv::CC_STAT_AREA];
     const double fill = area / (double(st[cv::CC_STAT_WIDTH]) * st[cv::CC_STAT_HEIGHT]);
-    if (area < params.min_area * blocks || area > params.max_area * blocks) continue;
-    if (fill < params.min_fill) continue;
+    if (area < params.min_area * blocks || area > params.max_area * blocks)
+      continue;
+    if (fill < params.min_fill)
+      continue;
     order_.push_back(i);
   }
   std::sort(order_.begin(), order_.end(), [this](int a, int b) {
     const int aa = stats_.ptr<int>(a)[cv::CC_STAT_AREA], ab = stats_.ptr<int>(b)[cv::CC_STAT_AREA];
     return aa != ab ? aa > ab : a < b;
   });
-  if (int(order_.size()) > params.max_blobs) order_.resize(std::max(params.max_blobs, 0));
+  if (int(order_.size()) > params.max_blobs)
+    order_.resize(std::max(params.max_blobs, 0));
 
   for (const int i : order_) {
     const int *st = stats_.ptr<int>(i);
-    const int bx = st[cv::CC_STAT_LEFT], by = st[cv::CC_STAT_TOP];
+    const int bx = roi.x + st[cv::CC_STAT_LEFT], by = roi.y + st[cv::CC_STAT_TOP];
     const int bw = st[cv::CC_STAT_WIDTH], bh = st[cv::CC_STAT_HEIGHT];
     Blob blob;
     blob.x = 2 * bx;
@@ -62,8 +71,8 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
     blob.width = std::min(2 * (bx + bw), src.width) - blob.x;
     blob.height = std::min(2 * (by + bh), src.height) - blob.y;
     // Block (bx, by) covers pixels 2bx and 2bx + 1: its centre is at 2bx + 0.5.
-    blob.cx = 2.0 * centroids_.ptr<double>(i)[0] + 0.5;
-    blob.cy = 2.0 * centroids_.ptr<double>(i)[1] + 0.5;
+    blob.cx = 2.0 * (roi.x + centroids_.ptr<double>(i)[0]) + 0.5;
+    blob.cy = 2.0 * (roi.y + centroids_.ptr<double>(i)[1]) + 0.5;
     blob.area = 4 * st[cv::CC_STAT_AREA];
     blob.fill = double(st[cv::CC_STAT_AREA]) / (double(bw) * bh);
 
@@ -71,9 +80,10 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
     // affine), visiting only the blob's box.
     int64_t sum[3] = {0, 0, 0};
     for (int y = by; y < by + bh; ++y) {
-      const int *lab = labels_.ptr<int>(y);
+      const int *lab = labels_.ptr<int>(y - roi.y);  // labels are relative to the roi
       for (int x = bx; x < bx + bw; ++x) {
-        if (lab[x] != i) continue;
+        if (lab[x - roi.x] != i)
+          continue;
         int m[3];
         BlockMean(src, x, y, m);
         sum[0] += m[0];
@@ -83,7 +93,8 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src,
     }
     const double count = st[cv::CC_STAT_AREA];
     double rgb[3] = {sum[0] / count, sum[1] / count, sum[2] / count};
-    if (src.layout == ColorLayout::kYuv420) YuvToRgb(src.encoding, rgb[0], rgb[1], rgb[2], rgb);
+    if (src.layout == ColorLayout::kYuv420)
+      YuvToRgb(src.encoding, rgb[0], rgb[1], rgb[2], rgb);
     blob.r = uint8_t(std::clamp(rgb[0] + 0.5, 0.0, 255.0));
     blob.g = uint8_t(std::clamp(rgb[1] + 0.5, 0.0, 255.0));
     blob.b = uint8_t(std::clamp(rgb[2] + 0.5, 0.0, 255.0));

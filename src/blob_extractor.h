@@ -12,8 +12,8 @@
 namespace divertrack {
 
 struct BlobParams {
-  int open_size = 3;   // square structuring element side in mask pixels; 0 or 1: off
-  int close_size = 3;  // applied after the opening
+  int open_size = 3;         // square structuring element side in mask pixels; 0 or 1: off
+  int close_size = 3;        // applied after the opening
   double min_area = 0.0005;  // fraction of the frame area
   double max_area = 0.5;
   double min_fill = 0.25;  // blob area / box area: ellipses fill pi/4, thin streaks little

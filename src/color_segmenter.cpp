@@ -63,14 +63,16 @@ Hsv BalancedHsvOfRgb(const double rgb[3], const ChannelGains &gains) {
 
 bool SameGains(const ChannelGains &a, const ChannelGains &b, double tolerance) {
   for (int c = 0; c < 3; ++c)
-    if (std::fabs(a[c] / b[c] - 1.0) > tolerance) return false;
+    if (std::fabs(a[c] / b[c] - 1.0) > tolerance)
+      return false;
   return true;
 }
 
 }  // namespace
 
 void ColorSegmenter::Configure(int width, int height) {
-  if (width == width_ && height == height_ && !mask_.empty()) return;
+  if (width == width_ && height == height_ && !mask_.empty())
+    return;
   width_ = width;
   height_ = height;
   mask_.create(BlockRows(height), BlockColumns(width), CV_8UC1);
@@ -89,7 +91,8 @@ void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mod
     SampleMeanRgb(src, kGrayWorldStep, mean);
     estimate = GrayWorldGains(mean);
   }
-  if (!have_gains_ || !SameGains(estimate, gains_, kGainTolerance)) gains_ = estimate;
+  if (!have_gains_ || !SameGains(estimate, gains_, kGainTolerance))
+    gains_ = estimate;
   have_gains_ = true;
 }
 
@@ -105,7 +108,8 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
     for (int cr = 0; cr < kCLevels; ++cr) {
       double rgb[3];
       YuvToRgb(enc, 0.0, (cb << kCShift) + c_half, (cr << kCShift) + c_half, rgb);
-      for (int c = 0; c < 3; ++c) chroma[(size_t(cb) * kCLevels + cr) * 3 + c] = rgb[c] - base[c];
+      for (int c = 0; c < 3; ++c)
+        chroma[(size_t(cb) * kCLevels + cr) * 3 + c] = rgb[c] - base[c];
     }
   }
   for (int yq = 0; yq < kYLevels; ++yq) {
@@ -116,7 +120,8 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
       const double *d = &chroma[size_t(i) * 3];
       const double rgb[3] = {luma[0] + d[0], luma[1] + d[1], luma[2] + d[2]};
       double clipped[3];
-      for (int c = 0; c < 3; ++c) clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
+      for (int c = 0; c < 3; ++c)
+        clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
       out[i] = box.Contains(BalancedHsvOfRgb(clipped, gains_)) ? 255 : 0;
     }
   }
@@ -129,10 +134,9 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
 
 void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box) {
   Configure(src.width, src.height);
-  const YuvEncoding enc =
-      src.layout == ColorLayout::kYuv420 ? src.encoding : kInternalRgbEncoding;
-  const bool gains_same = table_gains_.r == gains_.r && table_gains_.g == gains_.g &&
-                          table_gains_.b == gains_.b;
+  const YuvEncoding enc = src.layout == ColorLayout::kYuv420 ? src.encoding : kInternalRgbEncoding;
+  const bool gains_same =
+      table_gains_.r == gains_.r && table_gains_.g == gains_.g && table_gains_.b == gains_.b;
   if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same)
     BuildTable(enc, box);
   const uint8_t *table = table_.data();
@@ -171,10 +175,12 @@ void ColorSegmenter::SampleRegion(const ColorSource &src, int x, int y, int w, i
                                   std::vector<Hsv> *out) const {
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
   const int x1 = std::min(x + w, src.width), y1 = std::min(y + h, src.height);
-  if (x1 <= x0 || y1 <= y0) return;
+  if (x1 <= x0 || y1 <= y0)
+    return;
   // Blocks whose top-left pixel lies inside: a block straddling the edge is half outside.
   for (int by = (y0 + 1) / 2; 2 * by < y1; ++by)
-    for (int bx = (x0 + 1) / 2; 2 * bx < x1; ++bx) out->push_back(BalancedHsv(src, bx, by));
+    for (int bx = (x0 + 1) / 2; 2 * bx < x1; ++bx)
+      out->push_back(BalancedHsv(src, bx, by));
 }
 
 }  // namespace divertrack

@@ -6,7 +6,8 @@
 namespace divertrack {
 
 bool ColorSource::valid() const {
-  if (width <= 0 || height <= 0) return false;
+  if (width <= 0 || height <= 0)
+    return false;
   if (layout == ColorLayout::kYuv420) {
     const std::ptrdiff_t chroma_row = std::ptrdiff_t(BlockColumns(width) - 1) * uv_step + 1;
     return y && u && v && uv_step > 0 && (height == 1 || y_stride >= width) &&
@@ -67,7 +68,8 @@ void RgbToYuv(const YuvEncoding &enc, double r, double g, double b, uint8_t yuv[
     out[1] = 128.0 + 224.0 * pb;
     out[2] = 128.0 + 224.0 * pr;
   }
-  for (int c = 0; c < 3; ++c) yuv[c] = uint8_t(std::clamp(std::lround(out[c]), 0L, 255L));
+  for (int c = 0; c < 3; ++c)
+    yuv[c] = uint8_t(std::clamp(std::lround(out[c]), 0L, 255L));
 }
 
 void BlockRgb(const ColorSource &src, int bx, int by, double rgb[3]) {
@@ -75,9 +77,11 @@ void BlockRgb(const ColorSource &src, int bx, int by, double rgb[3]) {
   BlockMean(src, bx, by, m);
   if (src.layout == ColorLayout::kYuv420) {
     YuvToRgb(src.encoding, m[0], m[1], m[2], rgb);
-    for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c], 0.0, 255.0);
+    for (int c = 0; c < 3; ++c)
+      rgb[c] = std::clamp(rgb[c], 0.0, 255.0);
   } else {
-    for (int c = 0; c < 3; ++c) rgb[c] = m[c];
+    for (int c = 0; c < 3; ++c)
+      rgb[c] = m[c];
   }
 }
 

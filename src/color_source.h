@@ -50,8 +50,12 @@ struct ColorSource {
 
 // The segmenter works on 2x2 blocks: chroma resolution for 4:2:0, and the same grid for RGB
 // so that every format gives the same blobs. Odd sizes round up (the last block is partial).
-inline int BlockColumns(int width) { return (width + 1) / 2; }
-inline int BlockRows(int height) { return (height + 1) / 2; }
+inline int BlockColumns(int width) {
+  return (width + 1) / 2;
+}
+inline int BlockRows(int height) {
+  return (height + 1) / 2;
+}
 
 // Mean Y'CbCr (YUV layouts, in the source's encoding) or mean R'G'B' (RGB layouts) of the
 // 2x2 block (bx, by). Slow path: for calibration and blob colours, not per frame.

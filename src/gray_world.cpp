@@ -41,15 +41,18 @@ void SampleMeanRgb(const ColorSource &src, int step, double mean[3]) {
   if (src.layout == ColorLayout::kYuv420) {
     // YUV to RGB is affine, so the RGB mean is the conversion of the YUV mean (up to clipping).
     YuvToRgb(src.encoding, m[0], m[1], m[2], mean);
-    for (int c = 0; c < 3; ++c) mean[c] = std::clamp(mean[c], 0.0, 255.0);
+    for (int c = 0; c < 3; ++c)
+      mean[c] = std::clamp(mean[c], 0.0, 255.0);
   } else {
-    for (int c = 0; c < 3; ++c) mean[c] = m[c];
+    for (int c = 0; c < 3; ++c)
+      mean[c] = m[c];
   }
 }
 
 ChannelGains GrayWorldGains(const double mean_rgb[3]) {
   const double gray = (mean_rgb[0] + mean_rgb[1] + mean_rgb[2]) / 3.0;
-  if (gray < 1.0) return {};  // a black frame says nothing about the illuminant
+  if (gray < 1.0)
+    return {};  // a black frame says nothing about the illuminant
   auto gain = [gray](double m) {
     return std::clamp(gray / std::max(m, 1e-3), 1.0 / kMaxGrayWorldGain, kMaxGrayWorldGain);
   };

@@ -13,7 +13,8 @@ Hsv RgbToHsv(double r, double g, double b) {
   Hsv out;
   out.v = uint8_t(std::clamp(std::lround(v), 0L, 255L));
   out.s = v > 0 ? uint8_t(std::clamp(std::lround(255.0 * d / v), 0L, 255L)) : 0;
-  if (d <= 0) return out;
+  if (d <= 0)
+    return out;
   double h;
   if (v == r)
     h = 60.0 * (g - b) / d;
@@ -21,16 +22,19 @@ Hsv RgbToHsv(double r, double g, double b) {
     h = 120.0 + 60.0 * (b - r) / d;
   else
     h = 240.0 + 60.0 * (r - g) / d;
-  if (h < 0) h += 360.0;
+  if (h < 0)
+    h += 360.0;
   long hh = std::lround(h / 2.0);
-  if (hh >= kHueLimit) hh -= kHueLimit;
+  if (hh >= kHueLimit)
+    hh -= kHueLimit;
   out.h = uint8_t(hh);
   return out;
 }
 
 std::string HsvBox::Problem() const {
   auto out = [](int v, int hi) { return v < 0 || v > hi; };
-  if (out(hue_min, kHueLimit - 1) || out(hue_max, kHueLimit - 1)) return "hue outside 0-179";
+  if (out(hue_min, kHueLimit - 1) || out(hue_max, kHueLimit - 1))
+    return "hue outside 0-179";
   if (out(sat_min, 255) || out(sat_max, 255) || out(val_min, 255) || out(val_max, 255))
     return "saturation or value outside 0-255";
   if (sat_min > sat_max)
@@ -46,14 +50,20 @@ HsvBox PresetBox(ColorPreset preset) {
   // {hue_min, hue_max, sat_min, sat_max, val_min, val_max}; tuned on gray-world balanced
   // renders of fins in a blue-green cast (tests/common/water_scene.h).
   switch (preset) {
-    case ColorPreset::kOrange: return {5, 13, 140, 255, 120, 255};
-    case ColorPreset::kRed: return {168, 4, 140, 255, 90, 255};
-    case ColorPreset::kBlue: return {110, 130, 90, 255, 90, 255};
-    case ColorPreset::kBlack: return {0, 179, 0, 255, 0, 60};
-    case ColorPreset::kWhite: return {0, 179, 0, 110, 200, 255};
+    case ColorPreset::kOrange:
+      return {5, 13, 140, 255, 120, 255};
+    case ColorPreset::kRed:
+      return {168, 4, 140, 255, 90, 255};
+    case ColorPreset::kBlue:
+      return {110, 130, 90, 255, 90, 255};
+    case ColorPreset::kBlack:
+      return {0, 179, 0, 255, 0, 60};
+    case ColorPreset::kWhite:
+      return {0, 179, 0, 110, 200, 255};
     case ColorPreset::kYellow:
     case ColorPreset::kCustom:
-    default: return {14, 34, 120, 255, 120, 255};
+    default:
+      return {14, 34, 120, 255, 120, 255};
   }
 }
 

@@ -27,8 +27,7 @@ struct HsvBox {
     return wraps() ? (h >= hue_min || h <= hue_max) : (h >= hue_min && h <= hue_max);
   }
   bool Contains(const Hsv &c) const {
-    return ContainsHue(c.h) && c.s >= sat_min && c.s <= sat_max && c.v >= val_min &&
-           c.v <= val_max;
+    return ContainsHue(c.h) && c.s >= sat_min && c.s <= sat_max && c.v >= val_min && c.v <= val_max;
   }
   // Empty when usable; otherwise why not (a min above its max, a value out of range).
   std::string Problem() const;

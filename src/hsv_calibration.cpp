@@ -15,7 +15,8 @@ int Quantile(const std::array<int, N> &hist, int total, double q) {
   int seen = 0;
   for (size_t i = 0; i < N; ++i) {
     seen += hist[i];
-    if (seen > target) return int(i);
+    if (seen > target)
+      return int(i);
   }
   return int(N) - 1;
 }
@@ -31,7 +32,8 @@ void Widen(int lo, int hi, const CalibrationParams &p, int floor, int limit, int
 
 bool LearnHsvBox(const std::vector<Hsv> &samples, const CalibrationParams &params, HsvBox *box) {
   const int n = int(samples.size());
-  if (n < kMinCalibrationSamples) return false;
+  if (n < kMinCalibrationSamples)
+    return false;
   const double q_lo = std::clamp(params.percentile, 0.0, 0.49), q_hi = 1.0 - q_lo;
 
   std::array<int, 256> sat{}, val{};
@@ -46,25 +48,26 @@ bool LearnHsvBox(const std::vector<Hsv> &samples, const CalibrationParams &param
     sn += std::sin(a);
   }
   HsvBox out;
-  Widen(Quantile(sat, n, q_lo), Quantile(sat, n, q_hi), params, params.sat_floor, 255,
-        &out.sat_min, &out.sat_max);
-  Widen(Quantile(val, n, q_lo), Quantile(val, n, q_hi), params, params.val_floor, 255,
-        &out.val_min, &out.val_max);
+  Widen(Quantile(sat, n, q_lo), Quantile(sat, n, q_hi), params, params.sat_floor, 255, &out.sat_min,
+        &out.sat_max);
+  Widen(Quantile(val, n, q_lo), Quantile(val, n, q_hi), params, params.val_floor, 255, &out.val_min,
+        &out.val_max);
 
-  const bool achromatic = Quantile(sat, n, 0.5) < params.achromatic_saturation ||
-                          std::hypot(cs, sn) < 1e-6 * n;
+  const bool achromatic =
+      Quantile(sat, n, 0.5) < params.achromatic_saturation || std::hypot(cs, sn) < 1e-6 * n;
   out.hue_min = 0;
   out.hue_max = kHueLimit - 1;
   if (!achromatic) {
     // Rotate the hues so their circular mean sits at 90, far from the wrap point.
     double mean = std::atan2(sn, cs) * kHueLimit / (2.0 * M_PI);
-    if (mean < 0) mean += kHueLimit;
+    if (mean < 0)
+      mean += kHueLimit;
     const int shift = 90 - int(std::lround(mean));
     std::array<int, kHueLimit> rotated{};
-    for (int h = 0; h < kHueLimit; ++h) rotated[((h + shift) % kHueLimit + kHueLimit) % kHueLimit] += hue[h];
+    for (int h = 0; h < kHueLimit; ++h)
+      rotated[((h + shift) % kHueLimit + kHueLimit) % kHueLimit] += hue[h];
     const int lo = Quantile(rotated, n, q_lo), hi = Quantile(rotated, n, q_hi);
-    const int margin =
-        std::max(params.hue_floor, int(std::lround(params.widen * (hi - lo))));
+    const int margin = std::max(params.hue_floor, int(std::lround(params.widen * (hi - lo))));
     if (hi - lo + 2 * margin < kHueLimit - 1) {
       auto unrotate = [shift](int h) { return ((h - shift) % kHueLimit + kHueLimit) % kHueLimit; };
       out.hue_min = unrotate(lo - margin);

@@ -20,3 +20,12 @@ foreach size : [['720', '480'], ['1920', '1080']]
     suite : 'fouriergait', env : bench_env, timeout : 600, depends : gstdivertrack_plugin,
     args : ['fouriergait', 'GRAY8', size[0], size[1]])
 endforeach
+
+# colorblob: the core per frame (ns per frame, 720x480 and 1080p, I420 and BGRx).
+if benchmark_dep.found()
+  bench_colorblob = executable('bench_colorblob', 'bench_colorblob.cpp',
+    dependencies : [divertrack_core_dep, benchmark_dep],
+    include_directories : test_common_inc)
+  benchmark('colorblob', bench_colorblob, suite : 'colorblob', timeout : 600,
+    args : ['--benchmark_min_time=1'])
+endif

@@ -23,8 +23,8 @@ struct SceneBox {
 
 struct WaterScene {
   int width = 0, height = 0;
-  std::vector<uint8_t> rgb;       // R, G, B per pixel, width * 3 bytes per row
-  std::vector<SceneBox> boxes;    // per ellipse, the pixels it covers (later ones on top)
+  std::vector<uint8_t> rgb;     // R, G, B per pixel, width * 3 bytes per row
+  std::vector<SceneBox> boxes;  // per ellipse, the pixels it covers (later ones on top)
   const uint8_t *pixel(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
 };
 
@@ -39,8 +39,8 @@ inline SceneEllipse Fin(const SceneEllipse &colour, double cx, double cy, double
 }
 
 struct WaterParams {
-  double top[3] = {45, 150, 155};    // water near the surface
-  double bottom[3] = {15, 75, 105};  // deeper: darker and bluer
+  double top[3] = {45, 150, 155};               // water near the surface
+  double bottom[3] = {15, 75, 105};             // deeper: darker and bluer
   double transmittance[3] = {0.55, 0.85, 0.9};  // of the object's own colour; red goes first
   double noise_sigma = 4.0;
   uint32_t seed = 1;
@@ -60,13 +60,15 @@ inline WaterScene RenderWaterScene(int width, int height, const std::vector<Scen
   for (int y = 0; y < height; ++y) {
     const double t = height > 1 ? double(y) / (height - 1) : 0.0;
     double water[3];
-    for (int c = 0; c < 3; ++c) water[c] = p.top[c] + t * (p.bottom[c] - p.top[c]);
+    for (int c = 0; c < 3; ++c)
+      water[c] = p.top[c] + t * (p.bottom[c] - p.top[c]);
     for (int x = 0; x < width; ++x) {
       double col[3] = {water[0], water[1], water[2]};
       for (size_t i = 0; i < fins.size(); ++i) {
         const SceneEllipse &e = fins[i];
         const double dx = (x + 0.5 - e.cx) / e.rx, dy = (y + 0.5 - e.cy) / e.ry;
-        if (dx * dx + dy * dy > 1.0) continue;
+        if (dx * dx + dy * dy > 1.0)
+          continue;
         const double obj[3] = {e.r, e.g, e.b};
         for (int c = 0; c < 3; ++c)
           col[c] = obj[c] * p.transmittance[c] + water[c] * (1.0 - p.transmittance[c]);
@@ -81,7 +83,8 @@ inline WaterScene RenderWaterScene(int width, int height, const std::vector<Scen
     }
   }
   for (size_t i = 0; i < fins.size(); ++i)
-    if (x1[i] >= 0) s.boxes[i] = {x0[i], y0[i], x1[i] - x0[i] + 1, y1[i] - y0[i] + 1};
+    if (x1[i] >= 0)
+      s.boxes[i] = {x0[i], y0[i], x1[i] - x0[i] + 1, y1[i] - y0[i] + 1};
   return s;
 }
 
@@ -92,7 +95,9 @@ inline void Bt601(double r, double g, double b, double *y, double *u, double *v)
   *v = 128.0 + (112.0 * r - 93.786 * g - 18.214 * b) / 255.0;
 }
 
-inline uint8_t Clamp8(double v) { return uint8_t(std::clamp(std::lround(v), 0L, 255L)); }
+inline uint8_t Clamp8(double v) {
+  return uint8_t(std::clamp(std::lround(v), 0L, 255L));
+}
 
 // 4:2:0 planes: Y at y/y_stride; U and V at u and v, uv_step bytes apart (1: I420, 2: NV12
 // with v = u + 1), uv_stride bytes per row. Chroma is the mean over each 2x2 block.
@@ -111,7 +116,8 @@ inline void WriteYuv420(const WaterScene &s, uint8_t *y_plane, long y_stride, ui
       int n = 0;
       for (int y = 2 * by; y < std::min(2 * by + 2, s.height); ++y)
         for (int x = 2 * bx; x < std::min(2 * bx + 2, s.width); ++x, ++n)
-          for (int c = 0; c < 3; ++c) sum[c] += s.pixel(x, y)[c];
+          for (int c = 0; c < 3; ++c)
+            sum[c] += s.pixel(x, y)[c];
       double yy, uu, vv;
       Bt601(sum[0] / n, sum[1] / n, sum[2] / n, &yy, &uu, &vv);
       u[by * uv_stride + bx * uv_step] = Clamp8(uu);
@@ -129,7 +135,8 @@ inline void WritePacked(const WaterScene &s, uint8_t *data, long stride, int pix
       q[ro] = p[0];
       q[go] = p[1];
       q[bo] = p[2];
-      if (alpha_offset >= 0) q[alpha_offset] = 255;
+      if (alpha_offset >= 0)
+        q[alpha_offset] = 255;
     }
 }
 

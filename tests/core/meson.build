@@ -5,6 +5,12 @@ core_tests = [
   'spectral_peak',
   'gait_detector',
   'frame_rate_estimator',
+  'diver_tracker',
+  'hsv_box',
+  'hsv_calibration',
+  'color_segmenter',
+  'blob_extractor',
+  'dive_scene',
 ]
 
 if gtest_dep.found()

@@ -2,6 +2,9 @@
 element_tests = [
   'meta',
   'fouriergait',
+  'colorblob',
+  'divertestsrc',
+  'diverfuse',
   'states',
 ]
 

@@ -182,6 +182,63 @@ GST_START_TEST(test_api_tags) {
 }
 GST_END_TEST;
 
+// The colour tracker's debug mask: copied with the meta, resampled by videoscale.
+GST_START_TEST(test_blob_mask) {
+  GstBuffer *buf = gst_buffer_new();
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  guint w = 9, h = 9, stride = 9;
+  fail_unless(gst_diver_meta_get_blob_mask(meta, &w, &h, &stride) == NULL);
+  fail_unless(w == 0 && h == 0 && stride == 0);
+  // 360x240 mask (a 720x480 frame at half resolution) in a padded buffer: left half set.
+  const guint mw = 360, mh = 240, mstride = 368;
+  guint8 *mask = (guint8 *)g_malloc0(mstride * mh);
+  for (guint y = 0; y < mh; y++)
+    for (guint x = 0; x < mw / 2; x++) mask[y * mstride + x] = 255;
+  for (guint y = 0; y < mh; y++) mask[y * mstride + mw] = 77;  // padding must not be read
+  gst_diver_meta_set_blob_mask(meta, mw, mh, mask, mstride);
+  g_free(mask);
+  const guint8 *got = gst_diver_meta_get_blob_mask(meta, &w, &h, &stride);
+  fail_unless(got != NULL && w == mw && h == mh && stride >= mw);
+  fail_unless(got[10 * stride + 179] == 255 && got[10 * stride + 180] == 0);
+  fail_unless(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_BLOBS));
+
+  GstBuffer *copy = gst_buffer_copy(buf);
+  GstDiverMeta *cmeta = gst_buffer_get_diver_meta(copy);
+  const guint8 *cgot = gst_diver_meta_get_blob_mask(cmeta, &w, &h, &stride);
+  fail_unless(cgot != NULL && cgot != got, "the copy shares the mask");
+  fail_unless(w == mw && h == mh && cgot[5 * stride + 100] == 255);
+  gst_buffer_unref(copy);
+
+  // begin_blobs empties the section, mask included.
+  gst_diver_meta_begin_blobs(meta);
+  fail_unless(gst_diver_meta_get_blob_mask(meta, NULL, NULL, NULL) == NULL);
+  gst_buffer_unref(buf);
+
+  GstHarness *hs = gst_harness_new("videoscale");
+  gst_harness_set_caps_str(hs, "video/x-raw,format=I420,width=720,height=480,framerate=30/1",
+                           "video/x-raw,format=I420,width=360,height=240,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 720, 480);
+  GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+  gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
+  mask = (guint8 *)g_malloc0(mw * mh);
+  for (guint y = 0; y < mh; y++)
+    for (guint x = 0; x < mw / 2; x++) mask[y * mw + x] = 255;
+  gst_diver_meta_set_blob_mask(gst_buffer_add_diver_meta(in), mw, mh, mask, mw);
+  g_free(mask);
+  fail_unless_equals_int(gst_harness_push(hs, in), GST_FLOW_OK);
+  GstBuffer *out = gst_harness_pull(hs);
+  got = gst_diver_meta_get_blob_mask(gst_buffer_get_diver_meta(out), &w, &h, &stride);
+  fail_unless(got != NULL, "videoscale dropped the mask");
+  fail_unless_equals_int(w, 180);
+  fail_unless_equals_int(h, 120);
+  fail_unless(got[60 * stride + 89] == 255 && got[60 * stride + 90] == 0,
+              "the mask's edge moved");
+  gst_buffer_unref(out);
+  gst_harness_teardown(hs);
+}
+GST_END_TEST;
+
 static Suite *diver_meta_suite(void) {
   Suite *s = suite_create("divermeta");
   TCase *tc = tcase_create("general");
@@ -191,6 +248,7 @@ static Suite *diver_meta_suite(void) {
   tcase_add_test(tc, test_videoscale_scales_every_box);
   tcase_add_test(tc, test_videoconvert_keeps_meta);
   tcase_add_test(tc, test_api_tags);
+  tcase_add_test(tc, test_blob_mask);
   return s;
 }
 

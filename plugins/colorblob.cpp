@@ -1,0 +1,653 @@
+// colorblob: finds regions of the flipper colour (an HSV box after underwater white balance)
+// and attaches them to the buffer's GstDiverMeta as blobs. Pixels pass through untouched:
+// the buffer is mapped READ and only its metadata is written.
+#include "colorblob.h"
+
+#include <gst/video/video.h>
+
+#include <atomic>
+#include <vector>
+
+#include "blob_extractor.h"
+#include "color_segmenter.h"
+#include "elementmessage.h"
+#include "frameaccess.h"
+#include "gstdivermeta.h"
+#include "hsv_calibration.h"
+
+GST_DEBUG_CATEGORY_STATIC(gst_color_blob_debug);
+#define GST_CAT_DEFAULT gst_color_blob_debug
+
+using divertrack::ColorPreset;
+using divertrack::HsvBox;
+using divertrack::WhiteBalance;
+
+namespace {
+
+constexpr ColorPreset kDefaultPreset = ColorPreset::kYellow;
+constexpr WhiteBalance kDefaultWhiteBalance = WhiteBalance::kGrayWorld;
+constexpr guint kDefaultOpen = 3;
+constexpr guint kDefaultClose = 3;
+constexpr gdouble kDefaultMinArea = 0.0005;
+constexpr gdouble kDefaultMaxArea = 0.5;
+constexpr gdouble kDefaultMinFill = 0.25;
+constexpr guint kDefaultMaxBlobs = 8;
+constexpr gdouble kDefaultPercentile = 0.05;
+constexpr gboolean kDefaultExportMask = FALSE;
+constexpr gboolean kDefaultPostMessages = TRUE;
+constexpr guint kMaxMorphology = 31;
+
+// What the properties set. Read and written under the object lock; copied once per frame.
+struct Settings {
+  ColorPreset preset = kDefaultPreset;
+  HsvBox box = divertrack::PresetBox(kDefaultPreset);
+  WhiteBalance white_balance = kDefaultWhiteBalance;
+  guint open = kDefaultOpen;
+  guint close = kDefaultClose;
+  gdouble min_area = kDefaultMinArea;
+  gdouble max_area = kDefaultMaxArea;
+  gdouble min_fill = kDefaultMinFill;
+  guint max_blobs = kDefaultMaxBlobs;
+  gdouble calibration_percentile = kDefaultPercentile;
+  gboolean export_mask = kDefaultExportMask;
+  gboolean post_messages = kDefaultPostMessages;
+  // A calibrate request waiting for the next frame (frame pixels).
+  bool calibrate_pending = false;
+  gint cal_x = 0, cal_y = 0, cal_w = 0, cal_h = 0;
+};
+
+// What the caps and the stream create. Rebuilt on caps, reset on flush and stream start.
+struct State {
+  GstVideoInfo info;
+  bool have_info = false;
+  divertrack::ColorSegmenter segmenter;
+  divertrack::BlobExtractor extractor;
+  std::vector<divertrack::Blob> blobs;
+  std::vector<divertrack::Hsv> samples;
+  // The last settings that passed validation: used while the current ones do not.
+  HsvBox box = divertrack::PresetBox(kDefaultPreset);
+  double min_area = kDefaultMinArea, max_area = kDefaultMaxArea;
+  bool warned_box = false;
+  bool warned_area = false;
+  std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
+};
+
+}  // namespace
+
+struct _GstColorBlob {
+  GstBaseTransform parent;
+  Settings settings;
+  State *state;
+};
+
+enum {
+  PROP_0,
+  PROP_PRESET,
+  PROP_HUE_MIN,
+  PROP_HUE_MAX,
+  PROP_SATURATION_MIN,
+  PROP_SATURATION_MAX,
+  PROP_VALUE_MIN,
+  PROP_VALUE_MAX,
+  PROP_WHITE_BALANCE,
+  PROP_OPEN,
+  PROP_CLOSE,
+  PROP_MIN_AREA,
+  PROP_MAX_AREA,
+  PROP_MIN_FILL,
+  PROP_MAX_BLOBS,
+  PROP_CALIBRATION_PERCENTILE,
+  PROP_EXPORT_MASK,
+  PROP_POST_MESSAGES,
+  N_PROPERTIES
+};
+
+enum { SIGNAL_CALIBRATE, N_SIGNALS };
+
+static GParamSpec *properties[N_PROPERTIES];
+static guint signals[N_SIGNALS];
+
+GType gst_color_blob_preset_get_type(void) {
+  static gsize id = 0;
+  static const GEnumValue values[] = {
+      {int(ColorPreset::kYellow), "Yellow fins", "yellow"},
+      {int(ColorPreset::kOrange), "Orange fins", "orange"},
+      {int(ColorPreset::kRed), "Red fins (hue wraps around 0)", "red"},
+      {int(ColorPreset::kBlue), "Blue fins", "blue"},
+      {int(ColorPreset::kBlack), "Black fins", "black"},
+      {int(ColorPreset::kWhite), "White fins", "white"},
+      {int(ColorPreset::kCustom), "The hue/saturation/value properties (set or calibrated)",
+       "custom"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstColorBlobPreset", values));
+  return GType(id);
+}
+
+GType gst_color_blob_white_balance_get_type(void) {
+  static gsize id = 0;
+  static const GEnumValue values[] = {
+      {int(WhiteBalance::kNone), "None: threshold the colours as they are", "none"},
+      {int(WhiteBalance::kGrayWorld), "Gray world: make the frame's mean colour neutral",
+       "gray-world"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstColorBlobWhiteBalance", values));
+  return GType(id);
+}
+
+#define gst_color_blob_parent_class parent_class
+G_DEFINE_TYPE(GstColorBlob, gst_color_blob, GST_TYPE_BASE_TRANSFORM);
+GST_ELEMENT_REGISTER_DEFINE(colorblob, "colorblob", GST_RANK_NONE, GST_TYPE_COLOR_BLOB);
+
+static GstStaticPadTemplate sink_template =
+    GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_COLOR_FORMATS)));
+static GstStaticPadTemplate src_template =
+    GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(DIVERTRACK_COLOR_FORMATS)));
+
+static void gst_color_blob_set_property(GObject *object, guint prop_id, const GValue *value,
+                                        GParamSpec *pspec) {
+  GstColorBlob *self = GST_COLOR_BLOB(object);
+  Settings &s = self->settings;
+  bool box_changed = false, preset_changed = false;
+  GST_OBJECT_LOCK(self);
+  // Setting a threshold means the user's own box: the preset becomes custom.
+  auto set_bound = [&](int *field) {
+    *field = int(g_value_get_uint(value));
+    preset_changed = s.preset != ColorPreset::kCustom;
+    s.preset = ColorPreset::kCustom;
+  };
+  switch (prop_id) {
+    case PROP_PRESET:
+      s.preset = ColorPreset(g_value_get_enum(value));
+      // A named preset loads its box; custom keeps the current thresholds.
+      if (s.preset != ColorPreset::kCustom) {
+        s.box = divertrack::PresetBox(s.preset);
+        box_changed = true;
+      }
+      break;
+    case PROP_HUE_MIN:
+      set_bound(&s.box.hue_min);
+      break;
+    case PROP_HUE_MAX:
+      set_bound(&s.box.hue_max);
+      break;
+    case PROP_SATURATION_MIN:
+      set_bound(&s.box.sat_min);
+      break;
+    case PROP_SATURATION_MAX:
+      set_bound(&s.box.sat_max);
+      break;
+    case PROP_VALUE_MIN:
+      set_bound(&s.box.val_min);
+      break;
+    case PROP_VALUE_MAX:
+      set_bound(&s.box.val_max);
+      break;
+    case PROP_WHITE_BALANCE:
+      s.white_balance = WhiteBalance(g_value_get_enum(value));
+      break;
+    case PROP_OPEN:
+      s.open = g_value_get_uint(value);
+      break;
+    case PROP_CLOSE:
+      s.close = g_value_get_uint(value);
+      break;
+    case PROP_MIN_AREA:
+      s.min_area = g_value_get_double(value);
+      break;
+    case PROP_MAX_AREA:
+      s.max_area = g_value_get_double(value);
+      break;
+    case PROP_MIN_FILL:
+      s.min_fill = g_value_get_double(value);
+      break;
+    case PROP_MAX_BLOBS:
+      s.max_blobs = g_value_get_uint(value);
+      break;
+    case PROP_CALIBRATION_PERCENTILE:
+      s.calibration_percentile = g_value_get_double(value);
+      break;
+    case PROP_EXPORT_MASK:
+      s.export_mask = g_value_get_boolean(value);
+      break;
+    case PROP_POST_MESSAGES:
+      s.post_messages = g_value_get_boolean(value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK(self);
+  // Notified with the lock released: handlers may read properties.
+  if (preset_changed)
+    g_object_notify_by_pspec(object, properties[PROP_PRESET]);
+  if (box_changed)
+    for (int p = PROP_HUE_MIN; p <= PROP_VALUE_MAX; ++p)
+      g_object_notify_by_pspec(object, properties[p]);
+}
+
+static void gst_color_blob_get_property(GObject *object, guint prop_id, GValue *value,
+                                        GParamSpec *pspec) {
+  GstColorBlob *self = GST_COLOR_BLOB(object);
+  const Settings &s = self->settings;
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_PRESET:
+      g_value_set_enum(value, int(s.preset));
+      break;
+    case PROP_HUE_MIN:
+      g_value_set_uint(value, guint(s.box.hue_min));
+      break;
+    case PROP_HUE_MAX:
+      g_value_set_uint(value, guint(s.box.hue_max));
+      break;
+    case PROP_SATURATION_MIN:
+      g_value_set_uint(value, guint(s.box.sat_min));
+      break;
+    case PROP_SATURATION_MAX:
+      g_value_set_uint(value, guint(s.box.sat_max));
+      break;
+    case PROP_VALUE_MIN:
+      g_value_set_uint(value, guint(s.box.val_min));
+      break;
+    case PROP_VALUE_MAX:
+      g_value_set_uint(value, guint(s.box.val_max));
+      break;
+    case PROP_WHITE_BALANCE:
+      g_value_set_enum(value, int(s.white_balance));
+      break;
+    case PROP_OPEN:
+      g_value_set_uint(value, s.open);
+      break;
+    case PROP_CLOSE:
+      g_value_set_uint(value, s.close);
+      break;
+    case PROP_MIN_AREA:
+      g_value_set_double(value, s.min_area);
+      break;
+    case PROP_MAX_AREA:
+      g_value_set_double(value, s.max_area);
+      break;
+    case PROP_MIN_FILL:
+      g_value_set_double(value, s.min_fill);
+      break;
+    case PROP_MAX_BLOBS:
+      g_value_set_uint(value, s.max_blobs);
+      break;
+    case PROP_CALIBRATION_PERCENTILE:
+      g_value_set_double(value, s.calibration_percentile);
+      break;
+    case PROP_EXPORT_MASK:
+      g_value_set_boolean(value, s.export_mask);
+      break;
+    case PROP_POST_MESSAGES:
+      g_value_set_boolean(value, s.post_messages);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+// The calibrate action: remembered under the lock, carried out on the next frame in the
+// streaming thread (the only place a frame is at hand).
+static gboolean gst_color_blob_calibrate(GstColorBlob *self, gint x, gint y, gint w, gint h) {
+  if (w <= 0 || h <= 0) {
+    GST_WARNING_OBJECT(self, "calibrate: empty region %dx%d ignored", w, h);
+    return FALSE;
+  }
+  GST_OBJECT_LOCK(self);
+  Settings &s = self->settings;
+  s.calibrate_pending = true;
+  s.cal_x = x;
+  s.cal_y = y;
+  s.cal_w = w;
+  s.cal_h = h;
+  GST_OBJECT_UNLOCK(self);
+  GST_INFO_OBJECT(self, "calibration on %dx%d at %d,%d requested for the next frame", w, h, x, y);
+  return TRUE;
+}
+
+static gboolean gst_color_blob_set_caps(GstBaseTransform *trans, GstCaps *incaps,
+                                        GstCaps *outcaps) {
+  GstColorBlob *self = GST_COLOR_BLOB(trans);
+  State *state = self->state;
+  GstVideoInfo info;
+  if (!gst_video_info_from_caps(&info, incaps)) {
+    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
+    return FALSE;
+  }
+  state->info = info;
+  state->have_info = true;
+  // Scratch sized once per caps: the per-frame path does not allocate the mask.
+  state->segmenter.Configure(GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info));
+  state->segmenter.Reset();
+  state->blobs.reserve(GST_DIVER_META_MAX_BLOBS);
+  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT, incaps);
+  return TRUE;
+}
+
+static gboolean gst_color_blob_sink_event(GstBaseTransform *trans, GstEvent *event) {
+  GstColorBlob *self = GST_COLOR_BLOB(trans);
+  switch (GST_EVENT_TYPE(event)) {
+    case GST_EVENT_FLUSH_STOP:
+    case GST_EVENT_STREAM_START:
+      // A new scene may have another cast: take the next frame's gains as they come.
+      self->state->reset_pending = true;
+      break;
+    default:
+      break;
+  }
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
+}
+
+static gboolean gst_color_blob_start(GstBaseTransform *trans) {
+  GstColorBlob *self = GST_COLOR_BLOB(trans);
+  self->state->have_info = false;
+  self->state->segmenter.Reset();
+  return TRUE;
+}
+
+static gboolean gst_color_blob_stop(GstBaseTransform *trans) {
+  GstColorBlob *self = GST_COLOR_BLOB(trans);
+  State *state = self->state;
+  state->have_info = false;
+  // Release the frame-sized scratch (tables and masks).
+  state->segmenter = divertrack::ColorSegmenter();
+  state->extractor = divertrack::BlobExtractor();
+  return TRUE;
+}
+
+// Takes the current thresholds and areas if valid, else warns once and keeps the last valid.
+static void validate_settings(GstColorBlob *self, State *state, const Settings &s) {
+  const std::string problem = s.box.Problem();
+  if (problem.empty()) {
+    state->box = s.box;
+    state->warned_box = false;
+  } else if (!state->warned_box) {
+    state->warned_box = true;
+    const HsvBox &b = state->box;
+    GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS, ("Invalid colour thresholds"),
+                        ("%s: keeping hue %d-%d, saturation %d-%d, value %d-%d", problem.c_str(),
+                         b.hue_min, b.hue_max, b.sat_min, b.sat_max, b.val_min, b.val_max));
+  }
+  if (s.min_area <= s.max_area) {
+    state->min_area = s.min_area;
+    state->max_area = s.max_area;
+    state->warned_area = false;
+  } else if (!state->warned_area) {
+    state->warned_area = true;
+    GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS, ("Invalid blob area range"),
+                        ("min-area %g is above max-area %g: keeping %g-%g", s.min_area, s.max_area,
+                         state->min_area, state->max_area));
+  }
+}
+
+// Learns the box from the requested region; on success it becomes the custom preset.
+static bool run_calibration(GstColorBlob *self, State *state, const Settings &s,
+                            const divertrack::ColorSource &src, HsvBox *learnt) {
+  state->samples.clear();
+  state->segmenter.SampleRegion(src, s.cal_x, s.cal_y, s.cal_w, s.cal_h, &state->samples);
+  divertrack::CalibrationParams params;
+  params.percentile = s.calibration_percentile;
+  if (!divertrack::LearnHsvBox(state->samples, params, learnt)) {
+    GST_ELEMENT_WARNING(self, STREAM, FAILED, ("Calibration failed"),
+                        ("region %dx%d at %d,%d holds %zu samples in the %dx%d frame; at least "
+                         "%d are needed: thresholds unchanged",
+                         s.cal_w, s.cal_h, s.cal_x, s.cal_y, state->samples.size(), src.width,
+                         src.height, divertrack::kMinCalibrationSamples));
+    return false;
+  }
+  GST_OBJECT_LOCK(self);
+  self->settings.box = *learnt;
+  self->settings.preset = ColorPreset::kCustom;
+  GST_OBJECT_UNLOCK(self);
+  state->box = *learnt;
+  state->warned_box = false;
+  GST_INFO_OBJECT(self, "calibrated: hue %d-%d, saturation %d-%d, value %d-%d", learnt->hue_min,
+                  learnt->hue_max, learnt->sat_min, learnt->sat_max, learnt->val_min,
+                  learnt->val_max);
+  return true;
+}
+
+static void add_blob_meta(GstBuffer *buf, const Settings &s, const State *state) {
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  gst_diver_meta_begin_blobs(meta);
+  for (const divertrack::Blob &b : state->blobs) {
+    GstDiverBlob db = {};
+    db.box.x = b.x;
+    db.box.y = b.y;
+    db.box.w = b.width;
+    db.box.h = b.height;
+    db.cx = b.cx;
+    db.cy = b.cy;
+    db.area = guint(b.area);
+    db.r = b.r;
+    db.g = b.g;
+    db.b = b.b;
+    if (!gst_diver_meta_add_blob(meta, &db))
+      break;
+  }
+  if (s.export_mask) {
+    const cv::Mat &mask = state->extractor.cleaned();
+    gst_diver_meta_set_blob_mask(meta, guint(mask.cols), guint(mask.rows), mask.data,
+                                 guint(mask.step[0]));
+  }
+}
+
+static GstMessage *blob_message(GstColorBlob *self, GstBuffer *buf, const State *state) {
+  GstStructure *st =
+      DivertrackMessageStructure("colorblob", &GST_BASE_TRANSFORM(self)->segment, buf);
+  gst_structure_set(st, "blobs", G_TYPE_UINT, guint(state->blobs.size()), nullptr);
+  if (!state->blobs.empty()) {
+    const divertrack::Blob &b = state->blobs.front();
+    gst_structure_set(st, "x", G_TYPE_INT, b.x, "y", G_TYPE_INT, b.y, "w", G_TYPE_INT, b.width, "h",
+                      G_TYPE_INT, b.height, "cx", G_TYPE_DOUBLE, b.cx, "cy", G_TYPE_DOUBLE, b.cy,
+                      "area", G_TYPE_UINT, guint(b.area), nullptr);
+  }
+  const divertrack::ChannelGains &g = state->segmenter.gains();
+  gst_structure_set(st, "red-gain", G_TYPE_DOUBLE, g.r, "green-gain", G_TYPE_DOUBLE, g.g,
+                    "blue-gain", G_TYPE_DOUBLE, g.b, nullptr);
+  return gst_message_new_element(GST_OBJECT(self), st);
+}
+
+static GstMessage *calibrated_message(GstColorBlob *self, GstBuffer *buf, const HsvBox &b) {
+  GstStructure *st =
+      DivertrackMessageStructure("colorblob-calibrated", &GST_BASE_TRANSFORM(self)->segment, buf);
+  gst_structure_set(st, "hue-min", G_TYPE_UINT, guint(b.hue_min), "hue-max", G_TYPE_UINT,
+                    guint(b.hue_max), "saturation-min", G_TYPE_UINT, guint(b.sat_min),
+                    "saturation-max", G_TYPE_UINT, guint(b.sat_max), "value-min", G_TYPE_UINT,
+                    guint(b.val_min), "value-max", G_TYPE_UINT, guint(b.val_max), nullptr);
+  return gst_message_new_element(GST_OBJECT(self), st);
+}
+
+static GstFlowReturn gst_color_blob_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
+  GstColorBlob *self = GST_COLOR_BLOB(trans);
+  State *state = self->state;
+  if (!state->have_info)
+    return GST_FLOW_NOT_NEGOTIATED;
+
+  GST_OBJECT_LOCK(self);
+  const Settings s = self->settings;
+  self->settings.calibrate_pending = false;  // taken by this frame
+  GST_OBJECT_UNLOCK(self);
+
+  if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf))
+    state->segmenter.Reset();
+  validate_settings(self, state, s);
+
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &state->info, buf, GST_MAP_READ)) {
+    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Cannot read the video frame"),
+                      ("gst_video_frame_map failed for %" GST_PTR_FORMAT, buf));
+    return GST_FLOW_ERROR;
+  }
+  const divertrack::ColorSource src = ColorSourceFromFrame(&frame);
+  state->segmenter.UpdateWhiteBalance(src, s.white_balance);
+  HsvBox learnt;
+  const bool calibrated = s.calibrate_pending && run_calibration(self, state, s, src, &learnt);
+  state->segmenter.Classify(src, state->box);
+  divertrack::BlobParams params;
+  params.open_size = int(s.open);
+  params.close_size = int(s.close);
+  params.min_area = state->min_area;
+  params.max_area = state->max_area;
+  params.min_fill = s.min_fill;
+  params.max_blobs = int(MIN(s.max_blobs, guint(GST_DIVER_META_MAX_BLOBS)));
+  state->extractor.Extract(state->segmenter.mask(), src, params, &state->blobs);
+  gst_video_frame_unmap(&frame);
+
+  add_blob_meta(buf, s, state);
+  GST_LOG_OBJECT(self, "%zu blobs", state->blobs.size());
+
+  // Notifications and messages with no lock held: handlers may call back into us.
+  if (calibrated) {
+    g_object_notify_by_pspec(G_OBJECT(self), properties[PROP_PRESET]);
+    for (int p = PROP_HUE_MIN; p <= PROP_VALUE_MAX; ++p)
+      g_object_notify_by_pspec(G_OBJECT(self), properties[p]);
+    gst_element_post_message(GST_ELEMENT(self), calibrated_message(self, buf, learnt));
+  }
+  if (s.post_messages)
+    gst_element_post_message(GST_ELEMENT(self), blob_message(self, buf, state));
+  return GST_FLOW_OK;
+}
+
+static void gst_color_blob_finalize(GObject *object) {
+  GstColorBlob *self = GST_COLOR_BLOB(object);
+  delete self->state;
+  self->state = nullptr;
+  G_OBJECT_CLASS(parent_class)->finalize(object);
+}
+
+static void gst_color_blob_class_init(GstColorBlobClass *klass) {
+  GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+
+  gobject_class->set_property = gst_color_blob_set_property;
+  gobject_class->get_property = gst_color_blob_get_property;
+  gobject_class->finalize = gst_color_blob_finalize;
+
+  const auto flags =
+      GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
+  const HsvBox d = divertrack::PresetBox(kDefaultPreset);
+  properties[PROP_PRESET] = g_param_spec_enum(
+      "preset", "Preset",
+      "Fin colour: loads its HSV box into the hue/saturation/value properties; custom uses "
+      "them as set (setting any of them, or calibrating, selects custom)",
+      GST_TYPE_COLOR_BLOB_PRESET, int(kDefaultPreset), flags);
+  properties[PROP_HUE_MIN] = g_param_spec_uint(
+      "hue-min", "Hue minimum",
+      "Lowest hue in OpenCV units (degrees / 2); above hue-max the range wraps around 0 (reds)", 0,
+      179, guint(d.hue_min), flags);
+  properties[PROP_HUE_MAX] =
+      g_param_spec_uint("hue-max", "Hue maximum", "Highest hue in OpenCV units (degrees / 2)", 0,
+                        179, guint(d.hue_max), flags);
+  properties[PROP_SATURATION_MIN] =
+      g_param_spec_uint("saturation-min", "Saturation minimum",
+                        "Lowest saturation (0-255), after white balance; must not exceed "
+                        "saturation-max",
+                        0, 255, guint(d.sat_min), flags);
+  properties[PROP_SATURATION_MAX] =
+      g_param_spec_uint("saturation-max", "Saturation maximum", "Highest saturation (0-255)", 0,
+                        255, guint(d.sat_max), flags);
+  properties[PROP_VALUE_MIN] = g_param_spec_uint(
+      "value-min", "Value minimum",
+      "Lowest value (brightness, 0-255), after white balance; must not exceed value-max", 0, 255,
+      guint(d.val_min), flags);
+  properties[PROP_VALUE_MAX] = g_param_spec_uint(
+      "value-max", "Value maximum", "Highest value (0-255)", 0, 255, guint(d.val_max), flags);
+  properties[PROP_WHITE_BALANCE] = g_param_spec_enum(
+      "white-balance", "White balance",
+      "Colour compensation before thresholding (water absorbs red first: every clip has a "
+      "cast)",
+      GST_TYPE_COLOR_BLOB_WHITE_BALANCE, int(kDefaultWhiteBalance), flags);
+  properties[PROP_OPEN] = g_param_spec_uint(
+      "open", "Opening size",
+      "Side of the square opening element in mask pixels (the mask is half the frame "
+      "resolution): removes specks; 0 or 1 = off",
+      0, kMaxMorphology, kDefaultOpen, flags);
+  properties[PROP_CLOSE] = g_param_spec_uint(
+      "close", "Closing size",
+      "Side of the square closing element in mask pixels, applied after the opening: fills "
+      "pinholes and joins fragments; 0 or 1 = off",
+      0, kMaxMorphology, kDefaultClose, flags);
+  properties[PROP_MIN_AREA] = g_param_spec_double("min-area", "Minimum area",
+                                                  "Smallest blob as a fraction of the frame area",
+                                                  0.0, 1.0, kDefaultMinArea, flags);
+  properties[PROP_MAX_AREA] = g_param_spec_double(
+      "max-area", "Maximum area",
+      "Largest blob as a fraction of the frame area (must not be below min-area)", 0.0, 1.0,
+      kDefaultMaxArea, flags);
+  properties[PROP_MIN_FILL] = g_param_spec_double(
+      "min-fill", "Minimum fill",
+      "Smallest ratio of a blob's area to its bounding box (an ellipse fills 0.785)", 0.0, 1.0,
+      kDefaultMinFill, flags);
+  properties[PROP_MAX_BLOBS] = g_param_spec_uint("max-blobs", "Maximum blobs",
+                                                 "Most blobs reported per frame, largest first", 0,
+                                                 GST_DIVER_META_MAX_BLOBS, kDefaultMaxBlobs, flags);
+  properties[PROP_CALIBRATION_PERCENTILE] = g_param_spec_double(
+      "calibration-percentile", "Calibration percentile",
+      "calibrate learns each range from this quantile to its complement (0.05: 5th to 95th "
+      "percentile), then widens it a little",
+      0.0, 0.49, kDefaultPercentile, flags);
+  properties[PROP_EXPORT_MASK] = g_param_spec_boolean(
+      "export-mask", "Export mask",
+      "Attach the cleaned colour mask (half resolution, 0/255) to the meta for diveroverlay",
+      kDefaultExportMask, flags);
+  properties[PROP_POST_MESSAGES] = g_param_spec_boolean(
+      "post-messages", "Post messages", "Post a 'colorblob' element message for each frame",
+      kDefaultPostMessages, flags);
+  g_object_class_install_properties(gobject_class, N_PROPERTIES, properties);
+
+  /**
+   * GstColorBlob::calibrate:
+   * @colorblob: the element
+   * @x: left of the region, frame pixels
+   * @y: top of the region
+   * @w: width of the region
+   * @h: height of the region
+   *
+   * Learns the HSV box from the region of the next frame (robust percentiles, after white
+   * balance) and selects the custom preset; the learnt values are then readable as the
+   * hue/saturation/value properties (notify is emitted) and a `colorblob-calibrated`
+   * element message is posted.
+   *
+   * Returns: TRUE when the request was accepted (a non-empty region)
+   */
+  signals[SIGNAL_CALIBRATE] = g_signal_new_class_handler(
+      "calibrate", G_TYPE_FROM_CLASS(klass), GSignalFlags(G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION),
+      G_CALLBACK(gst_color_blob_calibrate), nullptr, nullptr, nullptr, G_TYPE_BOOLEAN, 4,
+      G_TYPE_INT, G_TYPE_INT, G_TYPE_INT, G_TYPE_INT);
+
+  gst_element_class_set_static_metadata(
+      element_class, "Colour blob tracker", "Filter/Analyzer/Video",
+      "Finds regions of the flipper colour (HSV thresholds after underwater white balance) "
+      "and attaches them as GstDiverMeta blobs",
+      "gst-divertrack developers");
+  gst_element_class_add_static_pad_template(element_class, &sink_template);
+  gst_element_class_add_static_pad_template(element_class, &src_template);
+
+  trans_class->passthrough_on_same_caps = FALSE;
+  trans_class->transform_ip_on_passthrough = FALSE;
+  trans_class->set_caps = GST_DEBUG_FUNCPTR(gst_color_blob_set_caps);
+  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_color_blob_transform_ip);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_color_blob_sink_event);
+  trans_class->start = GST_DEBUG_FUNCPTR(gst_color_blob_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR(gst_color_blob_stop);
+
+  gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_PRESET, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_WHITE_BALANCE, GstPluginAPIFlags(0));
+  GST_DEBUG_CATEGORY_INIT(gst_color_blob_debug, "colorblob", 0, "Colour blob tracker");
+}
+
+static void gst_color_blob_init(GstColorBlob *self) {
+  new (&self->settings) Settings();
+  self->state = new State();
+  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
+  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), FALSE);
+}

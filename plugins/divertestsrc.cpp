@@ -1,0 +1,700 @@
+// divertestsrc: renders divertrack::DiveScene frames and attaches their ground truth as the
+// truth section of GstDiverMeta. Timestamps, live mode, seeking and allocation follow
+// videotestsrc (gst-plugins-base 1.22).
+//
+// Property precedence: setting `scenario` loads that scenario's bundle into the scene
+// properties (diver, lateral, turning, glide, exit, distance, distance-swing, backdrop, depth,
+// turbidity and the distractor switches); properties set after it override single values.
+// seed, kick-frequency, kick-jitter and fin-color are never touched by `scenario`.
+#include "divertestsrc.h"
+
+#include <gst/video/video.h>
+
+#include <new>
+
+#include "dive_scene.h"
+#include "gstdivermeta.h"
+
+GST_DEBUG_CATEGORY_STATIC(gst_diver_test_src_debug);
+#define GST_CAT_DEFAULT gst_diver_test_src_debug
+
+namespace {
+
+constexpr int kDefaultWidth = 720, kDefaultHeight = 480;
+constexpr int kDefaultFpsN = 30000, kDefaultFpsD = 1001;
+constexpr divertrack::Scenario kDefaultScenario = divertrack::Scenario::kOpenWater;
+
+// What the properties set. Read and written under the object lock; copied once per frame.
+struct Settings {
+  divertrack::Scenario scenario = kDefaultScenario;
+  divertrack::SceneConfig scene = divertrack::ScenarioConfig(kDefaultScenario);
+};
+
+// What the caps and the stream create. Rebuilt on caps, reset in start/stop and on seek.
+struct State {
+  GstVideoInfo info;
+  bool have_info = false;
+  divertrack::DiveScene scene;
+  divertrack::ImageOut out;
+  gint64 n_frames = 0;          // frames since the last caps or seek
+  gint64 accum_frames = 0;      // frames before the last caps change
+  GstClockTime running_time = 0;
+  GstClockTime accum_rtime = 0;
+  bool warned_nyquist = false;
+};
+
+}  // namespace
+
+struct _GstDiverTestSrc {
+  GstPushSrc parent;
+  Settings settings;
+  State *state;
+};
+
+enum {
+  PROP_0,
+  PROP_SEED,
+  PROP_SCENARIO,
+  PROP_KICK_FREQUENCY,
+  PROP_KICK_JITTER,
+  PROP_FIN_COLOR,
+  PROP_DIVER,
+  PROP_LATERAL,
+  PROP_TURNING,
+  PROP_GLIDE,
+  PROP_EXIT,
+  PROP_DISTANCE,
+  PROP_DISTANCE_SWING,
+  PROP_BACKDROP,
+  PROP_DEPTH,
+  PROP_TURBIDITY,
+  PROP_CORAL,
+  PROP_PLANT,
+  PROP_PLANT_FREQUENCY,
+  PROP_FISH,
+  PROP_SURGE,
+  PROP_SURGE_FREQUENCY,
+  PROP_FLICKER,
+  PROP_SNOW,
+  PROP_CAUSTICS,
+  PROP_NOISE,
+  PROP_BLOCKING,
+  PROP_IS_LIVE,
+};
+
+#define gst_diver_test_src_parent_class parent_class
+G_DEFINE_TYPE(GstDiverTestSrc, gst_diver_test_src, GST_TYPE_PUSH_SRC);
+GST_ELEMENT_REGISTER_DEFINE(divertestsrc, "divertestsrc", GST_RANK_NONE,
+                            GST_TYPE_DIVER_TEST_SRC);
+
+#define DIVERTESTSRC_FORMATS "{ I420, NV12, YV12, RGB, BGR, RGBx, BGRx, xRGB, xBGR, GRAY8 }"
+
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
+    "src", GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS("video/x-raw, format = (string) " DIVERTESTSRC_FORMATS
+                    ", width = (int) [ 16, 32767 ], height = (int) [ 16, 32767 ], "
+                    "framerate = (fraction) [ 1/1000, 1000/1 ]"));
+
+GType gst_diver_test_src_scenario_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::Scenario::kOpenWater), "Open water, diver swimming away", "open-water"},
+      {int(divertrack::Scenario::kPool), "Clear pool over tiles, strong caustics", "pool"},
+      {int(divertrack::Scenario::kReef), "Reef: fin-coloured sponges, swaying plant, turning",
+       "reef"},
+      {int(divertrack::Scenario::kSurge), "Camera surge, flicker, plant", "surge"},
+      {int(divertrack::Scenario::kGlide), "Kicking pauses for seconds", "glide"},
+      {int(divertrack::Scenario::kLateral), "Diver crossing side-on", "lateral"},
+      {int(divertrack::Scenario::kExit), "Diver leaves the view and comes back", "exit"},
+      {int(divertrack::Scenario::kEmpty), "No diver, every distractor", "empty"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcScenario", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+GType gst_diver_test_src_fin_color_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::FinColor::kYellow), "Yellow (#F2D21E)", "yellow"},
+      {int(divertrack::FinColor::kOrange), "Orange (#F0641E)", "orange"},
+      {int(divertrack::FinColor::kBlue), "Blue (#1E50C8)", "blue"},
+      {int(divertrack::FinColor::kBlack), "Black (#1C1C1E)", "black"},
+      {int(divertrack::FinColor::kWhite), "White (#EBEBE6)", "white"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcFinColor", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+GType gst_diver_test_src_backdrop_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::Backdrop::kOpenWater), "Blue water over a sandy floor", "open-water"},
+      {int(divertrack::Backdrop::kPool), "Tiled pool with lane lines", "pool"},
+      {int(divertrack::Backdrop::kReef), "Reef rubble, rocks and corals", "reef"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcBackdrop", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+static void gst_diver_test_src_set_property(GObject *object, guint prop_id, const GValue *value,
+                                            GParamSpec *pspec) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(object);
+  if (prop_id == PROP_IS_LIVE) {
+    // Takes the object lock itself.
+    gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
+    return;
+  }
+  divertrack::SceneConfig &c = self->settings.scene;
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_SEED: c.seed = g_value_get_uint(value); break;
+    case PROP_SCENARIO:
+      self->settings.scenario = divertrack::Scenario(g_value_get_enum(value));
+      divertrack::ApplyScenario(self->settings.scenario, &c);
+      break;
+    case PROP_KICK_FREQUENCY: c.kick_frequency = g_value_get_double(value); break;
+    case PROP_KICK_JITTER: c.kick_jitter = g_value_get_double(value); break;
+    case PROP_FIN_COLOR: c.fin_color = divertrack::FinColor(g_value_get_enum(value)); break;
+    case PROP_DIVER: c.diver = g_value_get_boolean(value); break;
+    case PROP_LATERAL: c.lateral = g_value_get_boolean(value); break;
+    case PROP_TURNING: c.turning = g_value_get_boolean(value); break;
+    case PROP_GLIDE: c.glide = g_value_get_boolean(value); break;
+    case PROP_EXIT: c.exit = g_value_get_boolean(value); break;
+    case PROP_DISTANCE: c.distance = g_value_get_double(value); break;
+    case PROP_DISTANCE_SWING: c.distance_swing = g_value_get_double(value); break;
+    case PROP_BACKDROP: c.backdrop = divertrack::Backdrop(g_value_get_enum(value)); break;
+    case PROP_DEPTH: c.depth = g_value_get_double(value); break;
+    case PROP_TURBIDITY: c.turbidity = g_value_get_double(value); break;
+    case PROP_CORAL: c.coral = g_value_get_boolean(value); break;
+    case PROP_PLANT: c.plant = g_value_get_boolean(value); break;
+    case PROP_PLANT_FREQUENCY: c.plant_frequency = g_value_get_double(value); break;
+    case PROP_FISH: c.fish = g_value_get_boolean(value); break;
+    case PROP_SURGE: c.surge = g_value_get_boolean(value); break;
+    case PROP_SURGE_FREQUENCY: c.surge_frequency = g_value_get_double(value); break;
+    case PROP_FLICKER: c.flicker = g_value_get_boolean(value); break;
+    case PROP_SNOW: c.snow = g_value_get_boolean(value); break;
+    case PROP_CAUSTICS: c.caustics = g_value_get_boolean(value); break;
+    case PROP_NOISE: c.noise = g_value_get_boolean(value); break;
+    case PROP_BLOCKING: c.blocking = g_value_get_boolean(value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GValue *value,
+                                            GParamSpec *pspec) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(object);
+  if (prop_id == PROP_IS_LIVE) {
+    g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
+    return;
+  }
+  const divertrack::SceneConfig &c = self->settings.scene;
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_SEED: g_value_set_uint(value, c.seed); break;
+    case PROP_SCENARIO: g_value_set_enum(value, int(self->settings.scenario)); break;
+    case PROP_KICK_FREQUENCY: g_value_set_double(value, c.kick_frequency); break;
+    case PROP_KICK_JITTER: g_value_set_double(value, c.kick_jitter); break;
+    case PROP_FIN_COLOR: g_value_set_enum(value, int(c.fin_color)); break;
+    case PROP_DIVER: g_value_set_boolean(value, c.diver); break;
+    case PROP_LATERAL: g_value_set_boolean(value, c.lateral); break;
+    case PROP_TURNING: g_value_set_boolean(value, c.turning); break;
+    case PROP_GLIDE: g_value_set_boolean(value, c.glide); break;
+    case PROP_EXIT: g_value_set_boolean(value, c.exit); break;
+    case PROP_DISTANCE: g_value_set_double(value, c.distance); break;
+    case PROP_DISTANCE_SWING: g_value_set_double(value, c.distance_swing); break;
+    case PROP_BACKDROP: g_value_set_enum(value, int(c.backdrop)); break;
+    case PROP_DEPTH: g_value_set_double(value, c.depth); break;
+    case PROP_TURBIDITY: g_value_set_double(value, c.turbidity); break;
+    case PROP_CORAL: g_value_set_boolean(value, c.coral); break;
+    case PROP_PLANT: g_value_set_boolean(value, c.plant); break;
+    case PROP_PLANT_FREQUENCY: g_value_set_double(value, c.plant_frequency); break;
+    case PROP_FISH: g_value_set_boolean(value, c.fish); break;
+    case PROP_SURGE: g_value_set_boolean(value, c.surge); break;
+    case PROP_SURGE_FREQUENCY: g_value_set_double(value, c.surge_frequency); break;
+    case PROP_FLICKER: g_value_set_boolean(value, c.flicker); break;
+    case PROP_SNOW: g_value_set_boolean(value, c.snow); break;
+    case PROP_CAUSTICS: g_value_set_boolean(value, c.caustics); break;
+    case PROP_NOISE: g_value_set_boolean(value, c.noise); break;
+    case PROP_BLOCKING: g_value_set_boolean(value, c.blocking); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static GstCaps *gst_diver_test_src_fixate(GstBaseSrc *bsrc, GstCaps *caps) {
+  caps = gst_caps_make_writable(caps);
+  caps = gst_caps_truncate(caps);
+  GstStructure *s = gst_caps_get_structure(caps, 0);
+  gst_structure_fixate_field_nearest_int(s, "width", kDefaultWidth);
+  gst_structure_fixate_field_nearest_int(s, "height", kDefaultHeight);
+  gst_structure_fixate_field_nearest_fraction(s, "framerate", kDefaultFpsN, kDefaultFpsD);
+  gst_structure_fixate_field_string(s, "format", "I420");
+  if (gst_structure_has_field(s, "pixel-aspect-ratio"))
+    gst_structure_fixate_field_nearest_fraction(s, "pixel-aspect-ratio", 1, 1);
+  if (gst_structure_has_field(s, "interlace-mode"))
+    gst_structure_fixate_field_string(s, "interlace-mode", "progressive");
+  return GST_BASE_SRC_CLASS(parent_class)->fixate(bsrc, caps);
+}
+
+static bool output_format(GstVideoFormat f, divertrack::PixelFormat *out) {
+  using divertrack::PixelFormat;
+  switch (f) {
+    case GST_VIDEO_FORMAT_I420: *out = PixelFormat::kI420; return true;
+    case GST_VIDEO_FORMAT_YV12: *out = PixelFormat::kYV12; return true;
+    case GST_VIDEO_FORMAT_NV12: *out = PixelFormat::kNV12; return true;
+    case GST_VIDEO_FORMAT_RGB: *out = PixelFormat::kRGB; return true;
+    case GST_VIDEO_FORMAT_BGR: *out = PixelFormat::kBGR; return true;
+    case GST_VIDEO_FORMAT_RGBx: *out = PixelFormat::kRGBx; return true;
+    case GST_VIDEO_FORMAT_BGRx: *out = PixelFormat::kBGRx; return true;
+    case GST_VIDEO_FORMAT_xRGB: *out = PixelFormat::kxRGB; return true;
+    case GST_VIDEO_FORMAT_xBGR: *out = PixelFormat::kxBGR; return true;
+    case GST_VIDEO_FORMAT_GRAY8: *out = PixelFormat::kGray8; return true;
+    default: return false;
+  }
+}
+
+static gboolean gst_diver_test_src_set_caps(GstBaseSrc *bsrc, GstCaps *caps) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  GstVideoInfo info;
+  if (!gst_video_info_from_caps(&info, caps)) {
+    GST_DEBUG_OBJECT(self, "cannot parse caps %" GST_PTR_FORMAT, caps);
+    return FALSE;
+  }
+  divertrack::PixelFormat format;
+  if (!output_format(GST_VIDEO_INFO_FORMAT(&info), &format)) return FALSE;
+  State *state = self->state;
+  GST_OBJECT_LOCK(self);
+  state->info = info;
+  state->have_info = true;
+  state->out.format = format;
+  state->out.width = GST_VIDEO_INFO_WIDTH(&info);
+  state->out.height = GST_VIDEO_INFO_HEIGHT(&info);
+  state->out.matrix = info.colorimetry.matrix == GST_VIDEO_COLOR_MATRIX_BT709
+                          ? divertrack::YuvMatrix::kBt709
+                          : divertrack::YuvMatrix::kBt601;
+  // As videotestsrc: a new format starts a new run of frames, time keeps going.
+  state->accum_rtime += state->running_time;
+  state->accum_frames += state->n_frames;
+  state->running_time = 0;
+  state->n_frames = 0;
+  state->warned_nyquist = false;
+  GST_OBJECT_UNLOCK(self);
+  GST_DEBUG_OBJECT(self, "%dx%d %s at %d/%d", info.width, info.height,
+                   gst_video_format_to_string(GST_VIDEO_INFO_FORMAT(&info)), info.fps_n,
+                   info.fps_d);
+  return TRUE;
+}
+
+static gboolean gst_diver_test_src_decide_allocation(GstBaseSrc *bsrc, GstQuery *query) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  GstBufferPool *pool = nullptr;
+  guint size, min, max;
+  gboolean update;
+  const guint frame_size = guint(GST_VIDEO_INFO_SIZE(&self->state->info));
+  if (gst_query_get_n_allocation_pools(query) > 0) {
+    gst_query_parse_nth_allocation_pool(query, 0, &pool, &size, &min, &max);
+    size = MAX(size, frame_size);
+    update = TRUE;
+  } else {
+    size = frame_size;
+    min = max = 0;
+    update = FALSE;
+  }
+  if (pool == nullptr) pool = gst_video_buffer_pool_new();
+  GstStructure *config = gst_buffer_pool_get_config(pool);
+  GstCaps *caps = nullptr;
+  gst_query_parse_allocation(query, &caps, nullptr);
+  if (caps) gst_buffer_pool_config_set_params(config, caps, size, min, max);
+  if (gst_query_find_allocation_meta(query, GST_VIDEO_META_API_TYPE, nullptr)) {
+    gst_buffer_pool_config_add_option(config, GST_BUFFER_POOL_OPTION_VIDEO_META);
+    if (gst_buffer_pool_has_option(pool, GST_BUFFER_POOL_OPTION_VIDEO_ALIGNMENT))
+      gst_buffer_pool_config_add_option(config, GST_BUFFER_POOL_OPTION_VIDEO_ALIGNMENT);
+  }
+  gst_buffer_pool_set_config(pool, config);
+  if (update)
+    gst_query_set_nth_allocation_pool(query, 0, pool, size, min, max);
+  else
+    gst_query_add_allocation_pool(query, pool, size, min, max);
+  gst_object_unref(pool);
+  return GST_BASE_SRC_CLASS(parent_class)->decide_allocation(bsrc, query);
+}
+
+static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  State *state = self->state;
+  switch (GST_QUERY_TYPE(query)) {
+    case GST_QUERY_CONVERT: {
+      GstFormat src_fmt, dest_fmt;
+      gint64 src_val, dest_val;
+      gst_query_parse_convert(query, &src_fmt, &src_val, &dest_fmt, &dest_val);
+      GST_OBJECT_LOCK(self);
+      const gboolean res =
+          gst_video_info_convert(&state->info, src_fmt, src_val, dest_fmt, &dest_val);
+      GST_OBJECT_UNLOCK(self);
+      gst_query_set_convert(query, src_fmt, src_val, dest_fmt, dest_val);
+      return res;
+    }
+    case GST_QUERY_LATENCY: {
+      GST_OBJECT_LOCK(self);
+      const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+      GST_OBJECT_UNLOCK(self);
+      if (fps_n <= 0) return FALSE;
+      // One frame: a live source has rendered the frame only by its end time.
+      const GstClockTime latency = gst_util_uint64_scale(GST_SECOND, fps_d, fps_n);
+      gst_query_set_latency(query, gst_base_src_is_live(bsrc), latency, GST_CLOCK_TIME_NONE);
+      return TRUE;
+    }
+    case GST_QUERY_DURATION: {
+      GstFormat format;
+      gst_query_parse_duration(query, &format, nullptr);
+      if (bsrc->num_buffers != -1 && format == GST_FORMAT_TIME) {
+        GST_OBJECT_LOCK(self);
+        const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+        GST_OBJECT_UNLOCK(self);
+        if (fps_n > 0) {
+          gst_query_set_duration(
+              query, GST_FORMAT_TIME,
+              gst_util_uint64_scale_int_round(bsrc->num_buffers * GST_SECOND, fps_d, fps_n));
+          return TRUE;
+        }
+      }
+      break;
+    }
+    default: break;
+  }
+  return GST_BASE_SRC_CLASS(parent_class)->query(bsrc, query);
+}
+
+static void gst_diver_test_src_get_times(GstBaseSrc *bsrc, GstBuffer *buffer,
+                                         GstClockTime *start, GstClockTime *end) {
+  // Live: the base class waits for each buffer's running time on the clock.
+  if (gst_base_src_is_live(bsrc)) {
+    const GstClockTime ts = GST_BUFFER_PTS(buffer);
+    if (GST_CLOCK_TIME_IS_VALID(ts)) {
+      const GstClockTime dur = GST_BUFFER_DURATION(buffer);
+      if (GST_CLOCK_TIME_IS_VALID(dur)) *end = ts + dur;
+      *start = ts;
+    }
+  } else {
+    *start = GST_CLOCK_TIME_NONE;
+    *end = GST_CLOCK_TIME_NONE;
+  }
+}
+
+static gboolean gst_diver_test_src_is_seekable(GstBaseSrc *bsrc) {
+  return TRUE;  // any frame can be rendered on its own
+}
+
+static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  State *state = self->state;
+  segment->time = segment->start;
+  GST_OBJECT_LOCK(self);
+  const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+  if (fps_n > 0) {
+    state->n_frames = gint64(
+        gst_util_uint64_scale(segment->position, fps_n, guint64(fps_d) * GST_SECOND));
+    state->running_time =
+        gst_util_uint64_scale(guint64(state->n_frames), guint64(fps_d) * GST_SECOND, fps_n);
+  } else {
+    state->n_frames = 0;
+    state->running_time = 0;
+  }
+  state->accum_frames = 0;
+  state->accum_rtime = 0;
+  GST_OBJECT_UNLOCK(self);
+  return TRUE;
+}
+
+static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(psrc);
+  State *state = self->state;
+
+  GST_OBJECT_LOCK(self);
+  if (!state->have_info) {
+    GST_OBJECT_UNLOCK(self);
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  const divertrack::SceneConfig config = self->settings.scene;
+  const GstClockTime pts = state->accum_rtime + state->running_time;
+  const gint64 frame_index = state->accum_frames + state->n_frames;
+  const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+  GST_OBJECT_UNLOCK(self);
+
+  const double nyquist = 0.5 * double(fps_n) / fps_d;
+  if (!state->warned_nyquist &&
+      (config.kick_frequency >= nyquist || (config.plant && config.plant_frequency >= nyquist))) {
+    state->warned_nyquist = true;
+    GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS, ("Scene frequency above the Nyquist frequency"),
+                        ("kick-frequency %.3f Hz / plant-frequency %.3f Hz at %d/%d fps "
+                         "(Nyquist %.3f Hz): the motion will alias",
+                         config.kick_frequency, config.plant_frequency, fps_n, fps_d, nyquist));
+  }
+
+  // Rebuilds the static background only when a property or the size changed.
+  if (!state->scene.Configure(config, state->out.width, state->out.height, fps_n, fps_d)) {
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("Frame too small for a dive scene"),
+                      ("%dx%d", state->out.width, state->out.height));
+    return GST_FLOW_ERROR;
+  }
+
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &state->info, buffer, GST_MAP_WRITE)) {
+    GST_ELEMENT_ERROR(self, RESOURCE, WRITE, ("Cannot map the output buffer"),
+                      ("gst_video_frame_map failed for %" GST_PTR_FORMAT, buffer));
+    return GST_FLOW_ERROR;
+  }
+  divertrack::ImageOut out = state->out;
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES(&frame) && i < 3; ++i) {
+    out.data[i] = static_cast<uint8_t *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, i));
+    out.stride[i] = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, i);
+  }
+  const divertrack::SceneTruth truth = state->scene.Render(frame_index, out);
+  gst_video_frame_unmap(&frame);
+
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(buffer);
+  if (!meta) meta = gst_buffer_add_diver_meta(buffer);
+  GstDiverTruth t = {};
+  t.diver = {truth.diver.x, truth.diver.y, truth.diver.width, truth.diver.height};
+  t.fins = {truth.fins.x, truth.fins.y, truth.fins.width, truth.fins.height};
+  t.kicking = truth.kicking;
+  t.visible = truth.visible;
+  gst_diver_meta_set_truth(meta, &t);
+
+  GST_BUFFER_PTS(buffer) = pts;
+  GST_BUFFER_DTS(buffer) = GST_CLOCK_TIME_NONE;
+  GST_BUFFER_OFFSET(buffer) = guint64(frame_index);
+  GST_BUFFER_OFFSET_END(buffer) = guint64(frame_index) + 1;
+
+  GST_OBJECT_LOCK(self);
+  state->n_frames++;
+  const GstClockTime next = gst_util_uint64_scale(guint64(state->n_frames),
+                                                  guint64(fps_d) * GST_SECOND, guint64(fps_n));
+  GST_BUFFER_DURATION(buffer) = next - state->running_time;
+  state->running_time = next;
+  GST_OBJECT_UNLOCK(self);
+
+  GST_LOG_OBJECT(self, "frame %" G_GINT64_FORMAT " pts %" GST_TIME_FORMAT " visible %d kicking %d",
+                 frame_index, GST_TIME_ARGS(pts), truth.visible, truth.kicking);
+  return GST_FLOW_OK;
+}
+
+static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  GST_OBJECT_LOCK(self);
+  State *state = self->state;
+  state->n_frames = state->accum_frames = 0;
+  state->running_time = state->accum_rtime = 0;
+  state->have_info = false;
+  gst_video_info_init(&state->info);
+  GST_OBJECT_UNLOCK(self);
+  return TRUE;
+}
+
+static gboolean gst_diver_test_src_stop(GstBaseSrc *bsrc) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  // Drop the rendered background and scratch images.
+  GST_OBJECT_LOCK(self);
+  delete self->state;
+  self->state = new State();
+  gst_video_info_init(&self->state->info);
+  GST_OBJECT_UNLOCK(self);
+  return TRUE;
+}
+
+static void gst_diver_test_src_finalize(GObject *object) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(object);
+  delete self->state;
+  self->state = nullptr;
+  self->settings.~Settings();
+  G_OBJECT_CLASS(parent_class)->finalize(object);
+}
+
+static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
+  GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseSrcClass *base_class = GST_BASE_SRC_CLASS(klass);
+  GstPushSrcClass *push_class = GST_PUSH_SRC_CLASS(klass);
+
+  gobject_class->set_property = gst_diver_test_src_set_property;
+  gobject_class->get_property = gst_diver_test_src_get_property;
+  gobject_class->finalize = gst_diver_test_src_finalize;
+
+  // Scene properties may change while playing: the next frame uses them (a change that
+  // affects the background re-renders it once, a few tens of ms).
+  const auto flags =
+      GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
+  const divertrack::SceneConfig d = divertrack::ScenarioConfig(kDefaultScenario);
+
+  g_object_class_install_property(
+      gobject_class, PROP_SEED,
+      g_param_spec_uint("seed", "Seed",
+                        "Seed of the scene: the same seed, properties, size and rate give the "
+                        "same frames",
+                        0, G_MAXUINT, d.seed, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SCENARIO,
+      g_param_spec_enum("scenario", "Scenario",
+                        "Preset bundle of the scene properties; loads them when set (properties "
+                        "set afterwards override it)",
+                        GST_TYPE_DIVER_TEST_SRC_SCENARIO, int(kDefaultScenario), flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KICK_FREQUENCY,
+      g_param_spec_double("kick-frequency", "Kick frequency",
+                          "Mean flutter-kick frequency of the fins in Hz", 0.1, 10.0,
+                          d.kick_frequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KICK_JITTER,
+      g_param_spec_double("kick-jitter", "Kick jitter",
+                          "Slow relative wander of the kick frequency (the amplitude wanders "
+                          "twice as much)",
+                          0.0, 0.5, d.kick_jitter, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FIN_COLOR,
+      g_param_spec_enum("fin-color", "Fin colour", "Colour of the fin blades (as painted)",
+                        GST_TYPE_DIVER_TEST_SRC_FIN_COLOR, int(d.fin_color), flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DIVER,
+      g_param_spec_boolean("diver", "Diver", "A diver is in the scene", d.diver, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_LATERAL,
+      g_param_spec_boolean("lateral", "Lateral",
+                           "The diver crosses the view side-on, turning at the edges", d.lateral,
+                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TURNING,
+      g_param_spec_boolean("turning", "Turning",
+                           "The diver's heading wanders up to 60 degrees from straight away",
+                           d.turning, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_GLIDE,
+      g_param_spec_boolean("glide", "Glide",
+                           "Kicking pauses for 2.5-5 s every 4-9 s (fins trail, no oscillation)",
+                           d.glide, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_EXIT,
+      g_param_spec_boolean("exit", "Exit",
+                           "The diver leaves the view for 2-5 s every 5-10 s and comes back",
+                           d.exit, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DISTANCE,
+      g_param_spec_double("distance", "Distance",
+                          "Mean distance from the camera to the diver's hips in metres", 2.0,
+                          30.0, d.distance, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DISTANCE_SWING,
+      g_param_spec_double("distance-swing", "Distance swing",
+                          "Amplitude in metres of the diver's slow approach and recede (the "
+                          "diver grows and shrinks; never closer than 2 m)",
+                          0.0, 20.0, d.distance_swing, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BACKDROP,
+      g_param_spec_enum("backdrop", "Backdrop", "Water body and floor behind the diver",
+                        GST_TYPE_DIVER_TEST_SRC_BACKDROP, int(d.backdrop), flags));
+  g_object_class_install_property(
+      gobject_class, PROP_DEPTH,
+      g_param_spec_double("depth", "Depth",
+                          "Depth below the surface in metres: red is lost first, caustics "
+                          "and flicker fade",
+                          0.0, 60.0, d.depth, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TURBIDITY,
+      g_param_spec_double("turbidity", "Turbidity",
+                          "Particles in the water: contrast loss with distance and blur "
+                          "(0 clear pool, 1 murky)",
+                          0.0, 1.0, d.turbidity, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CORAL,
+      g_param_spec_boolean("coral", "Coral",
+                           "Static sponges and corals of the fin colour on the floor", d.coral,
+                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_PLANT,
+      g_param_spec_boolean("plant", "Plant",
+                           "A plant (olive/brown) swaying at plant-frequency", d.plant, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_PLANT_FREQUENCY,
+      g_param_spec_double("plant-frequency", "Plant frequency",
+                          "Sway frequency of the plant in Hz (default inside the kick band)",
+                          0.05, 10.0, d.plant_frequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FISH,
+      g_param_spec_boolean("fish", "Fish", "Fish crossing at various distances", d.fish, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SURGE,
+      g_param_spec_boolean("surge", "Surge",
+                           "Camera surge: the whole view bobs at surge-frequency", d.surge,
+                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SURGE_FREQUENCY,
+      g_param_spec_double("surge-frequency", "Surge frequency",
+                          "Frequency of the camera surge in Hz (swell: 0.2-0.6)", 0.05, 2.0,
+                          d.surge_frequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FLICKER,
+      g_param_spec_boolean("flicker", "Flicker",
+                           "Lighting flicker (sunlight through waves), 0.5-3 Hz", d.flicker,
+                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SNOW,
+      g_param_spec_boolean("snow", "Marine snow", "Drifting particles", d.snow, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CAUSTICS,
+      g_param_spec_boolean("caustics", "Caustics",
+                           "Moving bright ripples on lit surfaces (fade with depth)", d.caustics,
+                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_NOISE,
+      g_param_spec_boolean("noise", "Noise", "Sensor noise", d.noise, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BLOCKING,
+      g_param_spec_boolean("blocking", "Blocking", "Codec-like 8x8 blocking artefacts",
+                           d.blocking, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_IS_LIVE,
+      g_param_spec_boolean("is-live", "Is live",
+                           "Act as a live source: buffers are pushed at their clock time",
+                           FALSE, GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
+
+  gst_element_class_set_static_metadata(
+      element_class, "Diver test source", "Source/Video",
+      "Deterministic synthetic underwater scenes of a kicking scuba diver, with ground truth "
+      "in GstDiverMeta",
+      "gst-divertrack developers");
+  gst_element_class_add_static_pad_template(element_class, &src_template);
+
+  base_class->set_caps = GST_DEBUG_FUNCPTR(gst_diver_test_src_set_caps);
+  base_class->fixate = GST_DEBUG_FUNCPTR(gst_diver_test_src_fixate);
+  base_class->decide_allocation = GST_DEBUG_FUNCPTR(gst_diver_test_src_decide_allocation);
+  base_class->query = GST_DEBUG_FUNCPTR(gst_diver_test_src_query);
+  base_class->get_times = GST_DEBUG_FUNCPTR(gst_diver_test_src_get_times);
+  base_class->is_seekable = GST_DEBUG_FUNCPTR(gst_diver_test_src_is_seekable);
+  base_class->do_seek = GST_DEBUG_FUNCPTR(gst_diver_test_src_do_seek);
+  base_class->start = GST_DEBUG_FUNCPTR(gst_diver_test_src_start);
+  base_class->stop = GST_DEBUG_FUNCPTR(gst_diver_test_src_stop);
+  push_class->fill = GST_DEBUG_FUNCPTR(gst_diver_test_src_fill);
+
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_SCENARIO, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_FIN_COLOR, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_BACKDROP, GstPluginAPIFlags(0));
+
+  GST_DEBUG_CATEGORY_INIT(gst_diver_test_src_debug, "divertestsrc", 0, "Diver test source");
+}
+
+static void gst_diver_test_src_init(GstDiverTestSrc *self) {
+  new (&self->settings) Settings();
+  self->state = new State();
+  gst_video_info_init(&self->state->info);
+  gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
+  gst_base_src_set_live(GST_BASE_SRC(self), FALSE);
+}

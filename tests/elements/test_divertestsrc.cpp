@@ -1,0 +1,297 @@
+// divertestsrc through GstHarness: caps negotiation per format, default fixation,
+// num-buffers, timestamps, truth meta on every buffer, determinism, properties and scenarios.
+#include <gst/check/gstcheck.h>
+#include <gst/check/gstharness.h>
+#include <gst/video/video.h>
+
+#include <string>
+#include <vector>
+
+#include "gstdivermeta.h"
+
+namespace {
+
+// A harness around "divertestsrc <properties>" whose sink pad accepts `caps`.
+GstHarness *NewSource(const char *launch, const char *caps) {
+  GstHarness *h = gst_harness_new_parse(launch);
+  gst_harness_set_sink_caps_str(h, caps);
+  gst_harness_play(h);
+  return h;
+}
+
+std::vector<guint8> Bytes(GstBuffer *buf) {
+  GstMapInfo map;
+  fail_unless(gst_buffer_map(buf, &map, GST_MAP_READ));
+  std::vector<guint8> v(map.data, map.data + map.size);
+  gst_buffer_unmap(buf, &map);
+  return v;
+}
+
+}  // namespace
+
+GST_START_TEST(test_default_caps_are_720x480_i420_ntsc_rate) {
+  GstHarness *h = gst_harness_new("divertestsrc");
+  gst_harness_set_sink_caps_str(h, "video/x-raw");
+  gst_harness_play(h);
+  GstBuffer *buf = gst_harness_pull(h);
+  fail_unless(buf != NULL);
+  GstCaps *caps = gst_pad_get_current_caps(h->sinkpad);
+  GstVideoInfo info;
+  fail_unless(gst_video_info_from_caps(&info, caps));
+  fail_unless_equals_int(GST_VIDEO_INFO_WIDTH(&info), 720);
+  fail_unless_equals_int(GST_VIDEO_INFO_HEIGHT(&info), 480);
+  fail_unless_equals_int(GST_VIDEO_INFO_FPS_N(&info), 30000);
+  fail_unless_equals_int(GST_VIDEO_INFO_FPS_D(&info), 1001);
+  fail_unless_equals_string(gst_video_format_to_string(GST_VIDEO_INFO_FORMAT(&info)), "I420");
+  fail_unless(gst_buffer_get_size(buf) >= GST_VIDEO_INFO_SIZE(&info));
+  gst_caps_unref(caps);
+  gst_buffer_unref(buf);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_every_format_negotiates_with_truth) {
+  const char *formats[] = {"I420", "NV12", "YV12", "RGB", "BGR", "RGBx", "BGRx", "xRGB", "xBGR",
+                           "GRAY8"};
+  for (const char *format : formats) {
+    GstHarness *h = gst_harness_new("divertestsrc");
+    const std::string caps = std::string("video/x-raw,format=") + format +
+                             ",width=161,height=97,framerate=25/1";
+    gst_harness_set_sink_caps_str(h, caps.c_str());
+    gst_harness_play(h);
+    GstBuffer *buf = gst_harness_pull(h);
+    fail_unless(buf != NULL, "%s", format);
+    GstCaps *cur = gst_pad_get_current_caps(h->sinkpad);
+    GstVideoInfo info;
+    fail_unless(gst_video_info_from_caps(&info, cur));
+    fail_unless_equals_string(gst_video_format_to_string(GST_VIDEO_INFO_FORMAT(&info)), format);
+    fail_unless_equals_int(GST_VIDEO_INFO_WIDTH(&info), 161);
+    GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
+    fail_unless(meta != NULL, "%s", format);
+    fail_unless(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_TRUTH));
+    // The picture is not blank: some variation in the first plane.
+    GstVideoFrame frame;
+    fail_unless(gst_video_frame_map(&frame, &info, buf, GST_MAP_READ));
+    const guint8 *p = static_cast<const guint8 *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0));
+    const int stride = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0);
+    int lo = 255, hi = 0;
+    for (int y = 0; y < 97; ++y)
+      for (int x = 0; x < 161; ++x) {
+        lo = MIN(lo, p[y * stride + x]);
+        hi = MAX(hi, p[y * stride + x]);
+      }
+    fail_unless(hi - lo > 20, "%s: flat picture %d..%d", format, lo, hi);
+    gst_video_frame_unmap(&frame);
+    gst_caps_unref(cur);
+    gst_buffer_unref(buf);
+    gst_harness_teardown(h);
+  }
+}
+GST_END_TEST;
+
+GST_START_TEST(test_num_buffers_timestamps_and_truth) {
+  GstHarness *h = NewSource(
+      "divertestsrc num-buffers=12", "video/x-raw,width=320,height=240,framerate=30000/1001");
+  const GstClockTime frame_ns = gst_util_uint64_scale(GST_SECOND, 1001, 30000);
+  for (int i = 0; i < 12; ++i) {
+    GstBuffer *buf = gst_harness_pull(h);
+    fail_unless(buf != NULL);
+    fail_unless_equals_uint64(GST_BUFFER_PTS(buf),
+                              gst_util_uint64_scale(i, GST_SECOND * 1001, 30000));
+    fail_unless(GST_BUFFER_DURATION(buf) == frame_ns || GST_BUFFER_DURATION(buf) == frame_ns + 1);
+    fail_unless_equals_uint64(GST_BUFFER_OFFSET(buf), i);
+    GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
+    fail_unless(meta != NULL);
+    const GstDiverTruth *t = gst_diver_meta_get_truth(meta);
+    fail_unless(t != NULL);
+    fail_unless(t->visible);
+    fail_unless(t->diver.w > 0 && t->diver.h > 0);
+    fail_unless(t->diver.x >= 0 && t->diver.x + t->diver.w <= 320);
+    fail_unless(t->diver.y >= 0 && t->diver.y + t->diver.h <= 240);
+    fail_unless(t->fins.x >= t->diver.x && t->fins.x + t->fins.w <= t->diver.x + t->diver.w);
+    gst_buffer_unref(buf);
+  }
+  // Then EOS.
+  GstEvent *ev;
+  gboolean eos = FALSE;
+  while ((ev = gst_harness_pull_event(h)) != NULL) {
+    eos |= GST_EVENT_TYPE(ev) == GST_EVENT_EOS;
+    gst_event_unref(ev);
+  }
+  fail_unless(eos);
+  fail_unless_equals_int(gst_harness_buffers_in_queue(h), 0);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_same_seed_same_frames) {
+  const char *launch =
+      "divertestsrc seed=%u scenario=reef";
+  std::vector<std::vector<guint8>> runs[3];
+  const guint seeds[3] = {5, 5, 6};
+  for (int r = 0; r < 3; ++r) {
+    gchar *l = g_strdup_printf(launch, seeds[r]);
+    GstHarness *h = NewSource(l, "video/x-raw,format=I420,width=160,height=120");
+    g_free(l);
+    for (int i = 0; i < 3; ++i) {
+      GstBuffer *buf = gst_harness_pull(h);
+      runs[r].push_back(Bytes(buf));
+      gst_buffer_unref(buf);
+    }
+    gst_harness_teardown(h);
+  }
+  fail_unless(runs[0] == runs[1]);
+  fail_unless(runs[0] != runs[2]);
+  fail_unless(runs[0][0] != runs[0][1]);  // the scene moves
+}
+GST_END_TEST;
+
+GST_START_TEST(test_empty_scenario_has_no_diver) {
+  GstHarness *h = NewSource(
+      "divertestsrc scenario=empty num-buffers=5", "video/x-raw,width=160,height=120");
+  for (int i = 0; i < 5; ++i) {
+    GstBuffer *buf = gst_harness_pull(h);
+    const GstDiverTruth *t = gst_diver_meta_get_truth(gst_buffer_get_diver_meta(buf));
+    fail_unless(t != NULL);
+    fail_if(t->visible);
+    fail_if(t->kicking);
+    fail_unless_equals_int(t->diver.w, 0);
+    gst_buffer_unref(buf);
+  }
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_scenario_loads_bundle_and_later_properties_override) {
+  GstElement *e = gst_element_factory_make("divertestsrc", NULL);
+  fail_unless(e != NULL);
+  gboolean coral, plant, fish, diver, surge;
+  gint scenario;
+  g_object_get(e, "coral", &coral, "diver", &diver, "scenario", &scenario, NULL);
+  fail_if(coral);
+  fail_unless(diver);
+  fail_unless_equals_int(scenario, 0);
+
+  gst_util_set_object_arg(G_OBJECT(e), "scenario", "reef");
+  g_object_get(e, "coral", &coral, "plant", &plant, NULL);
+  fail_unless(coral && plant);
+  g_object_set(e, "plant", FALSE, NULL);
+  g_object_get(e, "plant", &plant, "coral", &coral, NULL);
+  fail_unless(!plant && coral);
+
+  gst_util_set_object_arg(G_OBJECT(e), "scenario", "empty");
+  g_object_get(e, "diver", &diver, "surge", &surge, "fish", &fish, NULL);
+  fail_unless(!diver && surge && fish);
+
+  // Every scenario nick is registered.
+  GEnumClass *klass = G_ENUM_CLASS(g_type_class_ref(
+      G_PARAM_SPEC_VALUE_TYPE(g_object_class_find_property(G_OBJECT_GET_CLASS(e), "scenario"))));
+  const char *nicks[] = {"open-water", "pool", "reef", "surge", "glide", "lateral", "exit",
+                         "empty"};
+  for (const char *n : nicks) fail_unless(g_enum_get_value_by_nick(klass, n) != NULL, "%s", n);
+  fail_unless_equals_int(klass->n_values, 8);
+  g_type_class_unref(klass);
+  gst_object_unref(e);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_properties_round_trip) {
+  GstElement *e = gst_element_factory_make("divertestsrc", NULL);
+  g_object_set(e, "seed", 1234u, "kick-frequency", 1.7, "kick-jitter", 0.2, "distance", 6.0,
+               "distance-swing", 2.0, "depth", 20.0, "turbidity", 0.8, "plant-frequency", 1.1,
+               "surge-frequency", 0.5, "lateral", TRUE, "turning", TRUE, "glide", TRUE, "exit",
+               TRUE, "coral", TRUE, "plant", TRUE, "fish", FALSE, "surge", TRUE, "flicker", TRUE,
+               "snow", FALSE, "caustics", FALSE, "noise", FALSE, "blocking", TRUE, "is-live",
+               TRUE, NULL);
+  gst_util_set_object_arg(G_OBJECT(e), "fin-color", "orange");
+  gst_util_set_object_arg(G_OBJECT(e), "backdrop", "pool");
+  guint seed;
+  gdouble kf, kj, dist, swing, depth, tur, pf, sf;
+  gboolean lat, turn, glide, exit_, coral, plant, fish, surge, flicker, snow, caus, noise, blk,
+      live;
+  gint fin, backdrop;
+  g_object_get(e, "seed", &seed, "kick-frequency", &kf, "kick-jitter", &kj, "distance", &dist,
+               "distance-swing", &swing, "depth", &depth, "turbidity", &tur, "plant-frequency",
+               &pf, "surge-frequency", &sf, "lateral", &lat, "turning", &turn, "glide", &glide,
+               "exit", &exit_, "coral", &coral, "plant", &plant, "fish", &fish, "surge", &surge,
+               "flicker", &flicker, "snow", &snow, "caustics", &caus, "noise", &noise,
+               "blocking", &blk, "is-live", &live, "fin-color", &fin, "backdrop", &backdrop,
+               NULL);
+  fail_unless_equals_int(seed, 1234);
+  fail_unless_equals_float(kf, 1.7);
+  fail_unless_equals_float(kj, 0.2);
+  fail_unless_equals_float(dist, 6.0);
+  fail_unless_equals_float(swing, 2.0);
+  fail_unless_equals_float(depth, 20.0);
+  fail_unless_equals_float(tur, 0.8);
+  fail_unless_equals_float(pf, 1.1);
+  fail_unless_equals_float(sf, 0.5);
+  fail_unless(lat && turn && glide && exit_ && coral && plant && !fish && surge && flicker);
+  fail_unless(!snow && !caus && !noise && blk && live);
+  fail_unless_equals_int(fin, 1);       // orange
+  fail_unless_equals_int(backdrop, 1);  // pool
+  // Defaults: kick frequency inside the paper's 1-2 Hz band.
+  GstElement *d = gst_element_factory_make("divertestsrc", NULL);
+  g_object_get(d, "kick-frequency", &kf, "is-live", &live, NULL);
+  fail_unless(kf >= 1.0 && kf <= 2.0);
+  fail_if(live);
+  gst_object_unref(d);
+  gst_object_unref(e);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_properties_change_the_picture) {
+  GstHarness *h = NewSource("divertestsrc name=src", "video/x-raw,format=RGB,width=160,height=120");
+  GstBuffer *a = gst_harness_pull(h);
+  GstElement *src = gst_bin_get_by_name(GST_BIN(h->element), "src");
+  if (!src) src = GST_ELEMENT(gst_object_ref(h->element));
+  gst_util_set_object_arg(G_OBJECT(src), "fin-color", "blue");
+  g_object_set(src, "noise", FALSE, NULL);
+  GstBuffer *b = gst_harness_pull(h);
+  fail_unless(Bytes(a) != Bytes(b));
+  gst_object_unref(src);
+  gst_buffer_unref(a);
+  gst_buffer_unref(b);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_live_source_reports_latency) {
+  GstHarness *h = gst_harness_new_parse("divertestsrc is-live=true");
+  gst_harness_set_sink_caps_str(h, "video/x-raw,width=160,height=120,framerate=25/1");
+  gst_harness_play(h);
+  // The harness runs on a test clock: a live source waits for it to reach each frame.
+  fail_unless(gst_harness_crank_single_clock_wait(h));
+  GstBuffer *buf = gst_harness_pull(h);
+  fail_unless(buf != NULL);
+  gst_buffer_unref(buf);
+  GstQuery *q = gst_query_new_latency();
+  fail_unless(gst_pad_peer_query(h->sinkpad, q));
+  gboolean live;
+  GstClockTime min, max;
+  gst_query_parse_latency(q, &live, &min, &max);
+  fail_unless(live);
+  fail_unless_equals_uint64(min, GST_SECOND / 25);
+  gst_query_unref(q);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+static Suite *divertestsrc_suite(void) {
+  Suite *s = suite_create("divertestsrc");
+  TCase *tc = tcase_create("general");
+  tcase_set_timeout(tc, 300);
+  suite_add_tcase(s, tc);
+  tcase_add_test(tc, test_default_caps_are_720x480_i420_ntsc_rate);
+  tcase_add_test(tc, test_every_format_negotiates_with_truth);
+  tcase_add_test(tc, test_num_buffers_timestamps_and_truth);
+  tcase_add_test(tc, test_same_seed_same_frames);
+  tcase_add_test(tc, test_empty_scenario_has_no_diver);
+  tcase_add_test(tc, test_scenario_loads_bundle_and_later_properties_override);
+  tcase_add_test(tc, test_properties_round_trip);
+  tcase_add_test(tc, test_properties_change_the_picture);
+  tcase_add_test(tc, test_live_source_reports_latency);
+  return s;
+}
+
+GST_CHECK_MAIN(divertestsrc);
