@@ -83,6 +83,7 @@ GType gst_diver_meta_api_get_type(void) {
 
 static void gst_diver_meta_clear(GstDiverMeta *meta) {
   g_free(meta->gait_scores);
+  g_free(meta->gait_spectrum);
   g_free(meta->blob_mask);
   memset((guint8 *)meta + sizeof(GstMeta), 0, sizeof(GstDiverMeta) - sizeof(GstMeta));
 }
@@ -97,6 +98,8 @@ static void gst_diver_meta_free(GstMeta *meta, GstBuffer *buffer) {
   GstDiverMeta *dmeta = (GstDiverMeta *)meta;
   g_free(dmeta->gait_scores);
   dmeta->gait_scores = NULL;
+  g_free(dmeta->gait_spectrum);
+  dmeta->gait_spectrum = NULL;
   g_free(dmeta->blob_mask);
   dmeta->blob_mask = NULL;
 }
@@ -133,6 +136,9 @@ static void gst_diver_meta_copy_into(GstDiverMeta *dst, const GstDiverMeta *src,
          sizeof(GstDiverMeta) - sizeof(GstMeta));
   dst->gait_scores =
       src->gait_scores ? g_memdup2(src->gait_scores, n_scores * sizeof(gfloat)) : NULL;
+  dst->gait_spectrum = src->gait_spectrum
+                           ? g_memdup2(src->gait_spectrum, src->n_gait_spectrum * sizeof(gfloat))
+                           : NULL;
   dst->blob_mask = src->blob_mask ? g_memdup2(src->blob_mask,
                                               (gsize)src->blob_mask_stride * src->blob_mask_height)
                                   : NULL;
@@ -263,6 +269,50 @@ void gst_diver_meta_begin_gait(GstDiverMeta *meta) {
   meta->n_gait_candidates = 0;
   memset(&meta->gait_grid, 0, sizeof(meta->gait_grid));
   g_clear_pointer(&meta->gait_scores, g_free);
+  g_clear_pointer(&meta->gait_spectrum, g_free);
+  meta->n_gait_spectrum = 0;
+  meta->gait_spectrum_bin_hz = 0.0;
+}
+
+/**
+ * gst_diver_meta_set_gait_spectrum:
+ * @meta: a #GstDiverMeta
+ * @bin_hz: frequency step between bins, Hz (bin k is at k * @bin_hz)
+ * @amplitudes: (array length=n_bins) (nullable): amplitude per bin from DC (copied)
+ * @n_bins: number of bins
+ *
+ * Sets the amplitude spectrum of the best-scoring cell (the paper's Fig. 4), for overlays.
+ */
+void gst_diver_meta_set_gait_spectrum(GstDiverMeta *meta, gdouble bin_hz, const gfloat *amplitudes,
+                                      guint n_bins) {
+  g_return_if_fail(meta != NULL);
+  meta->sections |= GST_DIVER_META_SECTION_GAIT;
+  g_clear_pointer(&meta->gait_spectrum, g_free);
+  meta->n_gait_spectrum = 0;
+  meta->gait_spectrum_bin_hz = bin_hz;
+  if (amplitudes && n_bins > 0) {
+    meta->gait_spectrum = g_memdup2(amplitudes, (gsize)n_bins * sizeof(gfloat));
+    meta->n_gait_spectrum = n_bins;
+  }
+}
+
+/**
+ * gst_diver_meta_get_gait_spectrum:
+ * @meta: a #GstDiverMeta
+ * @bin_hz: (out) (optional): frequency step between bins, Hz
+ * @n_bins: (out) (optional): number of bins
+ *
+ * Returns: (transfer none) (array length=n_bins) (nullable): the best cell's amplitude
+ *   spectrum, or NULL when none was attached
+ */
+const gfloat *gst_diver_meta_get_gait_spectrum(const GstDiverMeta *meta, gdouble *bin_hz,
+                                               guint *n_bins) {
+  g_return_val_if_fail(meta != NULL, NULL);
+  if (bin_hz)
+    *bin_hz = meta->gait_spectrum_bin_hz;
+  if (n_bins)
+    *n_bins = meta->n_gait_spectrum;
+  return meta->gait_spectrum;
 }
 
 /**

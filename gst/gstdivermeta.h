@@ -188,6 +188,9 @@ typedef struct {
   GstDiverGaitCandidate gait_candidates[GST_DIVER_META_MAX_GAIT_CANDIDATES];
   GstDiverGaitGrid gait_grid;
   gfloat *gait_scores; /* columns x rows, row-major, or NULL */
+  gfloat *gait_spectrum; /* amplitude per bin from DC, or NULL */
+  guint n_gait_spectrum;
+  gdouble gait_spectrum_bin_hz;
 
   guint n_blobs;
   GstDiverBlob blobs[GST_DIVER_META_MAX_BLOBS];
@@ -229,6 +232,10 @@ GST_DIVERTRACK_API void gst_diver_meta_set_gait_grid(GstDiverMeta *meta,
                                                      const GstDiverGaitGrid *grid,
                                                      const gfloat *scores);
 GST_DIVERTRACK_API const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta);
+GST_DIVERTRACK_API void gst_diver_meta_set_gait_spectrum(GstDiverMeta *meta, gdouble bin_hz,
+                                                         const gfloat *amplitudes, guint n_bins);
+GST_DIVERTRACK_API const gfloat *gst_diver_meta_get_gait_spectrum(const GstDiverMeta *meta,
+                                                                  gdouble *bin_hz, guint *n_bins);
 GST_DIVERTRACK_API const gfloat *gst_diver_meta_get_gait_scores(const GstDiverMeta *meta,
                                                                 guint *n_scores);
 

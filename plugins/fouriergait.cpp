@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "elementmessage.h"
 #include "fourier_tracker.h"
@@ -37,6 +38,7 @@ constexpr guint kDefaultMaxCandidates = 5;
 constexpr gboolean kDefaultExportGrid = FALSE;
 constexpr gboolean kDefaultPostMessages = TRUE;
 constexpr gboolean kDefaultPostSpectrum = FALSE;
+constexpr gboolean kDefaultExportSpectrum = FALSE;
 // Used only when neither the caps nor the timestamps give a rate.
 constexpr double kFallbackFrameRate = 30.0;
 // A variable-rate stream is re-planned when its measured rate moves by more than this.
@@ -61,6 +63,7 @@ struct Settings {
   gboolean export_grid = kDefaultExportGrid;
   gboolean post_messages = kDefaultPostMessages;
   gboolean post_spectrum = kDefaultPostSpectrum;
+  gboolean export_spectrum = kDefaultExportSpectrum;
 };
 
 // What the caps and the stream create. Rebuilt on caps, reset on flush, gap and discont.
@@ -75,6 +78,7 @@ struct State {
   bool warned_no_cells = false;
   bool warned_band = false;
   bool warned_no_rate = false;
+  std::vector<float> spectrum;  // the best cell's spectrum as the meta stores it
   std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
 };
 
@@ -105,6 +109,7 @@ enum {
   PROP_EXPORT_GRID,
   PROP_POST_MESSAGES,
   PROP_POST_SPECTRUM,
+  PROP_EXPORT_SPECTRUM,
 };
 
 #define gst_fourier_gait_parent_class parent_class
@@ -181,6 +186,9 @@ static void gst_fourier_gait_set_property(GObject *object, guint prop_id, const 
     case PROP_POST_SPECTRUM:
       s.post_spectrum = g_value_get_boolean(value);
       break;
+    case PROP_EXPORT_SPECTRUM:
+      s.export_spectrum = g_value_get_boolean(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -244,6 +252,9 @@ static void gst_fourier_gait_get_property(GObject *object, guint prop_id, GValue
       break;
     case PROP_POST_SPECTRUM:
       g_value_set_boolean(value, s.post_spectrum);
+      break;
+    case PROP_EXPORT_SPECTRUM:
+      g_value_set_boolean(value, s.export_spectrum);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -319,8 +330,8 @@ static double analysis_rate(GstFourierGait *self, State *state, double time_seco
   return kFallbackFrameRate;
 }
 
-static void add_gait_meta(GstBuffer *buf, const Settings &s,
-                          const divertrack::FourierTracker &tracker) {
+static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
+  const divertrack::FourierTracker &tracker = state->tracker;
   const divertrack::GaitResult &result = tracker.result();
   GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
   gst_diver_meta_begin_gait(meta);
@@ -350,6 +361,11 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s,
     grid.cell_width = g.cell_width();
     grid.cell_height = g.cell_height();
     gst_diver_meta_set_gait_grid(meta, &grid, result.score.data());
+  }
+  if (s.export_spectrum && result.best_cell >= 0 && result.spectrum_frequency.size() > 1) {
+    state->spectrum.assign(result.best_spectrum.begin(), result.best_spectrum.end());
+    gst_diver_meta_set_gait_spectrum(meta, result.spectrum_frequency[1], state->spectrum.data(),
+                                     guint(state->spectrum.size()));
   }
 }
 
@@ -466,7 +482,7 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   if (!analysed)
     return GST_FLOW_OK;
 
-  add_gait_meta(buf, s, state->tracker);
+  add_gait_meta(buf, s, state);
   if (s.post_messages) {
     // Posted with no lock held: the application's bus handler may call back into us.
     gst_element_post_message(GST_ELEMENT(self), gait_message(self, buf, s, state->tracker));
@@ -584,6 +600,13 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
                            "Add the best cell's amplitude spectrum and its frequencies to the "
                            "message",
                            kDefaultPostSpectrum, flags));
+
+  g_object_class_install_property(
+      gobject_class, PROP_EXPORT_SPECTRUM,
+      g_param_spec_boolean("export-spectrum", "Export spectrum",
+                           "Attach the best cell's amplitude spectrum to the meta (for the "
+                           "overlay's spectrum inset)",
+                           kDefaultExportSpectrum, flags));
 
   gst_element_class_set_static_metadata(
       element_class, "Fourier gait tracker", "Filter/Analyzer/Video",

@@ -401,8 +401,8 @@ GST_END_TEST;
 GST_START_TEST(test_grid_export) {
   GaitScene scene = KickScene();
   GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
-  g_object_set(h->element, "export-grid", TRUE, "cell-width", 120, "cell-height", 96, "overlap",
-               0.25, NULL);
+  g_object_set(h->element, "export-grid", TRUE, "export-spectrum", TRUE, "cell-width", 120,
+               "cell-height", 96, "overlap", 0.25, NULL);
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, kWidth, kHeight);
   std::vector<uint8_t> gray(kWidth * kHeight);
@@ -433,6 +433,14 @@ GST_START_TEST(test_grid_export) {
   std::vector<float> sorted(scores, scores + n);
   std::sort(sorted.begin(), sorted.end());
   fail_unless(scores[row * grid->columns + col] > sorted[n / 2] + 0.2f);
+  gdouble bin_hz = 0;
+  guint bins = 0;
+  const gfloat *spectrum = gst_diver_meta_get_gait_spectrum(meta, &bin_hz, &bins);
+  fail_unless(spectrum != NULL && bins > 2 && bin_hz > 0);
+  guint peak = 1;
+  for (guint k = 1; k < bins; ++k)
+    if (spectrum[k] > spectrum[peak]) peak = k;
+  fail_unless(std::fabs(peak * bin_hz - 1.5) < 0.3, "spectrum peaks at %.2f Hz", peak * bin_hz);
   gst_buffer_unref(o);
   gst_harness_teardown(h);
 }
@@ -444,20 +452,20 @@ GST_START_TEST(test_properties_round_trip) {
                "window", 2.0, "decay", 0.5, "min-frequency", 0.8, "max-frequency", 2.5,
                "common-mode-rejection", FALSE, "detrend", FALSE, "interval", 7u, "threshold", 0.4,
                "min-amplitude", 1.5, "max-candidates", 3u, "export-grid", TRUE, "post-messages",
-               FALSE, "post-spectrum", TRUE, NULL);
+               FALSE, "post-spectrum", TRUE, "export-spectrum", TRUE, NULL);
   gint cw, ch;
   gdouble cf, ov, win, dec, fmin, fmax, thr, amp;
-  gboolean cmr, det, grid, msgs, spec;
+  gboolean cmr, det, grid, msgs, spec, xspec;
   guint interval, maxc;
   g_object_get(e, "cell-width", &cw, "cell-height", &ch, "cell-fraction", &cf, "overlap", &ov,
                "window", &win, "decay", &dec, "min-frequency", &fmin, "max-frequency", &fmax,
                "common-mode-rejection", &cmr, "detrend", &det, "interval", &interval, "threshold",
                &thr, "min-amplitude", &amp, "max-candidates", &maxc, "export-grid", &grid,
-               "post-messages", &msgs, "post-spectrum", &spec, NULL);
+               "post-messages", &msgs, "post-spectrum", &spec, "export-spectrum", &xspec, NULL);
   fail_unless(cw == 96 && ch == 64 && interval == 7 && maxc == 3);
   fail_unless(cf == 0.2 && ov == 0.25 && win == 2.0 && dec == 0.5 && fmin == 0.8 && fmax == 2.5);
   fail_unless(thr == 0.4 && amp == 1.5);
-  fail_unless(!cmr && !det && grid && !msgs && spec);
+  fail_unless(!cmr && !det && grid && !msgs && spec && xspec);
   gst_object_unref(e);
 }
 GST_END_TEST;

@@ -28,6 +28,8 @@ static void fill_all_sections(GstDiverMeta *meta) {
   for (int i = 0; i < 49; i++)
     scores[i] = i / 49.0f;
   gst_diver_meta_set_gait_grid(meta, &grid, scores);
+  const gfloat spectrum[5] = {0.0f, 0.5f, 2.0f, 0.7f, 0.1f};
+  gst_diver_meta_set_gait_spectrum(meta, 0.25, spectrum, 5);
 
   GstDiverBlob blob = {};
   blob.box = {310, 230, 40, 26};
@@ -107,6 +109,11 @@ GST_START_TEST(test_copy) {
   fail_unless_equals_float(scores[10], 10 / 49.0f);
   fail_unless_equals_int(gst_diver_meta_get_track(meta)->id, 3);
   fail_unless(gst_diver_meta_get_truth(meta)->kicking);
+  gdouble bin_hz = 0;
+  guint bins = 0;
+  const gfloat *spectrum = gst_diver_meta_get_gait_spectrum(meta, &bin_hz, &bins);
+  fail_unless(spectrum != NULL && bins == 5 && bin_hz == 0.25);
+  fail_unless_equals_float(spectrum[2], 2.0f);
   gst_buffer_unref(copy);
 }
 GST_END_TEST;
