@@ -75,13 +75,16 @@ enum {
 GType gst_diver_fuse_mode_get_type(void) {
   static gsize id = 0;
   static const GEnumValue values[] = {
-      {int(FusionMode::kFused), "Gait and colour: regions both agree on, each cue weighting "
-                                "and bridging the other", "fused"},
+      {int(FusionMode::kFused),
+       "Gait and colour: regions both agree on, each cue weighting "
+       "and bridging the other",
+       "fused"},
       {int(FusionMode::kGaitOnly), "Gait only (the paper's standalone Fourier tracker)",
        "gait-only"},
       {int(FusionMode::kColorOnly), "Colour blobs only", "color-only"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&id)) g_once_init_leave(&id, g_enum_register_static("GstDiverFuseMode", values));
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstDiverFuseMode", values));
   return GType(id);
 }
 
@@ -89,10 +92,12 @@ GType gst_diver_fuse_mode_get_type(void) {
 G_DEFINE_TYPE(GstDiverFuse, gst_diver_fuse, GST_TYPE_BASE_TRANSFORM);
 GST_ELEMENT_REGISTER_DEFINE(diverfuse, "diverfuse", GST_RANK_NONE, GST_TYPE_DIVER_FUSE);
 
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE(
-    "sink", GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(GST_VIDEO_FORMATS_ALL)));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
-    "src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(GST_VIDEO_FORMATS_ALL)));
+static GstStaticPadTemplate sink_template =
+    GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(GST_VIDEO_FORMATS_ALL)));
+static GstStaticPadTemplate src_template =
+    GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
+                            GST_STATIC_CAPS(GST_VIDEO_CAPS_MAKE(GST_VIDEO_FORMATS_ALL)));
 
 static void gst_diver_fuse_set_property(GObject *object, guint prop_id, const GValue *value,
                                         GParamSpec *pspec) {
@@ -100,19 +105,35 @@ static void gst_diver_fuse_set_property(GObject *object, guint prop_id, const GV
   Settings &s = self->settings;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_MODE: s.mode = FusionMode(g_value_get_enum(value)); break;
-    case PROP_COAST_TIME: s.coast_time = g_value_get_double(value); break;
-    case PROP_GATE: s.gate = g_value_get_double(value); break;
-    case PROP_GAIT_MEMORY: s.gait_memory = g_value_get_double(value); break;
-    case PROP_CONFIRM_HITS: s.confirm_hits = g_value_get_uint(value); break;
-    case PROP_MIN_BLOB_AREA: s.min_blob_area = g_value_get_double(value); break;
+    case PROP_MODE:
+      s.mode = FusionMode(g_value_get_enum(value));
+      break;
+    case PROP_COAST_TIME:
+      s.coast_time = g_value_get_double(value);
+      break;
+    case PROP_GATE:
+      s.gate = g_value_get_double(value);
+      break;
+    case PROP_GAIT_MEMORY:
+      s.gait_memory = g_value_get_double(value);
+      break;
+    case PROP_CONFIRM_HITS:
+      s.confirm_hits = g_value_get_uint(value);
+      break;
+    case PROP_MIN_BLOB_AREA:
+      s.min_blob_area = g_value_get_double(value);
+      break;
     case PROP_ROI_TYPE: {
       const char *type = g_value_get_string(value);
       s.roi_type = g_quark_from_string(type && *type ? type : kDefaultRoiType);
       break;
     }
-    case PROP_POST_MESSAGES: s.post_messages = g_value_get_boolean(value); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_POST_MESSAGES:
+      s.post_messages = g_value_get_boolean(value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -123,15 +144,33 @@ static void gst_diver_fuse_get_property(GObject *object, guint prop_id, GValue *
   const Settings &s = self->settings;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_MODE: g_value_set_enum(value, int(s.mode)); break;
-    case PROP_COAST_TIME: g_value_set_double(value, s.coast_time); break;
-    case PROP_GATE: g_value_set_double(value, s.gate); break;
-    case PROP_GAIT_MEMORY: g_value_set_double(value, s.gait_memory); break;
-    case PROP_CONFIRM_HITS: g_value_set_uint(value, s.confirm_hits); break;
-    case PROP_MIN_BLOB_AREA: g_value_set_double(value, s.min_blob_area); break;
-    case PROP_ROI_TYPE: g_value_set_string(value, g_quark_to_string(s.roi_type)); break;
-    case PROP_POST_MESSAGES: g_value_set_boolean(value, s.post_messages); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_MODE:
+      g_value_set_enum(value, int(s.mode));
+      break;
+    case PROP_COAST_TIME:
+      g_value_set_double(value, s.coast_time);
+      break;
+    case PROP_GATE:
+      g_value_set_double(value, s.gate);
+      break;
+    case PROP_GAIT_MEMORY:
+      g_value_set_double(value, s.gait_memory);
+      break;
+    case PROP_CONFIRM_HITS:
+      g_value_set_uint(value, s.confirm_hits);
+      break;
+    case PROP_MIN_BLOB_AREA:
+      g_value_set_double(value, s.min_blob_area);
+      break;
+    case PROP_ROI_TYPE:
+      g_value_set_string(value, g_quark_to_string(s.roi_type));
+      break;
+    case PROP_POST_MESSAGES:
+      g_value_set_boolean(value, s.post_messages);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -148,7 +187,8 @@ static gboolean gst_diver_fuse_set_caps(GstBaseTransform *trans, GstCaps *incaps
   self->state->info = info;
   self->state->have_info = true;
   // Positions in the old frame size mean nothing in the new one.
-  if (resized) self->state->reset_pending = true;
+  if (resized)
+    self->state->reset_pending = true;
   return TRUE;
 }
 
@@ -178,7 +218,9 @@ static gboolean gst_diver_fuse_stop(GstBaseTransform *trans) {
   return TRUE;
 }
 
-static divertrack::Box to_box(const GstVideoRectangle &r) { return {r.x, r.y, r.w, r.h}; }
+static divertrack::Box to_box(const GstVideoRectangle &r) {
+  return {r.x, r.y, r.w, r.h};
+}
 
 // The evidence on this buffer, in the core's terms.
 static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *meta, double t) {
@@ -212,15 +254,29 @@ static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *met
 static GstDiverTrack to_meta_track(const divertrack::TrackOutput &o) {
   GstDiverTrack t = {};
   switch (o.state) {
-    case TrackState::kSearching: t.state = GST_DIVER_TRACK_STATE_SEARCHING; break;
-    case TrackState::kTracking: t.state = GST_DIVER_TRACK_STATE_TRACKING; break;
-    case TrackState::kCoasting: t.state = GST_DIVER_TRACK_STATE_COASTING; break;
-    case TrackState::kLost: t.state = GST_DIVER_TRACK_STATE_LOST; break;
+    case TrackState::kSearching:
+      t.state = GST_DIVER_TRACK_STATE_SEARCHING;
+      break;
+    case TrackState::kTracking:
+      t.state = GST_DIVER_TRACK_STATE_TRACKING;
+      break;
+    case TrackState::kCoasting:
+      t.state = GST_DIVER_TRACK_STATE_COASTING;
+      break;
+    case TrackState::kLost:
+      t.state = GST_DIVER_TRACK_STATE_LOST;
+      break;
   }
   switch (o.source) {
-    case divertrack::EvidenceSource::kFused: t.source = GST_DIVER_TRACK_SOURCE_FUSED; break;
-    case divertrack::EvidenceSource::kGait: t.source = GST_DIVER_TRACK_SOURCE_GAIT; break;
-    case divertrack::EvidenceSource::kColor: t.source = GST_DIVER_TRACK_SOURCE_COLOR; break;
+    case divertrack::EvidenceSource::kFused:
+      t.source = GST_DIVER_TRACK_SOURCE_FUSED;
+      break;
+    case divertrack::EvidenceSource::kGait:
+      t.source = GST_DIVER_TRACK_SOURCE_GAIT;
+      break;
+    case divertrack::EvidenceSource::kColor:
+      t.source = GST_DIVER_TRACK_SOURCE_COLOR;
+      break;
   }
   t.box.x = o.box.x;
   t.box.y = o.box.y;
@@ -259,8 +315,7 @@ static GstMessage *location_message(GstDiverFuse *self, GstBuffer *buf, const Gs
     gst_structure_set(s, "x", G_TYPE_INT, t.box.x, "y", G_TYPE_INT, t.box.y, "w", G_TYPE_INT,
                       t.box.w, "h", G_TYPE_INT, t.box.h, "cx", G_TYPE_DOUBLE, t.cx, "cy",
                       G_TYPE_DOUBLE, t.cy, "vx", G_TYPE_DOUBLE, t.vx, "vy", G_TYPE_DOUBLE, t.vy,
-                      "source", G_TYPE_STRING, gst_diver_track_source_get_nick(t.source),
-                      nullptr);
+                      "source", G_TYPE_STRING, gst_diver_track_source_get_nick(t.source), nullptr);
   }
   return gst_message_new_element(GST_OBJECT(self), s);
 }
@@ -268,7 +323,8 @@ static GstMessage *location_message(GstDiverFuse *self, GstBuffer *buf, const Gs
 static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
   GstDiverFuse *self = GST_DIVER_FUSE(trans);
   State *state = self->state;
-  if (!state->have_info) return GST_FLOW_NOT_NEGOTIATED;
+  if (!state->have_info)
+    return GST_FLOW_NOT_NEGOTIATED;
 
   GST_OBJECT_LOCK(self);
   const Settings s = self->settings;
@@ -286,7 +342,8 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
     t = double(pts) / GST_SECOND;
   } else {
     const GstVideoInfo &vi = state->info;
-    const double fps = vi.fps_n > 0 && vi.fps_d > 0 ? double(vi.fps_n) / vi.fps_d : kFallbackFrameRate;
+    const double fps =
+        vi.fps_n > 0 && vi.fps_d > 0 ? double(vi.fps_n) / vi.fps_d : kFallbackFrameRate;
     t = state->frames / fps;
   }
   state->frames++;
@@ -304,12 +361,14 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
       state->tracker.Update(gather_evidence(state, meta, t), params);
   const GstDiverTrack track = to_meta_track(out);
   gst_diver_meta_set_track(meta, &track);
-  if (out.valid() && track.box.w > 0 && track.box.h > 0) add_roi(buf, track, s.roi_type);
+  if (out.valid() && track.box.w > 0 && track.box.h > 0)
+    add_roi(buf, track, s.roi_type);
   GST_LOG_OBJECT(self, "%s id %u at %.1f,%.1f confidence %.2f",
                  gst_diver_track_state_get_nick(track.state), track.id, track.cx, track.cy,
                  track.confidence);
 
-  if (s.post_messages) gst_element_post_message(GST_ELEMENT(self), location_message(self, buf, track));
+  if (s.post_messages)
+    gst_element_post_message(GST_ELEMENT(self), location_message(self, buf, track));
   return GST_FLOW_OK;
 }
 
@@ -352,16 +411,15 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
                           "Seconds a gait detection keeps weighting the colour blobs (bridges "
                           "fouriergait interval > 1)",
                           0.0, 30.0, kDefaultGaitMemory, flags));
-  g_object_class_install_property(
-      gobject_class, PROP_CONFIRM_HITS,
-      g_param_spec_uint("confirm-hits", "Confirm hits",
-                        "Consistent detections needed to start a track", 1, 1000,
-                        kDefaultConfirmHits, flags));
+  g_object_class_install_property(gobject_class, PROP_CONFIRM_HITS,
+                                  g_param_spec_uint("confirm-hits", "Confirm hits",
+                                                    "Consistent detections needed to start a track",
+                                                    1, 1000, kDefaultConfirmHits, flags));
   g_object_class_install_property(
       gobject_class, PROP_MIN_BLOB_AREA,
       g_param_spec_double("min-blob-area", "Minimum blob area",
-                          "Blobs smaller than this fraction of the frame carry no weight", 0.0,
-                          1.0, kDefaultMinBlobArea, flags));
+                          "Blobs smaller than this fraction of the frame carry no weight", 0.0, 1.0,
+                          kDefaultMinBlobArea, flags));
   g_object_class_install_property(
       gobject_class, PROP_ROI_TYPE,
       g_param_spec_string("roi-type", "ROI type",

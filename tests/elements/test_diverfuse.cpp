@@ -64,7 +64,8 @@ GST_START_TEST(test_track_roi_and_message) {
   GstBuffer *out = NULL;
   for (int i = 0; i < 30; ++i) {
     gst_harness_push(h, EvidenceBuffer(i));
-    if (out) gst_buffer_unref(out);
+    if (out)
+      gst_buffer_unref(out);
     out = gst_harness_pull(h);
   }
   GstDiverMeta *meta = gst_buffer_get_diver_meta(out);
@@ -92,7 +93,8 @@ GST_START_TEST(test_track_roi_and_message) {
   while ((msg = gst_bus_pop_filtered(bus, GST_MESSAGE_ELEMENT))) {
     if (gst_structure_has_name(gst_message_get_structure(msg), "diver-location")) {
       locations++;
-      if (last) gst_message_unref(last);
+      if (last)
+        gst_message_unref(last);
       last = msg;
     } else {
       gst_message_unref(msg);
@@ -102,8 +104,8 @@ GST_START_TEST(test_track_roi_and_message) {
   const GstStructure *s = gst_message_get_structure(last);
   fail_unless_equals_string(gst_structure_get_string(s, "state"), "tracking");
   fail_unless_equals_string(gst_structure_get_string(s, "source"), "fused");
-  for (const char *f : {"timestamp", "stream-time", "running-time", "duration", "x", "y", "w",
-                        "h", "cx", "cy", "vx", "vy", "confidence", "id", "valid"})
+  for (const char *f : {"timestamp", "stream-time", "running-time", "duration", "x", "y", "w", "h",
+                        "cx", "cy", "vx", "vy", "confidence", "id", "valid"})
     fail_unless(gst_structure_has_field(s, f), "diver-location lacks %s", f);
   gst_message_unref(last);
   gst_element_set_bus(h->element, NULL);
@@ -133,19 +135,22 @@ GST_START_TEST(test_lost_after_coast_time_and_flush_resets) {
   GstHarness *h = Harness();
   g_object_set(h->element, "coast-time", 0.5, NULL);
   int i = 0;
-  for (; i < 30; ++i) gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
+  for (; i < 30; ++i)
+    gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
   int coasting = 0;
   GstDiverTrackState state = GST_DIVER_TRACK_STATE_TRACKING;
   for (; i < 60; ++i) {
     GstBuffer *out = gst_harness_push_and_pull(h, EvidenceBuffer(i, false));
     state = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out))->state;
-    if (state == GST_DIVER_TRACK_STATE_COASTING) coasting++;
+    if (state == GST_DIVER_TRACK_STATE_COASTING)
+      coasting++;
     gst_buffer_unref(out);
   }
   fail_unless(coasting >= 14 && coasting <= 16, "coasted %d frames", coasting);
   fail_unless_equals_int(state, GST_DIVER_TRACK_STATE_LOST);
 
-  for (; i < 70; ++i) gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
+  for (; i < 70; ++i)
+    gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
   fail_unless(gst_harness_push_event(h, gst_event_new_flush_start()));
   fail_unless(gst_harness_push_event(h, gst_event_new_flush_stop(TRUE)));
   GstSegment segment;
@@ -169,7 +174,8 @@ GST_START_TEST(test_modes) {
     gst_util_set_object_arg(G_OBJECT(h->element), "mode", c.mode);
     GstBuffer *out = NULL;
     for (int i = 0; i < 30; ++i) {
-      if (out) gst_buffer_unref(out);
+      if (out)
+        gst_buffer_unref(out);
       out = gst_harness_push_and_pull(h, EvidenceBuffer(i));
     }
     const GstDiverTrack *t = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));

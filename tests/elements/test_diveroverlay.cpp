@@ -1,0 +1,135 @@
+// diveroverlay through GstHarness: it draws where the meta says, in every format, and
+// leaves the rest of the frame alone.
+#include <gst/check/gstcheck.h>
+#include <gst/check/gstharness.h>
+#include <gst/video/video.h>
+
+#include <string>
+
+#include "gstdivermeta.h"
+
+namespace {
+
+constexpr int kW = 320, kH = 240;
+constexpr int kCx = 160, kCy = 120;  // the track's centre
+
+GstBuffer *GreyFrameWithTrack(const GstVideoInfo *info, bool with_meta) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(info), NULL);
+  GstVideoFrame frame;
+  fail_unless(gst_video_frame_map(&frame, info, buf, GST_MAP_WRITE));
+  // Mid grey: Y = 128 with neutral chroma, or R = G = B = 128.
+  for (guint p = 0; p < GST_VIDEO_FRAME_N_PLANES(&frame); ++p) {
+    guint8 *data = static_cast<guint8 *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, p));
+    const gsize bytes = gsize(GST_VIDEO_FRAME_PLANE_STRIDE(&frame, p)) *
+                        GST_VIDEO_FRAME_COMP_HEIGHT(&frame, p == 0 ? 0 : 1);
+    memset(data, 128, bytes);
+  }
+  gst_video_frame_unmap(&frame);
+  if (with_meta) {
+    GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+    GstDiverTrack t = {};
+    t.state = GST_DIVER_TRACK_STATE_TRACKING;
+    t.box = {kCx - 40, kCy - 30, 80, 60};
+    t.cx = kCx;
+    t.cy = kCy;
+    t.confidence = 0.9;
+    t.id = 1;
+    gst_diver_meta_set_track(meta, &t);
+  }
+  return buf;
+}
+
+// Red-ness of the pixel at (x, y): R - G for RGB, V - 128 for YUV.
+int Redness(GstBuffer *buf, const GstVideoInfo *info, int x, int y) {
+  GstVideoFrame frame;
+  fail_unless(gst_video_frame_map(&frame, info, buf, GST_MAP_READ));
+  int value;
+  if (GST_VIDEO_INFO_IS_RGB(info)) {
+    const guint8 *px = static_cast<const guint8 *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0)) +
+                       y * GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0) +
+                       x * GST_VIDEO_FRAME_COMP_PSTRIDE(&frame, 0);
+    value =
+        px[GST_VIDEO_FRAME_COMP_POFFSET(&frame, 0)] - px[GST_VIDEO_FRAME_COMP_POFFSET(&frame, 1)];
+  } else {
+    const guint8 *v = static_cast<const guint8 *>(GST_VIDEO_FRAME_COMP_DATA(&frame, 2)) +
+                      (y / 2) * GST_VIDEO_FRAME_COMP_STRIDE(&frame, 2) +
+                      (x / 2) * GST_VIDEO_FRAME_COMP_PSTRIDE(&frame, 2);
+    value = *v - 128;
+  }
+  gst_video_frame_unmap(&frame);
+  return value;
+}
+
+GstBuffer *Draw(const char *format, bool with_meta, const char *props = nullptr) {
+  GstHarness *h = gst_harness_new("diveroverlay");
+  if (props)
+    gst_util_set_object_arg(G_OBJECT(h->element), "show-track", props);
+  const std::string caps = std::string("video/x-raw,format=") + format +
+                           ",width=" + std::to_string(kW) + ",height=" + std::to_string(kH) +
+                           ",framerate=30/1";
+  gst_harness_set_src_caps_str(h, caps.c_str());
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, gst_video_format_from_string(format), kW, kH);
+  GstBuffer *out = gst_harness_push_and_pull(h, GreyFrameWithTrack(&info, with_meta));
+  gst_harness_teardown(h);
+  return out;
+}
+
+}  // namespace
+
+GST_START_TEST(test_draws_the_track_in_every_format) {
+  for (const char *format : {"I420", "YV12", "NV12", "NV21", "BGRx", "RGBx", "RGB", "ARGB"}) {
+    GstVideoInfo info;
+    gst_video_info_set_format(&info, gst_video_format_from_string(format), kW, kH);
+    GstBuffer *out = Draw(format, true);
+    fail_unless(Redness(out, &info, kCx, kCy) > 60, "%s: no red marker at the centre (%d)", format,
+                Redness(out, &info, kCx, kCy));
+    fail_unless(std::abs(Redness(out, &info, 10, kH - 10)) <= 1, "%s: drew far from the track",
+                format);
+    gst_buffer_unref(out);
+  }
+}
+GST_END_TEST;
+
+GST_START_TEST(test_no_meta_or_layer_off_leaves_pixels) {
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_BGRx, kW, kH);
+  GstBuffer *plain = Draw("BGRx", false);
+  fail_unless_equals_int(Redness(plain, &info, kCx, kCy), 0);
+  gst_buffer_unref(plain);
+  GstBuffer *off = Draw("BGRx", true, "false");
+  fail_unless_equals_int(Redness(off, &info, kCx, kCy), 0);
+  gst_buffer_unref(off);
+}
+GST_END_TEST;
+
+GST_START_TEST(test_properties_round_trip) {
+  GstElement *e = gst_element_factory_make("diveroverlay", NULL);
+  const char *flags[] = {"show-track",   "show-gait",     "show-blobs", "show-mask",
+                         "show-heatmap", "show-spectrum", "show-truth", "show-labels"};
+  for (const char *f : flags) {
+    gboolean before, after;
+    g_object_get(e, f, &before, NULL);
+    g_object_set(e, f, !before, NULL);
+    g_object_get(e, f, &after, NULL);
+    fail_unless(after == !before, "%s did not round-trip", f);
+  }
+  guint lw;
+  g_object_set(e, "line-width", 5u, NULL);
+  g_object_get(e, "line-width", &lw, NULL);
+  fail_unless_equals_int(lw, 5);
+  gst_object_unref(e);
+}
+GST_END_TEST;
+
+static Suite *diveroverlay_suite(void) {
+  Suite *s = suite_create("diveroverlay");
+  TCase *tc = tcase_create("general");
+  suite_add_tcase(s, tc);
+  tcase_add_test(tc, test_draws_the_track_in_every_format);
+  tcase_add_test(tc, test_no_meta_or_layer_off_leaves_pixels);
+  tcase_add_test(tc, test_properties_round_trip);
+  return s;
+}
+
+GST_CHECK_MAIN(diveroverlay);
