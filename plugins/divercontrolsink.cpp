@@ -223,8 +223,8 @@ static double *gain_field(Settings &s, guint prop_id) {
   }
 }
 
-static void gst_diver_control_sink_set_property(GObject *object, guint prop_id,
-                                                const GValue *value, GParamSpec *pspec) {
+static void gst_diver_control_sink_set_property(GObject *object, guint prop_id, const GValue *value,
+                                                GParamSpec *pspec) {
   GstDiverControlSink *self = GST_DIVER_CONTROL_SINK(object);
   Settings &s = self->settings;
   GST_OBJECT_LOCK(self);
@@ -435,8 +435,8 @@ static void post_control(GstDiverControlSink *self, GstBuffer *buf, uint64_t fra
   gst_structure_set(st, "frame", G_TYPE_UINT64, guint64(frame), "yaw", G_TYPE_DOUBLE, cmd.yaw,
                     "pitch", G_TYPE_DOUBLE, cmd.pitch, "surge", G_TYPE_DOUBLE, cmd.surge, "valid",
                     G_TYPE_BOOLEAN, gboolean(cmd.valid), "state", G_TYPE_STRING,
-                    state ? state : "none", "failsafe", G_TYPE_STRING,
-                    failsafe ? failsafe : "none", nullptr);
+                    state ? state : "none", "failsafe", G_TYPE_STRING, failsafe ? failsafe : "none",
+                    nullptr);
   gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), st));
 }
 
@@ -618,8 +618,7 @@ static gboolean gst_diver_control_sink_start(GstBaseSink *bsink) {
     o->width = o->height = 0;
   }
   o->timer = std::thread(timer_loop, self);
-  GST_DEBUG_OBJECT(self, "started: location '%s', udp %s:%d", location.c_str(), host.c_str(),
-                   port);
+  GST_DEBUG_OBJECT(self, "started: location '%s', udp %s:%d", location.c_str(), host.c_str(), port);
   return TRUE;
 }
 
@@ -885,10 +884,9 @@ static void gst_diver_control_sink_class_init(GstDiverControlSinkClass *klass) {
                           "Host (name or address) to send a datagram per buffer to (unset: "
                           "no UDP)",
                           nullptr, ready));
-  g_object_class_install_property(
-      gobject_class, PROP_UDP_PORT,
-      g_param_spec_int("udp-port", "UDP port", "UDP port on udp-host", 1, 65535, kDefaultUdpPort,
-                       ready));
+  g_object_class_install_property(gobject_class, PROP_UDP_PORT,
+                                  g_param_spec_int("udp-port", "UDP port", "UDP port on udp-host",
+                                                   1, 65535, kDefaultUdpPort, ready));
   g_object_class_install_property(
       gobject_class, PROP_PROTOCOL,
       g_param_spec_enum("protocol", "Protocol", "What the UDP datagrams carry",
@@ -940,8 +938,8 @@ static void gst_diver_control_sink_class_init(GstDiverControlSinkClass *klass) {
   install_double(gobject_class, PROP_DEAD_BAND, "dead-band", "Dead band",
                  "Normalised errors below this are treated as zero", 0.0, 0.5, d.dead_band);
   install_double(gobject_class, PROP_TARGET_SIZE, "target-size", "Target size",
-                 "Range setpoint: the diver's apparent size sqrt(box area / frame area)", 0.01,
-                 1.0, d.target_size);
+                 "Range setpoint: the diver's apparent size sqrt(box area / frame area)", 0.01, 1.0,
+                 d.target_size);
   g_object_class_install_property(
       gobject_class, PROP_TIMEOUT,
       g_param_spec_uint("timeout", "Timeout",

@@ -36,8 +36,8 @@ struct State {
   bool have_info = false;
   divertrack::DiveScene scene;
   divertrack::ImageOut out;
-  gint64 n_frames = 0;          // frames since the last caps or seek
-  gint64 accum_frames = 0;      // frames before the last caps change
+  gint64 n_frames = 0;      // frames since the last caps or seek
+  gint64 accum_frames = 0;  // frames before the last caps change
   GstClockTime running_time = 0;
   GstClockTime accum_rtime = 0;
   bool warned_nyquist = false;
@@ -84,8 +84,7 @@ enum {
 
 #define gst_diver_test_src_parent_class parent_class
 G_DEFINE_TYPE(GstDiverTestSrc, gst_diver_test_src, GST_TYPE_PUSH_SRC);
-GST_ELEMENT_REGISTER_DEFINE(divertestsrc, "divertestsrc", GST_RANK_NONE,
-                            GST_TYPE_DIVER_TEST_SRC);
+GST_ELEMENT_REGISTER_DEFINE(divertestsrc, "divertestsrc", GST_RANK_NONE, GST_TYPE_DIVER_TEST_SRC);
 
 #define DIVERTESTSRC_FORMATS "{ I420, NV12, YV12, RGB, BGR, RGBx, BGRx, xRGB, xBGR, GRAY8 }"
 
@@ -156,36 +155,88 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
   divertrack::SceneConfig &c = self->settings.scene;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_SEED: c.seed = g_value_get_uint(value); break;
+    case PROP_SEED:
+      c.seed = g_value_get_uint(value);
+      break;
     case PROP_SCENARIO:
       self->settings.scenario = divertrack::Scenario(g_value_get_enum(value));
       divertrack::ApplyScenario(self->settings.scenario, &c);
       break;
-    case PROP_KICK_FREQUENCY: c.kick_frequency = g_value_get_double(value); break;
-    case PROP_KICK_JITTER: c.kick_jitter = g_value_get_double(value); break;
-    case PROP_FIN_COLOR: c.fin_color = divertrack::FinColor(g_value_get_enum(value)); break;
-    case PROP_DIVER: c.diver = g_value_get_boolean(value); break;
-    case PROP_LATERAL: c.lateral = g_value_get_boolean(value); break;
-    case PROP_TURNING: c.turning = g_value_get_boolean(value); break;
-    case PROP_GLIDE: c.glide = g_value_get_boolean(value); break;
-    case PROP_EXIT: c.exit = g_value_get_boolean(value); break;
-    case PROP_DISTANCE: c.distance = g_value_get_double(value); break;
-    case PROP_DISTANCE_SWING: c.distance_swing = g_value_get_double(value); break;
-    case PROP_BACKDROP: c.backdrop = divertrack::Backdrop(g_value_get_enum(value)); break;
-    case PROP_DEPTH: c.depth = g_value_get_double(value); break;
-    case PROP_TURBIDITY: c.turbidity = g_value_get_double(value); break;
-    case PROP_CORAL: c.coral = g_value_get_boolean(value); break;
-    case PROP_PLANT: c.plant = g_value_get_boolean(value); break;
-    case PROP_PLANT_FREQUENCY: c.plant_frequency = g_value_get_double(value); break;
-    case PROP_FISH: c.fish = g_value_get_boolean(value); break;
-    case PROP_SURGE: c.surge = g_value_get_boolean(value); break;
-    case PROP_SURGE_FREQUENCY: c.surge_frequency = g_value_get_double(value); break;
-    case PROP_FLICKER: c.flicker = g_value_get_boolean(value); break;
-    case PROP_SNOW: c.snow = g_value_get_boolean(value); break;
-    case PROP_CAUSTICS: c.caustics = g_value_get_boolean(value); break;
-    case PROP_NOISE: c.noise = g_value_get_boolean(value); break;
-    case PROP_BLOCKING: c.blocking = g_value_get_boolean(value); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_KICK_FREQUENCY:
+      c.kick_frequency = g_value_get_double(value);
+      break;
+    case PROP_KICK_JITTER:
+      c.kick_jitter = g_value_get_double(value);
+      break;
+    case PROP_FIN_COLOR:
+      c.fin_color = divertrack::FinColor(g_value_get_enum(value));
+      break;
+    case PROP_DIVER:
+      c.diver = g_value_get_boolean(value);
+      break;
+    case PROP_LATERAL:
+      c.lateral = g_value_get_boolean(value);
+      break;
+    case PROP_TURNING:
+      c.turning = g_value_get_boolean(value);
+      break;
+    case PROP_GLIDE:
+      c.glide = g_value_get_boolean(value);
+      break;
+    case PROP_EXIT:
+      c.exit = g_value_get_boolean(value);
+      break;
+    case PROP_DISTANCE:
+      c.distance = g_value_get_double(value);
+      break;
+    case PROP_DISTANCE_SWING:
+      c.distance_swing = g_value_get_double(value);
+      break;
+    case PROP_BACKDROP:
+      c.backdrop = divertrack::Backdrop(g_value_get_enum(value));
+      break;
+    case PROP_DEPTH:
+      c.depth = g_value_get_double(value);
+      break;
+    case PROP_TURBIDITY:
+      c.turbidity = g_value_get_double(value);
+      break;
+    case PROP_CORAL:
+      c.coral = g_value_get_boolean(value);
+      break;
+    case PROP_PLANT:
+      c.plant = g_value_get_boolean(value);
+      break;
+    case PROP_PLANT_FREQUENCY:
+      c.plant_frequency = g_value_get_double(value);
+      break;
+    case PROP_FISH:
+      c.fish = g_value_get_boolean(value);
+      break;
+    case PROP_SURGE:
+      c.surge = g_value_get_boolean(value);
+      break;
+    case PROP_SURGE_FREQUENCY:
+      c.surge_frequency = g_value_get_double(value);
+      break;
+    case PROP_FLICKER:
+      c.flicker = g_value_get_boolean(value);
+      break;
+    case PROP_SNOW:
+      c.snow = g_value_get_boolean(value);
+      break;
+    case PROP_CAUSTICS:
+      c.caustics = g_value_get_boolean(value);
+      break;
+    case PROP_NOISE:
+      c.noise = g_value_get_boolean(value);
+      break;
+    case PROP_BLOCKING:
+      c.blocking = g_value_get_boolean(value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -200,33 +251,87 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
   const divertrack::SceneConfig &c = self->settings.scene;
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_SEED: g_value_set_uint(value, c.seed); break;
-    case PROP_SCENARIO: g_value_set_enum(value, int(self->settings.scenario)); break;
-    case PROP_KICK_FREQUENCY: g_value_set_double(value, c.kick_frequency); break;
-    case PROP_KICK_JITTER: g_value_set_double(value, c.kick_jitter); break;
-    case PROP_FIN_COLOR: g_value_set_enum(value, int(c.fin_color)); break;
-    case PROP_DIVER: g_value_set_boolean(value, c.diver); break;
-    case PROP_LATERAL: g_value_set_boolean(value, c.lateral); break;
-    case PROP_TURNING: g_value_set_boolean(value, c.turning); break;
-    case PROP_GLIDE: g_value_set_boolean(value, c.glide); break;
-    case PROP_EXIT: g_value_set_boolean(value, c.exit); break;
-    case PROP_DISTANCE: g_value_set_double(value, c.distance); break;
-    case PROP_DISTANCE_SWING: g_value_set_double(value, c.distance_swing); break;
-    case PROP_BACKDROP: g_value_set_enum(value, int(c.backdrop)); break;
-    case PROP_DEPTH: g_value_set_double(value, c.depth); break;
-    case PROP_TURBIDITY: g_value_set_double(value, c.turbidity); break;
-    case PROP_CORAL: g_value_set_boolean(value, c.coral); break;
-    case PROP_PLANT: g_value_set_boolean(value, c.plant); break;
-    case PROP_PLANT_FREQUENCY: g_value_set_double(value, c.plant_frequency); break;
-    case PROP_FISH: g_value_set_boolean(value, c.fish); break;
-    case PROP_SURGE: g_value_set_boolean(value, c.surge); break;
-    case PROP_SURGE_FREQUENCY: g_value_set_double(value, c.surge_frequency); break;
-    case PROP_FLICKER: g_value_set_boolean(value, c.flicker); break;
-    case PROP_SNOW: g_value_set_boolean(value, c.snow); break;
-    case PROP_CAUSTICS: g_value_set_boolean(value, c.caustics); break;
-    case PROP_NOISE: g_value_set_boolean(value, c.noise); break;
-    case PROP_BLOCKING: g_value_set_boolean(value, c.blocking); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_SEED:
+      g_value_set_uint(value, c.seed);
+      break;
+    case PROP_SCENARIO:
+      g_value_set_enum(value, int(self->settings.scenario));
+      break;
+    case PROP_KICK_FREQUENCY:
+      g_value_set_double(value, c.kick_frequency);
+      break;
+    case PROP_KICK_JITTER:
+      g_value_set_double(value, c.kick_jitter);
+      break;
+    case PROP_FIN_COLOR:
+      g_value_set_enum(value, int(c.fin_color));
+      break;
+    case PROP_DIVER:
+      g_value_set_boolean(value, c.diver);
+      break;
+    case PROP_LATERAL:
+      g_value_set_boolean(value, c.lateral);
+      break;
+    case PROP_TURNING:
+      g_value_set_boolean(value, c.turning);
+      break;
+    case PROP_GLIDE:
+      g_value_set_boolean(value, c.glide);
+      break;
+    case PROP_EXIT:
+      g_value_set_boolean(value, c.exit);
+      break;
+    case PROP_DISTANCE:
+      g_value_set_double(value, c.distance);
+      break;
+    case PROP_DISTANCE_SWING:
+      g_value_set_double(value, c.distance_swing);
+      break;
+    case PROP_BACKDROP:
+      g_value_set_enum(value, int(c.backdrop));
+      break;
+    case PROP_DEPTH:
+      g_value_set_double(value, c.depth);
+      break;
+    case PROP_TURBIDITY:
+      g_value_set_double(value, c.turbidity);
+      break;
+    case PROP_CORAL:
+      g_value_set_boolean(value, c.coral);
+      break;
+    case PROP_PLANT:
+      g_value_set_boolean(value, c.plant);
+      break;
+    case PROP_PLANT_FREQUENCY:
+      g_value_set_double(value, c.plant_frequency);
+      break;
+    case PROP_FISH:
+      g_value_set_boolean(value, c.fish);
+      break;
+    case PROP_SURGE:
+      g_value_set_boolean(value, c.surge);
+      break;
+    case PROP_SURGE_FREQUENCY:
+      g_value_set_double(value, c.surge_frequency);
+      break;
+    case PROP_FLICKER:
+      g_value_set_boolean(value, c.flicker);
+      break;
+    case PROP_SNOW:
+      g_value_set_boolean(value, c.snow);
+      break;
+    case PROP_CAUSTICS:
+      g_value_set_boolean(value, c.caustics);
+      break;
+    case PROP_NOISE:
+      g_value_set_boolean(value, c.noise);
+      break;
+    case PROP_BLOCKING:
+      g_value_set_boolean(value, c.blocking);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -249,17 +354,38 @@ static GstCaps *gst_diver_test_src_fixate(GstBaseSrc *bsrc, GstCaps *caps) {
 static bool output_format(GstVideoFormat f, divertrack::PixelFormat *out) {
   using divertrack::PixelFormat;
   switch (f) {
-    case GST_VIDEO_FORMAT_I420: *out = PixelFormat::kI420; return true;
-    case GST_VIDEO_FORMAT_YV12: *out = PixelFormat::kYV12; return true;
-    case GST_VIDEO_FORMAT_NV12: *out = PixelFormat::kNV12; return true;
-    case GST_VIDEO_FORMAT_RGB: *out = PixelFormat::kRGB; return true;
-    case GST_VIDEO_FORMAT_BGR: *out = PixelFormat::kBGR; return true;
-    case GST_VIDEO_FORMAT_RGBx: *out = PixelFormat::kRGBx; return true;
-    case GST_VIDEO_FORMAT_BGRx: *out = PixelFormat::kBGRx; return true;
-    case GST_VIDEO_FORMAT_xRGB: *out = PixelFormat::kxRGB; return true;
-    case GST_VIDEO_FORMAT_xBGR: *out = PixelFormat::kxBGR; return true;
-    case GST_VIDEO_FORMAT_GRAY8: *out = PixelFormat::kGray8; return true;
-    default: return false;
+    case GST_VIDEO_FORMAT_I420:
+      *out = PixelFormat::kI420;
+      return true;
+    case GST_VIDEO_FORMAT_YV12:
+      *out = PixelFormat::kYV12;
+      return true;
+    case GST_VIDEO_FORMAT_NV12:
+      *out = PixelFormat::kNV12;
+      return true;
+    case GST_VIDEO_FORMAT_RGB:
+      *out = PixelFormat::kRGB;
+      return true;
+    case GST_VIDEO_FORMAT_BGR:
+      *out = PixelFormat::kBGR;
+      return true;
+    case GST_VIDEO_FORMAT_RGBx:
+      *out = PixelFormat::kRGBx;
+      return true;
+    case GST_VIDEO_FORMAT_BGRx:
+      *out = PixelFormat::kBGRx;
+      return true;
+    case GST_VIDEO_FORMAT_xRGB:
+      *out = PixelFormat::kxRGB;
+      return true;
+    case GST_VIDEO_FORMAT_xBGR:
+      *out = PixelFormat::kxBGR;
+      return true;
+    case GST_VIDEO_FORMAT_GRAY8:
+      *out = PixelFormat::kGray8;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -271,7 +397,8 @@ static gboolean gst_diver_test_src_set_caps(GstBaseSrc *bsrc, GstCaps *caps) {
     return FALSE;
   }
   divertrack::PixelFormat format;
-  if (!output_format(GST_VIDEO_INFO_FORMAT(&info), &format)) return FALSE;
+  if (!output_format(GST_VIDEO_INFO_FORMAT(&info), &format))
+    return FALSE;
   State *state = self->state;
   GST_OBJECT_LOCK(self);
   state->info = info;
@@ -310,11 +437,13 @@ static gboolean gst_diver_test_src_decide_allocation(GstBaseSrc *bsrc, GstQuery 
     min = max = 0;
     update = FALSE;
   }
-  if (pool == nullptr) pool = gst_video_buffer_pool_new();
+  if (pool == nullptr)
+    pool = gst_video_buffer_pool_new();
   GstStructure *config = gst_buffer_pool_get_config(pool);
   GstCaps *caps = nullptr;
   gst_query_parse_allocation(query, &caps, nullptr);
-  if (caps) gst_buffer_pool_config_set_params(config, caps, size, min, max);
+  if (caps)
+    gst_buffer_pool_config_set_params(config, caps, size, min, max);
   if (gst_query_find_allocation_meta(query, GST_VIDEO_META_API_TYPE, nullptr)) {
     gst_buffer_pool_config_add_option(config, GST_BUFFER_POOL_OPTION_VIDEO_META);
     if (gst_buffer_pool_has_option(pool, GST_BUFFER_POOL_OPTION_VIDEO_ALIGNMENT))
@@ -348,7 +477,8 @@ static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
       GST_OBJECT_LOCK(self);
       const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
       GST_OBJECT_UNLOCK(self);
-      if (fps_n <= 0) return FALSE;
+      if (fps_n <= 0)
+        return FALSE;
       // One frame: a live source has rendered the frame only by its end time.
       const GstClockTime latency = gst_util_uint64_scale(GST_SECOND, fps_d, fps_n);
       gst_query_set_latency(query, gst_base_src_is_live(bsrc), latency, GST_CLOCK_TIME_NONE);
@@ -370,19 +500,21 @@ static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
   return GST_BASE_SRC_CLASS(parent_class)->query(bsrc, query);
 }
 
-static void gst_diver_test_src_get_times(GstBaseSrc *bsrc, GstBuffer *buffer,
-                                         GstClockTime *start, GstClockTime *end) {
+static void gst_diver_test_src_get_times(GstBaseSrc *bsrc, GstBuffer *buffer, GstClockTime *start,
+                                         GstClockTime *end) {
   // Live: the base class waits for each buffer's running time on the clock.
   if (gst_base_src_is_live(bsrc)) {
     const GstClockTime ts = GST_BUFFER_PTS(buffer);
     if (GST_CLOCK_TIME_IS_VALID(ts)) {
       const GstClockTime dur = GST_BUFFER_DURATION(buffer);
-      if (GST_CLOCK_TIME_IS_VALID(dur)) *end = ts + dur;
+      if (GST_CLOCK_TIME_IS_VALID(dur))
+        *end = ts + dur;
       *start = ts;
     }
   } else {
@@ -402,8 +534,8 @@ static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment
   GST_OBJECT_LOCK(self);
   const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
   if (fps_n > 0) {
-    state->n_frames = gint64(
-        gst_util_uint64_scale(segment->position, fps_n, guint64(fps_d) * GST_SECOND));
+    state->n_frames =
+        gint64(gst_util_uint64_scale(segment->position, fps_n, guint64(fps_d) * GST_SECOND));
     state->running_time =
         gst_util_uint64_scale(guint64(state->n_frames), guint64(fps_d) * GST_SECOND, fps_n);
   } else {
@@ -463,7 +595,8 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
   gst_video_frame_unmap(&frame);
 
   GstDiverMeta *meta = gst_buffer_get_diver_meta(buffer);
-  if (!meta) meta = gst_buffer_add_diver_meta(buffer);
+  if (!meta)
+    meta = gst_buffer_add_diver_meta(buffer);
   GstDiverTruth t = {};
   t.diver = {truth.diver.x, truth.diver.y, truth.diver.width, truth.diver.height};
   t.fins = {truth.fins.x, truth.fins.y, truth.fins.width, truth.fins.height};
@@ -478,8 +611,8 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
 
   GST_OBJECT_LOCK(self);
   state->n_frames++;
-  const GstClockTime next = gst_util_uint64_scale(guint64(state->n_frames),
-                                                  guint64(fps_d) * GST_SECOND, guint64(fps_n));
+  const GstClockTime next =
+      gst_util_uint64_scale(guint64(state->n_frames), guint64(fps_d) * GST_SECOND, guint64(fps_n));
   GST_BUFFER_DURATION(buffer) = next - state->running_time;
   state->running_time = next;
   GST_OBJECT_UNLOCK(self);
@@ -589,8 +722,8 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_DISTANCE,
       g_param_spec_double("distance", "Distance",
-                          "Mean distance from the camera to the diver's hips in metres", 2.0,
-                          30.0, d.distance, flags));
+                          "Mean distance from the camera to the diver's hips in metres", 2.0, 30.0,
+                          d.distance, flags));
   g_object_class_install_property(
       gobject_class, PROP_DISTANCE_SWING,
       g_param_spec_double("distance-swing", "Distance swing",
@@ -620,21 +753,20 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
                            flags));
   g_object_class_install_property(
       gobject_class, PROP_PLANT,
-      g_param_spec_boolean("plant", "Plant",
-                           "A plant (olive/brown) swaying at plant-frequency", d.plant, flags));
+      g_param_spec_boolean("plant", "Plant", "A plant (olive/brown) swaying at plant-frequency",
+                           d.plant, flags));
   g_object_class_install_property(
       gobject_class, PROP_PLANT_FREQUENCY,
       g_param_spec_double("plant-frequency", "Plant frequency",
-                          "Sway frequency of the plant in Hz (default inside the kick band)",
-                          0.05, 10.0, d.plant_frequency, flags));
+                          "Sway frequency of the plant in Hz (default inside the kick band)", 0.05,
+                          10.0, d.plant_frequency, flags));
   g_object_class_install_property(
       gobject_class, PROP_FISH,
       g_param_spec_boolean("fish", "Fish", "Fish crossing at various distances", d.fish, flags));
   g_object_class_install_property(
       gobject_class, PROP_SURGE,
-      g_param_spec_boolean("surge", "Surge",
-                           "Camera surge: the whole view bobs at surge-frequency", d.surge,
-                           flags));
+      g_param_spec_boolean("surge", "Surge", "Camera surge: the whole view bobs at surge-frequency",
+                           d.surge, flags));
   g_object_class_install_property(
       gobject_class, PROP_SURGE_FREQUENCY,
       g_param_spec_double("surge-frequency", "Surge frequency",
@@ -658,13 +790,13 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
       g_param_spec_boolean("noise", "Noise", "Sensor noise", d.noise, flags));
   g_object_class_install_property(
       gobject_class, PROP_BLOCKING,
-      g_param_spec_boolean("blocking", "Blocking", "Codec-like 8x8 blocking artefacts",
-                           d.blocking, flags));
+      g_param_spec_boolean("blocking", "Blocking", "Codec-like 8x8 blocking artefacts", d.blocking,
+                           flags));
   g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
       g_param_spec_boolean("is-live", "Is live",
-                           "Act as a live source: buffers are pushed at their clock time",
-                           FALSE, GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
+                           "Act as a live source: buffers are pushed at their clock time", FALSE,
+                           GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver test source", "Source/Video",

@@ -4,6 +4,7 @@ plugin_sources = files(
   'divercontrolsink.cpp',
   'diverfuse.cpp',
   'divertestsrc.cpp',
+  'diveroverlay.cpp',
   'elementmessage.cpp',
   'fouriergait.cpp',
   'frameaccess.cpp',

@@ -8,6 +8,7 @@
 #include "colorblob.h"
 #include "divercontrolsink.h"
 #include "diverfuse.h"
+#include "diveroverlay.h"
 #include "divertestsrc.h"
 #include "fouriergait.h"
 
@@ -16,6 +17,7 @@ static gboolean plugin_init(GstPlugin *plugin) {
   ok |= GST_ELEMENT_REGISTER(fouriergait, plugin);
   ok |= GST_ELEMENT_REGISTER(colorblob, plugin);
   ok |= GST_ELEMENT_REGISTER(diverfuse, plugin);
+  ok |= GST_ELEMENT_REGISTER(diveroverlay, plugin);
   ok |= GST_ELEMENT_REGISTER(divertestsrc, plugin);
   ok |= GST_ELEMENT_REGISTER(divercontrolsink, plugin);
   return ok;

@@ -21,15 +21,33 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+# Node.js for the MAVLink cross-check (tests/node): Debian's nodejs and npm, unless a node is
+# already there (a NodeSource nodejs bundles npm and conflicts with Debian's npm package).
+if ! command -v node >/dev/null 2>&1; then
+  missing+=(nodejs npm)
+elif ! command -v npm >/dev/null 2>&1; then
+  missing+=(npm)
 fi
 
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then
   SUDO="sudo"
 fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The npm packages the node test decodes with (node-mavlink), pinned by package-lock.json.
+# Skipped when installed and current; a failure only makes that one test skip.
+node_dir="$(cd "$(dirname "$0")/.." && pwd)/tests/node"
+if [ -f "$node_dir/package-lock.json" ] && command -v npm >/dev/null 2>&1; then
+  stamp="$node_dir/node_modules/.package-lock.json"
+  if [ ! -f "$stamp" ] || [ "$node_dir/package-lock.json" -nt "$stamp" ]; then
+    echo "install-deps: npm ci in tests/node"
+    (cd "$node_dir" && npm ci --no-audit --no-fund --loglevel=error) ||
+      echo "install-deps: npm ci failed; the MAVLink node test will be skipped" >&2
+  fi
+fi

@@ -12,7 +12,8 @@ constexpr int kFrondSegments = 9;
 constexpr double kSnowNear = 0.3, kSnowFar = 7.0;  // m
 
 Drawable &NextDrawable(std::vector<Drawable> *out, size_t *used) {
-  if (out->size() <= *used) out->resize(*used + 1);
+  if (out->size() <= *used)
+    out->resize(*used + 1);
   Drawable &d = (*out)[(*used)++];
   d.pts.clear();
   d.shaded = false;
@@ -22,7 +23,8 @@ Drawable &NextDrawable(std::vector<Drawable> *out, size_t *used) {
 double Wrap(double v, double lo, double hi) {
   const double span = hi - lo;
   double w = std::fmod(v - lo, span);
-  if (w < 0) w += span;
+  if (w < 0)
+    w += span;
   return lo + w;
 }
 }  // namespace
@@ -55,7 +57,8 @@ void Distractors::Configure(const SceneConfig &c, const SceneLayout &l, double h
 
   fish_.clear();
   const int n_fish = 4;
-  for (int i = 0; i < n_fish; ++i) fish_.push_back({rng.Uniform(7.0, 16.0), rng.Uniform(0, 16)});
+  for (int i = 0; i < n_fish; ++i)
+    fish_.push_back({rng.Uniform(7.0, 16.0), rng.Uniform(0, 16)});
 
   // Marine snow: a few hundred specks per 720x480, in a box that wraps round the camera.
   snow_.clear();
@@ -100,10 +103,9 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
           d.pts.push_back(q + Vec3{0, 0, sgn * width * 0.3});
         }
         d.range = Norm(q);
-        d.color = optics.Shade(
-            Albedo{plant_albedo_.r * float(0.8 + 0.3 * k), plant_albedo_.g * float(0.8 + 0.3 * k),
-                   plant_albedo_.b},
-            d.range, 0.8);
+        d.color = optics.Shade(Albedo{plant_albedo_.r * float(0.8 + 0.3 * k),
+                                      plant_albedo_.g * float(0.8 + 0.3 * k), plant_albedo_.b},
+                               d.range, 0.8);
         d.surface = 200.0 * optics.Transmission(d.range);
         d.group = 1;
         p = q;
@@ -116,7 +118,8 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
       const double cycle = std::floor((t + slot.offset) / slot.period);
       const double local = t + slot.offset - cycle * slot.period;
       SceneRng rng(HashKeys(c.seed, 505 + i, uint64_t(int64_t(cycle) + (1ll << 40))));
-      if (rng.Chance(0.25)) continue;  // some cycles have no fish
+      if (rng.Chance(0.25))
+        continue;  // some cycles have no fish
       const double z = rng.Uniform(2.0, 9.0);
       const double len = rng.Uniform(0.12, 0.45);
       const double span = z * half_view_ + 1.0;
@@ -124,11 +127,16 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
       const double start = rng.Uniform(0.0, std::max(0.0, slot.period - 2.0 * span / speed));
       const double dir = rng.Chance(0.5) ? 1.0 : -1.0;
       const double x = -dir * span + dir * speed * (local - start);
-      if (local < start || std::fabs(x) > span) continue;
-      const double y = rng.Uniform(-0.6, 1.0) * z * half_view_ / aspect_ + z * std::tan(layout_.pitch);
-      if (y > layout_.floor_depth - 0.2) continue;
-      static const Albedo kFish[] = {{0.45f, 0.50f, 0.55f}, {0.30f, 0.36f, 0.45f},
-                                     {0.55f, 0.55f, 0.55f}, {0.60f, 0.48f, 0.08f},
+      if (local < start || std::fabs(x) > span)
+        continue;
+      const double y =
+          rng.Uniform(-0.6, 1.0) * z * half_view_ / aspect_ + z * std::tan(layout_.pitch);
+      if (y > layout_.floor_depth - 0.2)
+        continue;
+      static const Albedo kFish[] = {{0.45f, 0.50f, 0.55f},
+                                     {0.30f, 0.36f, 0.45f},
+                                     {0.55f, 0.55f, 0.55f},
+                                     {0.60f, 0.48f, 0.08f},
                                      {0.20f, 0.22f, 0.26f}};
       const Albedo a = kFish[rng.Next() % 5];
       const double tail_hz = rng.Uniform(2.0, 4.0), tail_phase = rng.Uniform(0, 2 * M_PI);
@@ -139,8 +147,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
       const Vec3 centre{x, y + 0.05 * std::sin(0.7 * t + tail_phase), z};
       {
         Drawable &d = NextDrawable(out, used);
-        AddEllipsoid(centre, fwd, Vec3{0, -1, 0}, side, len * 0.5, len * 0.18, len * 0.08,
-                     &d.pts);
+        AddEllipsoid(centre, fwd, Vec3{0, -1, 0}, side, len * 0.5, len * 0.18, len * 0.08, &d.pts);
         d.range = Norm(centre);
         d.color = optics.Shade(a, d.range, 0.55);
         d.highlight = optics.Shade(a, d.range, 1.1);
@@ -167,10 +174,12 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
 
 void Distractors::DrawSnow(double t, const SceneCamera &cam, const WaterOptics &optics,
                            cv::Mat &rgb) const {
-  if (!config_.snow) return;
+  if (!config_.snow)
+    return;
   // Density scales with the frame area so the look does not depend on the resolution.
   const double area = double(rgb.cols) * rgb.rows / (720.0 * 480.0);
-  const size_t n = std::min(snow_.size(), size_t(std::max(40.0, snow_.size() * std::min(area, 1.0))));
+  const size_t n =
+      std::min(snow_.size(), size_t(std::max(40.0, snow_.size() * std::min(area, 1.0))));
   const double tur = std::clamp(config_.turbidity, 0.0, 1.0);
   float veil[3];
   optics.VeilLinear(0.0, veil);
@@ -182,8 +191,10 @@ void Distractors::DrawSnow(double t, const SceneCamera &cam, const WaterOptics &
     p.x = Wrap(p.x, -hx, hx);
     p.y = Wrap(p.y - p.z * std::tan(layout_.pitch), -hy, hy) + p.z * std::tan(layout_.pitch);
     cv::Point2f s;
-    if (!cam.Project(p, &s)) continue;
-    if (s.x < -8 || s.y < -8 || s.x > rgb.cols + 8 || s.y > rgb.rows + 8) continue;
+    if (!cam.Project(p, &s))
+      continue;
+    if (s.x < -8 || s.y < -8 || s.x > rgb.cols + 8 || s.y > rgb.rows + 8)
+      continue;
     const double z = cam.ToCamera(p).z;
     double radius = q.size * cam.f / z;
     // Out of focus near the lens: bigger and fainter.

@@ -28,10 +28,10 @@ struct SceneBox {
 
 // Ground truth of one frame, in pixels of the frame.
 struct SceneTruth {
-  bool visible = false;  // some part of the diver is inside the frame
-  bool kicking = false;  // the fins oscillate in this frame (and some fin is in the frame)
-  SceneBox diver;        // the visible diver, fins included, clipped to the frame
-  SceneBox fins;         // union of both fins, clipped (empty when no fin is in the frame)
+  bool visible = false;   // some part of the diver is inside the frame
+  bool kicking = false;   // the fins oscillate in this frame (and some fin is in the frame)
+  SceneBox diver;         // the visible diver, fins included, clipped to the frame
+  SceneBox fins;          // union of both fins, clipped (empty when no fin is in the frame)
   double distance = 0.0;  // m, camera to the diver's hips
 };
 
@@ -83,6 +83,8 @@ class DiveScene {
 };
 
 bool operator==(const SceneConfig &a, const SceneConfig &b);
-inline bool operator!=(const SceneConfig &a, const SceneConfig &b) { return !(a == b); }
+inline bool operator!=(const SceneConfig &a, const SceneConfig &b) {
+  return !(a == b);
+}
 
 }  // namespace divertrack

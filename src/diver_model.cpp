@@ -6,11 +6,11 @@
 namespace divertrack {
 
 namespace {
-constexpr double kThigh = 0.44, kShin = 0.42;           // m
-constexpr double kPocket = 0.20, kBlade = 0.44;         // m: foot pocket, then blade
+constexpr double kThigh = 0.44, kShin = 0.42;                          // m
+constexpr double kPocket = 0.20, kBlade = 0.44;                        // m: foot pocket, then blade
 constexpr double kHipSwing = 0.11, kKneeBend = 0.32, kFinFlex = 0.32;  // rad at full kick
-constexpr double kLateralSpeed = 0.45;                  // m/s when crossing
-constexpr double kTurnTime = 3.0;                       // s to turn round at the edge
+constexpr double kLateralSpeed = 0.45;                                 // m/s when crossing
+constexpr double kTurnTime = 3.0;  // s to turn round at the edge
 constexpr double kDeg = M_PI / 180.0;
 
 // Crossing: a triangle wave of the lateral position with rounded turns; yaw follows.
@@ -18,7 +18,8 @@ void Crossing(double t, double range, double *x, double *yaw) {
   const double cross = 2.0 * range / kLateralSpeed;
   const double period = 2.0 * (cross + kTurnTime);
   double p = std::fmod(t, period);
-  if (p < 0) p += period;
+  if (p < 0)
+    p += period;
   const double heading = 80.0 * kDeg;
   if (p < cross) {  // left to right
     *x = -range + kLateralSpeed * p;
@@ -118,7 +119,8 @@ void DiverModel::Build(const DiverPose &p, std::vector<DiverPart> *parts) const 
 
   size_t n = 0;
   auto next = [&](Albedo a, double light, double bias, DiverPartKind kind) -> DiverPart & {
-    if (parts->size() <= n) parts->resize(n + 1);
+    if (parts->size() <= n)
+      parts->resize(n + 1);
     DiverPart &d = (*parts)[n++];
     d.pts.clear();
     d.albedo = a;
@@ -147,8 +149,7 @@ void DiverModel::Build(const DiverPose &p, std::vector<DiverPart> *parts) const 
   }
   for (int side = -1; side <= 1; side += 2) {
     DiverPart &d = next(suit_, 0.7, 0.0, DiverPartKind::kBody);
-    AddCapsule(at(0.62, 0.19 * side, 0.0), at(0.9, 0.17 * side, -0.12), 0.055, 0.045, r,
-               &d.pts);
+    AddCapsule(at(0.62, 0.19 * side, 0.0), at(0.9, 0.17 * side, -0.12), 0.055, 0.045, r, &d.pts);
   }
 
   // Legs and fins. A leg swings in the body's u-v plane: angle a above "straight back".

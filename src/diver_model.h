@@ -15,11 +15,11 @@
 namespace divertrack {
 
 struct DiverPose {
-  Vec3 hips;           // world position of the hips, m
-  double yaw = 0;      // heading: 0 swims straight away from the camera, +pi/2 to the right
-  double pitch = 0;    // body pitch, + head up
-  double roll = 0;     // body roll, + right shoulder down
-  double phase = 0;    // kick phase, radians
+  Vec3 hips;             // world position of the hips, m
+  double yaw = 0;        // heading: 0 swims straight away from the camera, +pi/2 to the right
+  double pitch = 0;      // body pitch, + head up
+  double roll = 0;       // body roll, + right shoulder down
+  double phase = 0;      // kick phase, radians
   double amplitude = 0;  // kick envelope 0..1 (0 gliding)
   bool kicking = false;  // the fins oscillate (amplitude above a third of a normal kick)
   // Per leg (0 left, 1 right): hip swing, knee bend, fin blade flex, radians.

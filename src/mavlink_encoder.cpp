@@ -14,7 +14,9 @@ void PutU16(uint8_t *p, uint16_t v) {
   p[1] = uint8_t(v >> 8);
 }
 
-void PutI16(uint8_t *p, int16_t v) { PutU16(p, uint16_t(v)); }
+void PutI16(uint8_t *p, int16_t v) {
+  PutU16(p, uint16_t(v));
+}
 
 int16_t Axis(double v, double scale, double offset) {
   if (!std::isfinite(v))

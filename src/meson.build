@@ -17,6 +17,8 @@ divertrack_sources = files(
   'hsv_box.cpp',
   'hsv_calibration.cpp',
   'luma_source.cpp',
+  'overlay_canvas.cpp',
+  'overlay_painter.cpp',
   'mavlink_encoder.cpp',
   'pixel_output.cpp',
   'scene_config.cpp',

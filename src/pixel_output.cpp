@@ -29,15 +29,19 @@ Coeffs MakeCoeffs(YuvMatrix m) {
           q(-112 * kb / (1 - kr))};
 }
 
-inline uint8_t Clamp8(int v) { return uint8_t(v < 0 ? 0 : (v > 255 ? 255 : v)); }
+inline uint8_t Clamp8(int v) {
+  return uint8_t(v < 0 ? 0 : (v > 255 ? 255 : v));
+}
 
 void WritePacked(const cv::Mat &rgb, const ImageOut &o, int bpp, const int order[3], int pad) {
   for (int y = 0; y < o.height; ++y) {
     const uint8_t *s = rgb.ptr<uint8_t>(y);
     uint8_t *d = o.data[0] + ptrdiff_t(y) * o.stride[0];
     for (int x = 0; x < o.width; ++x) {
-      for (int c = 0; c < 3; ++c) d[bpp * x + order[c]] = s[3 * x + c];
-      if (pad >= 0) d[bpp * x + pad] = 0xff;
+      for (int c = 0; c < 3; ++c)
+        d[bpp * x + order[c]] = s[3 * x + c];
+      if (pad >= 0)
+        d[bpp * x + pad] = 0xff;
     }
   }
 }
@@ -97,16 +101,32 @@ void WriteImage(const cv::Mat &rgb, const ImageOut &o) {
   static const int kRgb[3] = {0, 1, 2}, kBgr[3] = {2, 1, 0};
   static const int kXrgb[3] = {1, 2, 3}, kXbgr[3] = {3, 2, 1};
   switch (o.format) {
-    case PixelFormat::kRGB: WritePacked(rgb, o, 3, kRgb, -1); break;
-    case PixelFormat::kBGR: WritePacked(rgb, o, 3, kBgr, -1); break;
-    case PixelFormat::kRGBx: WritePacked(rgb, o, 4, kRgb, 3); break;
-    case PixelFormat::kBGRx: WritePacked(rgb, o, 4, kBgr, 3); break;
-    case PixelFormat::kxRGB: WritePacked(rgb, o, 4, kXrgb, 0); break;
-    case PixelFormat::kxBGR: WritePacked(rgb, o, 4, kXbgr, 0); break;
-    case PixelFormat::kGray8: WriteGray(rgb, o); break;
+    case PixelFormat::kRGB:
+      WritePacked(rgb, o, 3, kRgb, -1);
+      break;
+    case PixelFormat::kBGR:
+      WritePacked(rgb, o, 3, kBgr, -1);
+      break;
+    case PixelFormat::kRGBx:
+      WritePacked(rgb, o, 4, kRgb, 3);
+      break;
+    case PixelFormat::kBGRx:
+      WritePacked(rgb, o, 4, kBgr, 3);
+      break;
+    case PixelFormat::kxRGB:
+      WritePacked(rgb, o, 4, kXrgb, 0);
+      break;
+    case PixelFormat::kxBGR:
+      WritePacked(rgb, o, 4, kXbgr, 0);
+      break;
+    case PixelFormat::kGray8:
+      WriteGray(rgb, o);
+      break;
     case PixelFormat::kI420:
     case PixelFormat::kYV12:
-    case PixelFormat::kNV12: WriteYuv420(rgb, o); break;
+    case PixelFormat::kNV12:
+      WriteYuv420(rgb, o);
+      break;
   }
 }
 

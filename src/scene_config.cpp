@@ -17,11 +17,16 @@ Albedo FromSrgb(int r, int g, int b) {
 
 Albedo FinAlbedo(FinColor color) {
   switch (color) {
-    case FinColor::kYellow: return FromSrgb(242, 210, 30);
-    case FinColor::kOrange: return FromSrgb(240, 100, 30);
-    case FinColor::kBlue: return FromSrgb(30, 80, 200);
-    case FinColor::kBlack: return FromSrgb(28, 28, 30);
-    case FinColor::kWhite: return FromSrgb(235, 235, 230);
+    case FinColor::kYellow:
+      return FromSrgb(242, 210, 30);
+    case FinColor::kOrange:
+      return FromSrgb(240, 100, 30);
+    case FinColor::kBlue:
+      return FromSrgb(30, 80, 200);
+    case FinColor::kBlack:
+      return FromSrgb(28, 28, 30);
+    case FinColor::kWhite:
+      return FromSrgb(235, 235, 230);
   }
   return FromSrgb(242, 210, 30);
 }
@@ -51,7 +56,8 @@ void ApplyScenario(Scenario scenario, SceneConfig *c) {
   c->blocking = d.blocking;
 
   switch (scenario) {
-    case Scenario::kOpenWater: break;
+    case Scenario::kOpenWater:
+      break;
     case Scenario::kPool:
       // Clear chlorinated water over a tiled floor, shallow: strong caustics, no snow or fish.
       c->backdrop = Backdrop::kPool;
@@ -78,13 +84,17 @@ void ApplyScenario(Scenario scenario, SceneConfig *c) {
       c->flicker = true;
       c->plant = true;
       break;
-    case Scenario::kGlide: c->glide = true; break;
+    case Scenario::kGlide:
+      c->glide = true;
+      break;
     case Scenario::kLateral:
       c->lateral = true;
       c->distance = 5.0;
       c->distance_swing = 0.5;
       break;
-    case Scenario::kExit: c->exit = true; break;
+    case Scenario::kExit:
+      c->exit = true;
+      break;
     case Scenario::kEmpty:
       // Everything that is not a diver: fin-coloured coral, a plant in the kick band, fish,
       // surge and flicker.
@@ -107,14 +117,22 @@ SceneConfig ScenarioConfig(Scenario scenario) {
 
 const char *ScenarioName(Scenario scenario) {
   switch (scenario) {
-    case Scenario::kOpenWater: return "open-water";
-    case Scenario::kPool: return "pool";
-    case Scenario::kReef: return "reef";
-    case Scenario::kSurge: return "surge";
-    case Scenario::kGlide: return "glide";
-    case Scenario::kLateral: return "lateral";
-    case Scenario::kExit: return "exit";
-    case Scenario::kEmpty: return "empty";
+    case Scenario::kOpenWater:
+      return "open-water";
+    case Scenario::kPool:
+      return "pool";
+    case Scenario::kReef:
+      return "reef";
+    case Scenario::kSurge:
+      return "surge";
+    case Scenario::kGlide:
+      return "glide";
+    case Scenario::kLateral:
+      return "lateral";
+    case Scenario::kExit:
+      return "exit";
+    case Scenario::kEmpty:
+      return "empty";
   }
   return "?";
 }

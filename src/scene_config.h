@@ -30,10 +30,10 @@ struct SceneConfig {
   double kick_frequency = 1.4;  // Hz, mean flutter-kick frequency
   double kick_jitter = 0.08;    // relative slow wander of frequency (and of amplitude, x2)
   FinColor fin_color = FinColor::kYellow;
-  bool lateral = false;  // crosses the view side-on instead of swimming away
-  bool turning = false;  // the heading wanders up to +-60 degrees from straight away
-  bool glide = false;    // kicking pauses for seconds now and then
-  bool exit = false;     // the diver leaves the view for seconds now and then
+  bool lateral = false;         // crosses the view side-on instead of swimming away
+  bool turning = false;         // the heading wanders up to +-60 degrees from straight away
+  bool glide = false;           // kicking pauses for seconds now and then
+  bool exit = false;            // the diver leaves the view for seconds now and then
   double distance = 3.5;        // m, camera to the diver's hips (mean)
   double distance_swing = 1.0;  // m, slow approach/recede amplitude around `distance`
 
@@ -43,17 +43,17 @@ struct SceneConfig {
   double turbidity = 0.35;  // 0 (pool clear) .. 1 (murky harbour): contrast loss and blur
 
   // Effects and distractors.
-  bool coral = false;     // static sponges/corals of the fin colour on the floor
-  bool plant = false;     // a swaying plant (olive/brown) at plant_frequency
-  double plant_frequency = 1.6;  // Hz, inside the kick band on purpose
-  bool fish = true;       // fish crossing at various distances
-  bool surge = false;     // the whole view bobs (camera surge) at surge_frequency
+  bool coral = false;             // static sponges/corals of the fin colour on the floor
+  bool plant = false;             // a swaying plant (olive/brown) at plant_frequency
+  double plant_frequency = 1.6;   // Hz, inside the kick band on purpose
+  bool fish = true;               // fish crossing at various distances
+  bool surge = false;             // the whole view bobs (camera surge) at surge_frequency
   double surge_frequency = 0.35;  // Hz, 0.2..0.6 is typical of swell
-  bool flicker = false;   // global lighting flicker (sun through waves)
-  bool snow = true;       // marine snow particles
-  bool caustics = true;   // moving bright ripples on lit surfaces (fade with depth)
-  bool noise = true;      // sensor noise
-  bool blocking = false;  // codec-like 8x8 blocking
+  bool flicker = false;           // global lighting flicker (sun through waves)
+  bool snow = true;               // marine snow particles
+  bool caustics = true;           // moving bright ripples on lit surfaces (fade with depth)
+  bool noise = true;              // sensor noise
+  bool blocking = false;          // codec-like 8x8 blocking
 };
 
 // Loads `scenario`'s bundle into `config`, leaving seed, kick frequency/jitter and fin colour.

@@ -7,9 +7,9 @@
 namespace divertrack {
 
 namespace {
-constexpr int kRing = 12;    // samples around a cross-section
-constexpr int kRings = 7;    // cross-sections along an axis
-constexpr int kShift = 4;    // fixed-point bits for sub-pixel polygon vertices
+constexpr int kRing = 12;  // samples around a cross-section
+constexpr int kRings = 7;  // cross-sections along an axis
+constexpr int kShift = 4;  // fixed-point bits for sub-pixel polygon vertices
 }  // namespace
 
 void AddEllipsoid(Vec3 c, Vec3 ea, Vec3 eb, Vec3 ed, double a, double b, double d,
@@ -30,7 +30,8 @@ void AddEllipsoid(Vec3 c, Vec3 ea, Vec3 eb, Vec3 ed, double a, double b, double 
 void AddCapsule(Vec3 p0, Vec3 p1, double r0, double r1, Vec3 side, std::vector<Vec3> *pts) {
   Vec3 axis = p1 - p0;
   const double len = Norm(axis);
-  if (len < 1e-9) return;
+  if (len < 1e-9)
+    return;
   axis = axis * (1.0 / len);
   Vec3 e1 = side - axis * Dot(side, axis);
   const double n1 = Norm(e1);
@@ -61,14 +62,16 @@ static bool ProjectAll(const SceneCamera &cam, const std::vector<Vec3> &pts, Hul
   s->projected.clear();
   cv::Point2f p;
   for (const Vec3 &w : pts)
-    if (cam.Project(w, &p)) s->projected.push_back(p);
+    if (cam.Project(w, &p))
+      s->projected.push_back(p);
   return s->projected.size() >= 3;
 }
 
 void FillSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pts,
                const cv::Scalar &color, HullScratch *s, cv::Rect2f *bounds) {
   *bounds = cv::Rect2f();
-  if (!ProjectAll(cam, pts, s)) return;
+  if (!ProjectAll(cam, pts, s))
+    return;
   cv::convexHull(s->projected, s->hull, false, true);
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   s->fixed.clear();
@@ -82,7 +85,8 @@ void FillSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec3> &pt
     s->fixed.emplace_back(cvRound(qx * scale), cvRound(qy * scale));
   }
   *bounds = cv::Rect2f(x0, y0, x1 - x0, y1 - y0);
-  if (x1 < 0 || y1 < 0 || x0 >= img.cols || y0 >= img.rows) return;
+  if (x1 < 0 || y1 < 0 || x0 >= img.cols || y0 >= img.rows)
+    return;
   cv::fillConvexPoly(img, s->fixed.data(), int(s->fixed.size()), color, cv::LINE_AA, kShift);
 }
 
@@ -90,26 +94,31 @@ void FillShadedSolid(cv::Mat &img, const SceneCamera &cam, const std::vector<Vec
                      const cv::Scalar &color, const cv::Scalar &highlight, HullScratch *s,
                      cv::Rect2f *bounds) {
   FillSolid(img, cam, pts, color, s, bounds);
-  if (bounds->width <= 0 || pts.empty()) return;
+  if (bounds->width <= 0 || pts.empty())
+    return;
   Vec3 c;
-  for (const Vec3 &p : pts) c = c + p;
+  for (const Vec3 &p : pts)
+    c = c + p;
   c = c * (1.0 / double(pts.size()));
   // Pull the upper half towards the topmost sample: the cap hugs the lit top and leaves the
   // shadow at the bottom.
   Vec3 top = pts[0];
   for (const Vec3 &p : pts)
-    if (p.y < top.y) top = p;
+    if (p.y < top.y)
+      top = p;
   s->cap.clear();
   for (const Vec3 &p : pts)
-    if (p.y <= c.y) s->cap.push_back(top + (p - top) * 0.85);
-  if (s->cap.size() < 3) return;
+    if (p.y <= c.y)
+      s->cap.push_back(top + (p - top) * 0.85);
+  if (s->cap.size() < 3)
+    return;
   cv::Rect2f cap_bounds;
   FillSolid(img, cam, s->cap, highlight, s, &cap_bounds);
 }
 
-cv::Rect2f ProjectBounds(const SceneCamera &cam, const std::vector<Vec3> &pts,
-                         HullScratch *s) {
-  if (!ProjectAll(cam, pts, s)) return cv::Rect2f();
+cv::Rect2f ProjectBounds(const SceneCamera &cam, const std::vector<Vec3> &pts, HullScratch *s) {
+  if (!ProjectAll(cam, pts, s))
+    return cv::Rect2f();
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   for (const cv::Point2f &q : s->projected) {
     x0 = std::min(x0, q.x), y0 = std::min(y0, q.y);

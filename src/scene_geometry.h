@@ -12,14 +12,24 @@ namespace divertrack {
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 };
-inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-inline double Dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 operator+(Vec3 a, Vec3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline Vec3 operator-(Vec3 a, Vec3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline Vec3 operator*(Vec3 a, double s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+inline double Dot(Vec3 a, Vec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 Cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double Norm(Vec3 a) { return std::sqrt(Dot(a, a)); }
+inline double Norm(Vec3 a) {
+  return std::sqrt(Dot(a, a));
+}
 
 // World: x right, y down, z forward (horizontal). The camera sits at the origin looking along
 // z, pitched down by `pitch`; (cx, cy) include the surge offset and any render margin.
@@ -38,7 +48,8 @@ struct SceneCamera {
   }
   bool Project(Vec3 w, cv::Point2f *p) const {
     const Vec3 c = ToCamera(w);
-    if (c.z < kNear) return false;
+    if (c.z < kNear)
+      return false;
     *p = cv::Point2f(float(cx + f * c.x / c.z), float(cy + f * c.y / c.z));
     return true;
   }

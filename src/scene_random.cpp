@@ -8,8 +8,10 @@ namespace {
 constexpr double kSchedulePeriod = 3600.0;  // s laid out; later times wrap
 
 double RaisedCosine(double x) {  // 0 at x<=0, 1 at x>=1
-  if (x <= 0.0) return 0.0;
-  if (x >= 1.0) return 1.0;
+  if (x <= 0.0)
+    return 0.0;
+  if (x >= 1.0)
+    return 1.0;
   return 0.5 - 0.5 * std::cos(M_PI * x);
 }
 }  // namespace
@@ -26,9 +28,11 @@ OnOffSchedule::OnOffSchedule(SceneRng &rng, double on_min, double on_max, double
 }
 
 double OnOffSchedule::Level(double t, double ramp_down, double ramp_up) const {
-  if (offs_.empty()) return 1.0;
+  if (offs_.empty())
+    return 1.0;
   t = std::fmod(t, period_);
-  if (t < 0) t += period_;
+  if (t < 0)
+    t += period_;
   // Only the last interval begun and the next one can be near t.
   auto it = std::upper_bound(offs_.begin(), offs_.end(), t,
                              [](double v, const Off &o) { return v < o.start; });
@@ -43,15 +47,19 @@ double OnOffSchedule::Level(double t, double ramp_down, double ramp_up) const {
 }
 
 int OnOffSchedule::Side(double t) const {
-  if (offs_.empty()) return 1;
+  if (offs_.empty())
+    return 1;
   t = std::fmod(t, period_);
-  if (t < 0) t += period_;
+  if (t < 0)
+    t += period_;
   auto it = std::upper_bound(offs_.begin(), offs_.end(), t,
                              [](double v, const Off &o) { return v < o.start; });
   // The nearer of the last interval begun and the next one.
-  if (it == offs_.begin()) return it->side;
+  if (it == offs_.begin())
+    return it->side;
   const Off &last = *(it - 1);
-  if (it == offs_.end() || t <= last.end) return last.side;
+  if (it == offs_.end() || t <= last.end)
+    return last.side;
   return (t - last.end) < (it->start - t) ? last.side : it->side;
 }
 

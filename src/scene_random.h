@@ -55,11 +55,13 @@ class SmoothSignal {
       total += amp_[i];
     }
     n_ = terms < kMaxTerms ? terms : kMaxTerms;
-    for (int i = 0; i < n_; ++i) amp_[i] /= total;
+    for (int i = 0; i < n_; ++i)
+      amp_[i] /= total;
   }
   double operator()(double t) const {
     double v = 0.0;
-    for (int i = 0; i < n_; ++i) v += amp_[i] * std::sin(omega_[i] * t + phase_[i]);
+    for (int i = 0; i < n_; ++i)
+      v += amp_[i] * std::sin(omega_[i] * t + phase_[i]);
     return v;
   }
   // Integral from 0 to t.

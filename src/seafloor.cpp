@@ -24,12 +24,16 @@ uint32_t Hash2(int x, int y, uint32_t seed) {
   return h;
 }
 
-float Smooth(float t) { return t * t * (3.0f - 2.0f * t); }
+float Smooth(float t) {
+  return t * t * (3.0f - 2.0f * t);
+}
 
 Albedo Mix(Albedo a, Albedo b, float t) {
   return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
 }
-Albedo Scale(Albedo a, float s) { return {a.r * s, a.g * s, a.b * s}; }
+Albedo Scale(Albedo a, float s) {
+  return {a.r * s, a.g * s, a.b * s};
+}
 
 // Floor reflectance at world (x, z).
 Albedo FloorAlbedo(Backdrop backdrop, float x, float z, uint32_t seed) {
@@ -42,7 +46,8 @@ Albedo FloorAlbedo(Backdrop backdrop, float x, float z, uint32_t seed) {
       const float lane = std::fabs(x + 0.8f - 2.5f * std::round((x + 0.8f) / 2.5f));
       Albedo tile{0.42f, 0.62f, 0.70f};
       tile = Scale(tile, 0.92f + 0.08f * ValueNoise(tx * 3.0f, tz * 3.0f, seed));
-      if (lane < 0.125f) return Albedo{0.03f, 0.04f, 0.07f};
+      if (lane < 0.125f)
+        return Albedo{0.03f, 0.04f, 0.07f};
       return grout ? Albedo{0.30f, 0.36f, 0.40f} : tile;
     }
     case Backdrop::kReef: {
@@ -113,11 +118,13 @@ void AddSponges(const SceneConfig &c, const SceneLayout &l, const SceneCamera &c
   }
 }
 
-void AddReefRocks(const SceneLayout &l, const SceneCamera &cam, int w, double z_min,
-                  SceneRng &rng, std::vector<Prop> *props) {
+void AddReefRocks(const SceneLayout &l, const SceneCamera &cam, int w, double z_min, SceneRng &rng,
+                  std::vector<Prop> *props) {
   // Rocks and corals in reef colours (browns, olive, violet), never the fin colours.
-  static const Albedo kColours[] = {{0.28f, 0.22f, 0.16f}, {0.20f, 0.24f, 0.14f},
-                                    {0.30f, 0.20f, 0.30f}, {0.36f, 0.32f, 0.26f},
+  static const Albedo kColours[] = {{0.28f, 0.22f, 0.16f},
+                                    {0.20f, 0.24f, 0.14f},
+                                    {0.30f, 0.20f, 0.30f},
+                                    {0.36f, 0.32f, 0.26f},
                                     {0.16f, 0.16f, 0.18f}};
   const int n = 10 + int(rng.Uniform() * 8.0);
   for (int k = 0; k < n; ++k) {
@@ -126,9 +133,8 @@ void AddReefRocks(const SceneLayout &l, const SceneCamera &cam, int w, double z_
     const double half = z * (w * 0.5) / cam.f;
     const double x = rng.Uniform(-1.1, 1.1) * half;
     const double r = rng.Uniform(0.2, 0.8);
-    AddEllipsoid(Vec3{x, l.floor_depth - 0.1 * r, z}, Vec3{1, 0, 0}, Vec3{0, 0, 1},
-                 Vec3{0, -1, 0}, r * rng.Uniform(0.8, 1.4), r, r * rng.Uniform(0.4, 0.9),
-                 &p.pts);
+    AddEllipsoid(Vec3{x, l.floor_depth - 0.1 * r, z}, Vec3{1, 0, 0}, Vec3{0, 0, 1}, Vec3{0, -1, 0},
+                 r * rng.Uniform(0.8, 1.4), r, r * rng.Uniform(0.4, 0.9), &p.pts);
     p.albedo = Scale(kColours[int(rng.Uniform() * 5.0) % 5], float(rng.Uniform(0.7, 1.1)));
     p.light = 0.8;
     p.range = Norm(Vec3{x, l.floor_depth, z});
@@ -145,8 +151,12 @@ SceneLayout LayoutFor(const SceneConfig &c) {
       l.floor_depth = 1.6;
       l.wall_z = 14.0;
       break;
-    case Backdrop::kReef: l.floor_depth = 2.2; break;
-    case Backdrop::kOpenWater: l.floor_depth = 3.2; break;
+    case Backdrop::kReef:
+      l.floor_depth = 2.2;
+      break;
+    case Backdrop::kOpenWater:
+      l.floor_depth = 3.2;
+      break;
   }
   l.pitch = 14.0 * M_PI / 180.0;
   return l;
@@ -185,10 +195,12 @@ void RenderSeafloor(const SceneConfig &c, const SceneLayout &l, const WaterOptic
       float lin[3];
       double t = -1.0;
       bool wall = false;
-      if (d.y > 1e-4) t = l.floor_depth / d.y;
+      if (d.y > 1e-4)
+        t = l.floor_depth / d.y;
       if (l.wall_z > 0.0 && d.z > 1e-4) {
         const double tw = l.wall_z / d.z;
-        if (t < 0.0 || tw < t) t = tw, wall = true;
+        if (t < 0.0 || tw < t)
+          t = tw, wall = true;
       }
       if (t > 0.0 && t < 200.0) {
         const Vec3 p = d * t;
@@ -212,8 +224,10 @@ void RenderSeafloor(const SceneConfig &c, const SceneLayout &l, const WaterOptic
   const double tan_bottom = std::tan(l.pitch + std::atan((rgb.rows * 0.5) / cam.f));
   const double z_min = std::max(1.6, l.floor_depth / tan_bottom);
   std::vector<Prop> props;
-  if (c.backdrop == Backdrop::kReef) AddReefRocks(l, cam, rgb.cols, z_min, rng, &props);
-  if (c.coral) AddSponges(c, l, cam, rgb.cols, z_min, rng, &props);
+  if (c.backdrop == Backdrop::kReef)
+    AddReefRocks(l, cam, rgb.cols, z_min, rng, &props);
+  if (c.coral)
+    AddSponges(c, l, cam, rgb.cols, z_min, rng, &props);
   std::sort(props.begin(), props.end(),
             [](const Prop &a, const Prop &b) { return a.range > b.range; });
   HullScratch scratch;

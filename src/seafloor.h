@@ -26,8 +26,7 @@ float Fbm(float x, float y, uint32_t seed);
 // Renders the background into `rgb` (CV_8UC3, R first) through `cam` (whose principal point
 // includes the render margin) and a caustics weight per pixel into `surface` (CV_8UC1: how
 // much of the pixel is a lit surface, 0 for open water).
-void RenderSeafloor(const SceneConfig &config, const SceneLayout &layout,
-                    const WaterOptics &optics, const SceneCamera &cam, cv::Mat &rgb,
-                    cv::Mat &surface);
+void RenderSeafloor(const SceneConfig &config, const SceneLayout &layout, const WaterOptics &optics,
+                    const SceneCamera &cam, cv::Mat &rgb, cv::Mat &surface);
 
 }  // namespace divertrack

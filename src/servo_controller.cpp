@@ -7,7 +7,9 @@ namespace divertrack {
 
 namespace {
 
-double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+double Clamp(double v, double lo, double hi) {
+  return std::min(std::max(v, lo), hi);
+}
 
 }  // namespace
 

@@ -62,7 +62,9 @@ void TrackRecordWriter::String(const char *s) {
   line_ += '"';
 }
 
-void TrackRecordWriter::Bool(bool v) { line_ += v ? "true" : "false"; }
+void TrackRecordWriter::Bool(bool v) {
+  line_ += v ? "true" : "false";
+}
 
 void TrackRecordWriter::Box(const RecordBox &b) {
   Key("x");

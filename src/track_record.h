@@ -44,7 +44,7 @@ struct TrackRecord {
   int width = 0, height = 0;
   bool has_diver = false;  // false: "diver": null
   RecordDiver diver;
-  std::vector<RecordGait> gait;  // best first
+  std::vector<RecordGait> gait;   // best first
   std::vector<RecordBlob> blobs;  // best first
   RecordCommand command;
   // Beyond DESIGN.md: the track state (null without a track section) and why the command is

@@ -10,9 +10,13 @@
 
 namespace divertrack {
 
-UdpSender::~UdpSender() { Close(); }
+UdpSender::~UdpSender() {
+  Close();
+}
 
-UdpSender::UdpSender(UdpSender &&other) noexcept { *this = std::move(other); }
+UdpSender::UdpSender(UdpSender &&other) noexcept {
+  *this = std::move(other);
+}
 
 UdpSender &UdpSender::operator=(UdpSender &&other) noexcept {
   if (this != &other) {
@@ -53,8 +57,8 @@ bool UdpSender::Open(const std::string &host, int port, bool numeric_only) {
     return false;
   }
   for (addrinfo *ai = result; ai; ai = ai->ai_next) {
-    const int fd = ::socket(ai->ai_family, ai->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC,
-                            ai->ai_protocol);
+    const int fd =
+        ::socket(ai->ai_family, ai->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, ai->ai_protocol);
     if (fd < 0) {
       error_ = std::string("socket: ") + std::strerror(errno);
       continue;

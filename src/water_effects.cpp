@@ -58,7 +58,8 @@ void WaterEffects::Configure(const SceneConfig &c, int width, int height) {
 
 void WaterEffects::ApplyLight(double t, double dx, double dy, const cv::Mat &surface,
                               cv::Mat &rgb) {
-  if (!has_light()) return;
+  if (!has_light())
+    return;
   // Light maps at 1/8 resolution: caustic 0..255 and flicker as gain*128.
   for (int y = 0; y < caustic_low_.rows; ++y) {
     uint8_t *crow = caustic_low_.ptr<uint8_t>(y), *frow = flicker_low_.ptr<uint8_t>(y);
@@ -104,7 +105,7 @@ void WaterEffects::ApplyLight(double t, double dx, double dy, const cv::Mat &sur
     const uint8_t *sf = surface.ptr<uint8_t>(y);
     for (int x = 0; x < rgb.cols; ++x) {
       const int caus = (int(cs[x]) * int(sf[x]) * cg) >> 16;  // 0..~280: Q8 extra light
-      const int gain = (int(fl[x]) * (256 + caus)) >> 7;     // Q8
+      const int gain = (int(fl[x]) * (256 + caus)) >> 7;      // Q8
       for (int ch = 0; ch < 3; ++ch) {
         const int v = (int(p[3 * x + ch]) * gain + 128) >> 8;
         p[3 * x + ch] = uint8_t(v > 255 ? 255 : v);
@@ -114,7 +115,8 @@ void WaterEffects::ApplyLight(double t, double dx, double dy, const cv::Mat &sur
 }
 
 void WaterEffects::ApplyNoise(int64_t frame, cv::Mat &rgb) const {
-  if (noise_pos_.empty()) return;
+  if (noise_pos_.empty())
+    return;
   SceneRng r(HashKeys(config_.seed, 808, uint64_t(frame)));
   const int ox = int(r.Next() % kNoiseMargin), oy = int(r.Next() % kNoiseMargin);
   const cv::Rect roi(ox, oy, rgb.cols, rgb.rows);
@@ -123,15 +125,16 @@ void WaterEffects::ApplyNoise(int64_t frame, cv::Mat &rgb) const {
 }
 
 void WaterEffects::ApplyBlocking(int64_t frame, cv::Mat &rgb) {
-  if (!config_.blocking) return;
+  if (!config_.blocking)
+    return;
   // A starved encoder keeps mostly each 8x8 block's DC: blend the frame towards its block
   // means, harder on some frames (a periodic "GOP" of 12 frames, worst before the keyframe).
   const int bw = (rgb.cols + 7) / 8, bh = (rgb.rows + 7) / 8;
   cv::resize(rgb, block_means_, cv::Size(bw, bh), 0, 0, cv::INTER_AREA);
   cv::resize(block_means_, block_full_, cv::Size(bw * 8, bh * 8), 0, 0, cv::INTER_NEAREST);
   const double strength = 0.35 + 0.3 * double(frame % 12) / 11.0;
-  cv::addWeighted(rgb, 1.0 - strength, block_full_(cv::Rect(0, 0, rgb.cols, rgb.rows)),
-                  strength, 0.0, rgb);
+  cv::addWeighted(rgb, 1.0 - strength, block_full_(cv::Rect(0, 0, rgb.cols, rgb.rows)), strength,
+                  0.0, rgb);
 }
 
 }  // namespace divertrack

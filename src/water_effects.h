@@ -23,7 +23,7 @@ class WaterEffects {
   bool has_light() const { return caustic_gain_ > 0.0 || flicker_gain_ > 0.0; }
 
  private:
-  static constexpr int kLowScale = 8;    // light map resolution divisor
+  static constexpr int kLowScale = 8;      // light map resolution divisor
   static constexpr int kNoiseMargin = 61;  // noise tile is this much larger than the frame
   SceneConfig config_;
   double caustic_gain_ = 0.0, flicker_gain_ = 0.0;

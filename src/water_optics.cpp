@@ -15,8 +15,9 @@ void WaterOptics::Configure(const SceneConfig &c) {
   const double beam[3] = {0.36 + 0.6 * tur, 0.075 + 0.45 * tur, 0.06 + 0.5 * tur};
   // Single-scattering colour of the water body (what the haze looks like).
   const bool reef = c.backdrop == Backdrop::kReef;
-  const double water[3] = {pool ? 0.10 : 0.04, pool ? 0.40 : (reef ? 0.34 : 0.28),
-                           pool ? 0.55 : (reef ? 0.40 : 0.44)};
+  // Horizontal radiance of the water relative to a white diffuser facing up: ~0.2-0.3.
+  const double water[3] = {pool ? 0.06 : 0.025, pool ? 0.24 : (reef ? 0.21 : 0.17),
+                           pool ? 0.33 : (reef ? 0.25 : 0.27)};
   double e[3];
   for (int i = 0; i < 3; ++i) {
     e[i] = std::exp(-kd[i] * depth);
@@ -25,9 +26,11 @@ void WaterOptics::Configure(const SceneConfig &c) {
   // Partial automatic white balance towards green (cameras cannot recover lost red), then an
   // auto exposure that puts the horizontal haze at a mid-grey level.
   double gain[3];
-  for (int i = 0; i < 3; ++i) gain[i] = std::min(4.0, std::pow(e[1] / e[i], 0.55));
+  for (int i = 0; i < 3; ++i)
+    gain[i] = std::min(4.0, std::pow(e[1] / e[i], 0.55));
   double veil_max = 0.0;
-  for (int i = 0; i < 3; ++i) veil_max = std::max(veil_max, e[i] * gain[i] * water[i]);
+  for (int i = 0; i < 3; ++i)
+    veil_max = std::max(veil_max, e[i] * gain[i] * water[i]);
   const double exposure = 0.30 / std::max(veil_max, 1e-6);
   for (int i = 0; i < 3; ++i) {
     light_[i] = float(e[i] * gain[i] * exposure);
@@ -40,7 +43,8 @@ void WaterOptics::Configure(const SceneConfig &c) {
 void WaterOptics::VeilLinear(double up, float out[3]) const {
   // Brighter towards the surface, darker looking down.
   const float k = float(std::clamp(1.0 + 0.9 * up, 0.45, 1.8));
-  for (int i = 0; i < 3; ++i) out[i] = veil_[i] * k;
+  for (int i = 0; i < 3; ++i)
+    out[i] = veil_[i] * k;
 }
 
 void WaterOptics::ShadeLinear(Albedo a, double distance, double light, float out[3]) const {

@@ -34,9 +34,9 @@ class WaterOptics {
 
  private:
   static constexpr int kLutSize = 4096;
-  float beam_[3] = {};    // beam attenuation, 1/m
-  float light_[3] = {};   // daylight at depth x white balance x exposure
-  float veil_[3] = {};    // veiling light looking horizontally, after gain
+  float beam_[3] = {};   // beam attenuation, 1/m
+  float light_[3] = {};  // daylight at depth x white balance x exposure
+  float veil_[3] = {};   // veiling light looking horizontally, after gain
   uint8_t lut_[kLutSize] = {};
 };
 

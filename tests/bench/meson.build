@@ -29,3 +29,11 @@ if benchmark_dep.found()
   benchmark('colorblob', bench_colorblob, suite : 'colorblob', timeout : 600,
     args : ['--benchmark_min_time=1'])
 endif
+
+# divercontrolsink: push-to-return per buffer (meta in, PID, JSON line, UDP, message).
+bench_divercontrolsink = executable('bench_divercontrolsink', 'bench_divercontrolsink.cpp',
+  dependencies : [gst_check_dep, gstdivertrack_dep])
+benchmark('divercontrolsink', bench_divercontrolsink, suite : 'divercontrolsink',
+  timeout : 600, depends : gstdivertrack_plugin,
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'bench_divercontrolsink.registry'}))

@@ -11,6 +11,10 @@ core_tests = [
   'color_segmenter',
   'blob_extractor',
   'dive_scene',
+  'servo_controller',
+  'track_record',
+  'mavlink_encoder',
+  'udp_sender',
 ]
 
 if gtest_dep.found()

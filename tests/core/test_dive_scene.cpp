@@ -36,7 +36,8 @@ std::vector<uint8_t> RenderI420(DiveScene &scene, int64_t frame, SceneTruth *tru
   out.stride[0] = w;
   out.stride[1] = out.stride[2] = cw;
   const SceneTruth t = scene.Render(frame, out);
-  if (truth) *truth = t;
+  if (truth)
+    *truth = t;
   return buf;
 }
 
@@ -44,7 +45,8 @@ std::vector<uint8_t> RenderI420(DiveScene &scene, int64_t frame, SceneTruth *tru
 // other component in [lo, hi] Hz (a plain DFT on the mean-removed signal).
 double Dft(const std::vector<double> &x, double rate, double hz) {
   double mean = 0;
-  for (double v : x) mean += v;
+  for (double v : x)
+    mean += v;
   mean /= double(x.size());
   std::complex<double> acc = 0;
   for (size_t n = 0; n < x.size(); ++n)
@@ -78,8 +80,7 @@ TEST(DiveScene, SameSeedSameBytesDifferentSeedDifferentBytes) {
 }
 
 TEST(DiveScene, TruthBoxesInsideFrameAndFinsInsideDiver) {
-  for (Scenario s : {Scenario::kOpenWater, Scenario::kLateral, Scenario::kExit,
-                     Scenario::kSurge}) {
+  for (Scenario s : {Scenario::kOpenWater, Scenario::kLateral, Scenario::kExit, Scenario::kSurge}) {
     DiveScene scene;
     ASSERT_TRUE(scene.Configure(ScenarioConfig(s), kW, kH, kFpsN, kFpsD));
     int visible = 0;
@@ -128,40 +129,45 @@ TEST(DiveScene, FinLumaOscillatesAtKickFrequency) {
   SceneBox u = scene.Truth(0).fins;
   for (int f = 1; f < 60; ++f) {
     const SceneBox b = scene.Truth(f).fins;
-    const int x1 = std::max(u.x + u.width, b.x + b.width), y1 = std::max(u.y + u.height, b.y + b.height);
+    const int x1 = std::max(u.x + u.width, b.x + b.width),
+              y1 = std::max(u.y + u.height, b.y + b.height);
     u.x = std::min(u.x, b.x), u.y = std::min(u.y, b.y);
     u.width = x1 - u.x, u.height = y1 - u.y;
   }
   ASSERT_FALSE(u.empty());
   // The two fins kick in antiphase, so a window over both mostly cancels the fundamental
-  // (as it does in real footage); sub-windows over one fin's side or one end of the stroke
-  // carry it. The best of these must show the kick frequency.
-  const SceneBox windows[] = {
-      {u.x, u.y, u.width / 2, u.height},
-      {u.x + u.width / 2, u.y, u.width - u.width / 2, u.height},
-      {u.x, u.y, u.width, u.height / 2},
-      {u.x, u.y + u.height / 2, u.width, u.height - u.height / 2},
-  };
-  std::vector<std::vector<double>> signals(4);
+  // (as it does in real footage); smaller cells over one fin or one end of the stroke carry
+  // it. The best cell must show the kick frequency, well above the rest of the band.
+  // Paper-style cells: half the union box in each dimension, overlapping by half (3x3).
+  std::vector<SceneBox> windows;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i)
+      windows.push_back({u.x + i * u.width / 4, u.y + j * u.height / 4, u.width / 2, u.height / 2});
+  std::vector<std::vector<double>> signals(windows.size());
   const int n = 240;  // 8 s
   for (int f = 0; f < n; ++f) {
     const auto img = RenderI420(scene, f);
-    for (int w = 0; w < 4; ++w) {
+    for (size_t w = 0; w < windows.size(); ++w) {
       const SceneBox &b = windows[w];
       double sum = 0;
       for (int y = b.y; y < b.y + b.height; ++y)
-        for (int x = b.x; x < b.x + b.width; ++x) sum += img[size_t(y) * kW + x];
+        for (int x = b.x; x < b.x + b.width; ++x)
+          sum += img[size_t(y) * kW + x];
       signals[w].push_back(sum / (double(b.width) * b.height));
     }
   }
   double at_kick = 0, elsewhere = 0;
   for (const auto &signal : signals) {
     const double k = Dft(signal, kFpsN, 1.5);
-    if (k <= at_kick) continue;
+    if (k <= at_kick)
+      continue;
     at_kick = k;
     elsewhere = 0;
-    for (double hz = 0.25; hz <= 6.0; hz += 0.125) {
-      if (std::fabs(hz - 1.5) < 0.3 || std::fabs(hz - 3.0) < 0.3) continue;  // peak, harmonic
+    // From 0.625 Hz: below, the diver's slow wander moves everything (trackers detrend).
+    for (double hz = 0.625; hz <= 6.0; hz += 0.125) {
+      const double harmonic = std::fabs(hz / 1.5 - std::round(hz / 1.5)) * 1.5;
+      if (harmonic < 0.3)
+        continue;  // the peak and its harmonics
       elsewhere = std::max(elsewhere, Dft(signal, kFpsN, hz));
     }
   }
@@ -188,8 +194,10 @@ TEST(DiveScene, ExitLeavesAndComesBack) {
   int gone = 0, back_after_gone = 0;
   for (int64_t f = 0; f < 30 * 40; f += 5) {
     const bool v = scene.Truth(f).visible;
-    if (!v) ++gone;
-    if (v && gone > 0) ++back_after_gone;
+    if (!v)
+      ++gone;
+    if (v && gone > 0)
+      ++back_after_gone;
   }
   EXPECT_GT(gone, 6);  // at least a second away
   EXPECT_GT(back_after_gone, 6);
@@ -209,8 +217,8 @@ TEST(DiveScene, GlidePausesKickingForSeconds) {
       longest = std::max(longest, ++run);
     }
   }
-  EXPECT_GE(longest, 2 * 30);     // a pause of two seconds or more
-  EXPECT_GT(kicking, 30 * 15);    // and mostly kicking
+  EXPECT_GE(longest, 2 * 30);   // a pause of two seconds or more
+  EXPECT_GT(kicking, 30 * 15);  // and mostly kicking
   // Not kicking means the fins hold still: their box barely changes.
   DiveScene open;
   ASSERT_TRUE(open.Configure(ScenarioConfig(Scenario::kOpenWater), kW, kH, kFpsN, kFpsD));
@@ -293,13 +301,14 @@ TEST(DiveScene, Gallery) {
       scene.RenderRgb(0, &t);
       const auto t0 = std::chrono::steady_clock::now();
       const int frames = 20;
-      for (int f = 100; f < 100 + frames; ++f) scene.RenderRgb(f, &t);
-      const double ms = std::chrono::duration<double, std::milli>(
-                            std::chrono::steady_clock::now() - t0)
-                            .count() /
-                        frames;
+      for (int f = 100; f < 100 + frames; ++f)
+        scene.RenderRgb(f, &t);
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+          frames;
       std::printf("%-10s %4dx%-4d %.2f ms/frame\n", ScenarioName(sc), w, h, ms);
-      if (size == 1) continue;
+      if (size == 1)
+        continue;
       cv::Mat bgr;
       cv::cvtColor(scene.RenderRgb(100, &t), bgr, cv::COLOR_RGB2BGR);
       cv::imwrite(std::string("dive_scene_") + ScenarioName(sc) + ".png", bgr);

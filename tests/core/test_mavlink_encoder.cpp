@@ -24,7 +24,8 @@ std::string Hex(const uint8_t *p, size_t n) {
 
 // CRC_EXTRA as MAVLink's generator computes it: the CRC of "NAME " and of "type name " for
 // each base (non-extension) field in wire order, folded to a byte.
-uint8_t CrcExtra(const std::string &name, const std::vector<std::pair<std::string, std::string>> &fields) {
+uint8_t CrcExtra(const std::string &name,
+                 const std::vector<std::pair<std::string, std::string>> &fields) {
   auto add = [](const std::string &s, uint16_t crc) {
     return ml::Crc16(reinterpret_cast<const uint8_t *>(s.data()), s.size(), crc);
   };
@@ -91,7 +92,7 @@ TEST(MavlinkEncoder, TrailingZerosAreTruncatedButOneByteKept) {
   uint8_t out[ml::kMaxPacketLength];
   ml::ManualControl mc;
   mc.target = 0;
-  mc.x = 5;
+  mc.x = 261;  // 05 01: both bytes kept
   mc.z = 0;
   size_t n = enc.EncodeManualControl(mc, out);
   EXPECT_EQ(out[1], 2);  // x only

@@ -5,6 +5,7 @@ element_tests = [
   'colorblob',
   'divertestsrc',
   'diverfuse',
+  'diveroverlay',
   'states',
 ]
 
@@ -17,3 +18,46 @@ foreach t : element_tests
   })
   test(t, exe, suite : 'elements', env : env, timeout : 300, depends : gstdivertrack_plugin)
 endforeach
+
+# divercontrolsink: the element test parses its JSON lines back with Python's json module; a
+# gst-launch pipeline test checks the same file format; the MAVLink bytes are decoded by an
+# independent implementation (node-mavlink, installed into tests/node by install-deps.sh).
+python3_prog = find_program('python3')
+check_jsonl = files('check_jsonl.py')
+control_env_vars = gst_test_env_vars + {
+  'DIVERTRACK_CHECK_JSONL' : meson.current_source_dir() / 'check_jsonl.py',
+  'PYTHON3' : python3_prog.full_path(),
+}
+control_env = environment(control_env_vars + {
+  'GST_REGISTRY' : meson.current_build_dir() / 'test_divercontrolsink.registry',
+})
+test_divercontrolsink = executable('test_divercontrolsink', 'test_divercontrolsink.cpp',
+  dependencies : [gst_check_dep, gst_video_dep, gstdivertrack_dep],
+  include_directories : test_common_inc)
+test('divercontrolsink', test_divercontrolsink, suite : 'elements', env : control_env,
+  timeout : 300, depends : gstdivertrack_plugin)
+
+gst_launch_prog = find_program('gst-launch-1.0', required : false)
+if gst_launch_prog.found()
+  test('divercontrolsink-jsonl-pipeline', python3_prog,
+    args : [check_jsonl, '--launch', gst_launch_prog.full_path(),
+            meson.current_build_dir() / 'divercontrolsink-pipeline.jsonl'],
+    suite : 'elements', timeout : 120, depends : gstdivertrack_plugin,
+    env : environment(control_env_vars + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'divercontrolsink-jsonl.registry'}))
+endif
+
+mavlink_capture = executable('mavlink_capture', 'mavlink_capture.cpp',
+  dependencies : [gst_check_dep, gst_video_dep, gstdivertrack_dep])
+node_prog = find_program('node', 'nodejs', required : false)
+if node_prog.found()
+  test('divercontrolsink-mavlink-node', node_prog,
+    args : [files('../node/check_mavlink.cjs'), mavlink_capture.full_path()],
+    suite : 'elements', timeout : 120, depends : [gstdivertrack_plugin, mavlink_capture],
+    env : environment(control_env_vars + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'divercontrolsink-mavlink.registry'}))
+else
+  test('divercontrolsink-mavlink-node', python3_prog,
+    args : ['-c', 'print("node not found: run scripts/install-deps.sh"); raise SystemExit(77)'],
+    suite : 'elements')
+endif

@@ -51,12 +51,12 @@ GST_START_TEST(test_default_caps_are_720x480_i420_ntsc_rate) {
 GST_END_TEST;
 
 GST_START_TEST(test_every_format_negotiates_with_truth) {
-  const char *formats[] = {"I420", "NV12", "YV12", "RGB", "BGR", "RGBx", "BGRx", "xRGB", "xBGR",
-                           "GRAY8"};
+  const char *formats[] = {"I420", "NV12", "YV12", "RGB",  "BGR",
+                           "RGBx", "BGRx", "xRGB", "xBGR", "GRAY8"};
   for (const char *format : formats) {
     GstHarness *h = gst_harness_new("divertestsrc");
-    const std::string caps = std::string("video/x-raw,format=") + format +
-                             ",width=161,height=97,framerate=25/1";
+    const std::string caps =
+        std::string("video/x-raw,format=") + format + ",width=161,height=97,framerate=25/1";
     gst_harness_set_sink_caps_str(h, caps.c_str());
     gst_harness_play(h);
     GstBuffer *buf = gst_harness_pull(h);
@@ -90,8 +90,8 @@ GST_START_TEST(test_every_format_negotiates_with_truth) {
 GST_END_TEST;
 
 GST_START_TEST(test_num_buffers_timestamps_and_truth) {
-  GstHarness *h = NewSource(
-      "divertestsrc num-buffers=12", "video/x-raw,width=320,height=240,framerate=30000/1001");
+  GstHarness *h = NewSource("divertestsrc num-buffers=12",
+                            "video/x-raw,width=320,height=240,framerate=30000/1001");
   const GstClockTime frame_ns = gst_util_uint64_scale(GST_SECOND, 1001, 30000);
   for (int i = 0; i < 12; ++i) {
     GstBuffer *buf = gst_harness_pull(h);
@@ -114,8 +114,8 @@ GST_START_TEST(test_num_buffers_timestamps_and_truth) {
   // Then EOS.
   GstEvent *ev;
   gboolean eos = FALSE;
-  while ((ev = gst_harness_pull_event(h)) != NULL) {
-    eos |= GST_EVENT_TYPE(ev) == GST_EVENT_EOS;
+  while (!eos && (ev = gst_harness_pull_event(h)) != NULL) {
+    eos = GST_EVENT_TYPE(ev) == GST_EVENT_EOS;
     gst_event_unref(ev);
   }
   fail_unless(eos);
@@ -125,8 +125,7 @@ GST_START_TEST(test_num_buffers_timestamps_and_truth) {
 GST_END_TEST;
 
 GST_START_TEST(test_same_seed_same_frames) {
-  const char *launch =
-      "divertestsrc seed=%u scenario=reef";
+  const char *launch = "divertestsrc seed=%u scenario=reef";
   std::vector<std::vector<guint8>> runs[3];
   const guint seeds[3] = {5, 5, 6};
   for (int r = 0; r < 3; ++r) {
@@ -147,8 +146,8 @@ GST_START_TEST(test_same_seed_same_frames) {
 GST_END_TEST;
 
 GST_START_TEST(test_empty_scenario_has_no_diver) {
-  GstHarness *h = NewSource(
-      "divertestsrc scenario=empty num-buffers=5", "video/x-raw,width=160,height=120");
+  GstHarness *h =
+      NewSource("divertestsrc scenario=empty num-buffers=5", "video/x-raw,width=160,height=120");
   for (int i = 0; i < 5; ++i) {
     GstBuffer *buf = gst_harness_pull(h);
     const GstDiverTruth *t = gst_diver_meta_get_truth(gst_buffer_get_diver_meta(buf));
@@ -186,9 +185,10 @@ GST_START_TEST(test_scenario_loads_bundle_and_later_properties_override) {
   // Every scenario nick is registered.
   GEnumClass *klass = G_ENUM_CLASS(g_type_class_ref(
       G_PARAM_SPEC_VALUE_TYPE(g_object_class_find_property(G_OBJECT_GET_CLASS(e), "scenario"))));
-  const char *nicks[] = {"open-water", "pool", "reef", "surge", "glide", "lateral", "exit",
-                         "empty"};
-  for (const char *n : nicks) fail_unless(g_enum_get_value_by_nick(klass, n) != NULL, "%s", n);
+  const char *nicks[] = {"open-water", "pool",    "reef", "surge",
+                         "glide",      "lateral", "exit", "empty"};
+  for (const char *n : nicks)
+    fail_unless(g_enum_get_value_by_nick(klass, n) != NULL, "%s", n);
   fail_unless_equals_int(klass->n_values, 8);
   g_type_class_unref(klass);
   gst_object_unref(e);
@@ -201,8 +201,8 @@ GST_START_TEST(test_properties_round_trip) {
                "distance-swing", 2.0, "depth", 20.0, "turbidity", 0.8, "plant-frequency", 1.1,
                "surge-frequency", 0.5, "lateral", TRUE, "turning", TRUE, "glide", TRUE, "exit",
                TRUE, "coral", TRUE, "plant", TRUE, "fish", FALSE, "surge", TRUE, "flicker", TRUE,
-               "snow", FALSE, "caustics", FALSE, "noise", FALSE, "blocking", TRUE, "is-live",
-               TRUE, NULL);
+               "snow", FALSE, "caustics", FALSE, "noise", FALSE, "blocking", TRUE, "is-live", TRUE,
+               NULL);
   gst_util_set_object_arg(G_OBJECT(e), "fin-color", "orange");
   gst_util_set_object_arg(G_OBJECT(e), "backdrop", "pool");
   guint seed;
@@ -211,12 +211,11 @@ GST_START_TEST(test_properties_round_trip) {
       live;
   gint fin, backdrop;
   g_object_get(e, "seed", &seed, "kick-frequency", &kf, "kick-jitter", &kj, "distance", &dist,
-               "distance-swing", &swing, "depth", &depth, "turbidity", &tur, "plant-frequency",
-               &pf, "surge-frequency", &sf, "lateral", &lat, "turning", &turn, "glide", &glide,
-               "exit", &exit_, "coral", &coral, "plant", &plant, "fish", &fish, "surge", &surge,
-               "flicker", &flicker, "snow", &snow, "caustics", &caus, "noise", &noise,
-               "blocking", &blk, "is-live", &live, "fin-color", &fin, "backdrop", &backdrop,
-               NULL);
+               "distance-swing", &swing, "depth", &depth, "turbidity", &tur, "plant-frequency", &pf,
+               "surge-frequency", &sf, "lateral", &lat, "turning", &turn, "glide", &glide, "exit",
+               &exit_, "coral", &coral, "plant", &plant, "fish", &fish, "surge", &surge, "flicker",
+               &flicker, "snow", &snow, "caustics", &caus, "noise", &noise, "blocking", &blk,
+               "is-live", &live, "fin-color", &fin, "backdrop", &backdrop, NULL);
   fail_unless_equals_int(seed, 1234);
   fail_unless_equals_float(kf, 1.7);
   fail_unless_equals_float(kj, 0.2);
@@ -244,7 +243,8 @@ GST_START_TEST(test_properties_change_the_picture) {
   GstHarness *h = NewSource("divertestsrc name=src", "video/x-raw,format=RGB,width=160,height=120");
   GstBuffer *a = gst_harness_pull(h);
   GstElement *src = gst_bin_get_by_name(GST_BIN(h->element), "src");
-  if (!src) src = GST_ELEMENT(gst_object_ref(h->element));
+  if (!src)
+    src = GST_ELEMENT(gst_object_ref(h->element));
   gst_util_set_object_arg(G_OBJECT(src), "fin-color", "blue");
   g_object_set(src, "noise", FALSE, NULL);
   GstBuffer *b = gst_harness_pull(h);
