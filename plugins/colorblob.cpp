@@ -42,6 +42,7 @@ struct Settings {
   ColorPreset preset = kDefaultPreset;
   HsvBox box = divertrack::PresetBox(kDefaultPreset);
   WhiteBalance white_balance = kDefaultWhiteBalance;
+  gdouble white_balance_strength = divertrack::kDefaultGrayWorldStrength;
   guint open = kDefaultOpen;
   guint close = kDefaultClose;
   gdouble min_area = kDefaultMinArea;
@@ -90,6 +91,7 @@ enum {
   PROP_VALUE_MIN,
   PROP_VALUE_MAX,
   PROP_WHITE_BALANCE,
+  PROP_WHITE_BALANCE_STRENGTH,
   PROP_OPEN,
   PROP_CLOSE,
   PROP_MIN_AREA,
@@ -186,6 +188,9 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
     case PROP_VALUE_MAX:
       set_bound(&s.box.val_max);
       break;
+    case PROP_WHITE_BALANCE_STRENGTH:
+      s.white_balance_strength = g_value_get_double(value);
+      break;
     case PROP_WHITE_BALANCE:
       s.white_balance = WhiteBalance(g_value_get_enum(value));
       break;
@@ -255,6 +260,9 @@ static void gst_color_blob_get_property(GObject *object, guint prop_id, GValue *
       break;
     case PROP_VALUE_MAX:
       g_value_set_uint(value, guint(s.box.val_max));
+      break;
+    case PROP_WHITE_BALANCE_STRENGTH:
+      g_value_set_double(value, s.white_balance_strength);
       break;
     case PROP_WHITE_BALANCE:
       g_value_set_enum(value, int(s.white_balance));
@@ -487,7 +495,7 @@ static GstFlowReturn gst_color_blob_transform_ip(GstBaseTransform *trans, GstBuf
     return GST_FLOW_ERROR;
   }
   const divertrack::ColorSource src = ColorSourceFromFrame(&frame);
-  state->segmenter.UpdateWhiteBalance(src, s.white_balance);
+  state->segmenter.UpdateWhiteBalance(src, s.white_balance, s.white_balance_strength);
   HsvBox learnt;
   const bool calibrated = s.calibrate_pending && run_calibration(self, state, s, src, &learnt);
   state->segmenter.Classify(src, state->box);
@@ -566,6 +574,12 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       "Colour compensation before thresholding (water absorbs red first: every clip has a "
       "cast)",
       GST_TYPE_COLOR_BLOB_WHITE_BALANCE, int(kDefaultWhiteBalance), flags);
+  properties[PROP_WHITE_BALANCE_STRENGTH] = g_param_spec_double(
+      "white-balance-strength", "White balance strength",
+      "How far gray-world corrects, as an exponent of its gains (0 = none, 1 = full). Open "
+      "water is mostly veiling light, not a grey world: full correction turns yellow fins "
+      "orange",
+      0.0, 1.0, divertrack::kDefaultGrayWorldStrength, flags);
   properties[PROP_OPEN] = g_param_spec_uint(
       "open", "Opening size",
       "Side of the square opening element in mask pixels (the mask is half the frame "

@@ -84,12 +84,13 @@ void ColorSegmenter::Reset() {
   gains_ = ChannelGains();
 }
 
-void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode) {
+void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode,
+                                        double strength) {
   ChannelGains estimate;
   if (mode == WhiteBalance::kGrayWorld) {
     double mean[3];
     SampleMeanRgb(src, kGrayWorldStep, mean);
-    estimate = GrayWorldGains(mean);
+    estimate = GrayWorldGains(mean, strength);
   }
   if (!have_gains_ || !SameGains(estimate, gains_, kGainTolerance))
     gains_ = estimate;

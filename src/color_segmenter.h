@@ -32,7 +32,8 @@ class ColorSegmenter {
 
   // Estimates this frame's white balance (or none) and keeps the gains in use unless they
   // moved by more than kGainTolerance.
-  void UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode);
+  void UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode,
+                          double strength = kDefaultGrayWorldStrength);
   // Classifies every block into mask(): 255 inside the box, 0 outside.
   void Classify(const ColorSource &src, const HsvBox &box);
 

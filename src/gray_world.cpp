@@ -1,6 +1,7 @@
 #include "gray_world.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace divertrack {
 
@@ -49,12 +50,15 @@ void SampleMeanRgb(const ColorSource &src, int step, double mean[3]) {
   }
 }
 
-ChannelGains GrayWorldGains(const double mean_rgb[3]) {
+ChannelGains GrayWorldGains(const double mean_rgb[3], double strength) {
   const double gray = (mean_rgb[0] + mean_rgb[1] + mean_rgb[2]) / 3.0;
   if (gray < 1.0)
     return {};  // a black frame says nothing about the illuminant
-  auto gain = [gray](double m) {
-    return std::clamp(gray / std::max(m, 1e-3), 1.0 / kMaxGrayWorldGain, kMaxGrayWorldGain);
+  strength = std::clamp(strength, 0.0, 1.0);
+  auto gain = [gray, strength](double m) {
+    const double full =
+        std::clamp(gray / std::max(m, 1e-3), 1.0 / kMaxGrayWorldGain, kMaxGrayWorldGain);
+    return std::pow(full, strength);
   };
   return {gain(mean_rgb[0]), gain(mean_rgb[1]), gain(mean_rgb[2])};
 }

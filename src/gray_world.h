@@ -22,7 +22,14 @@ constexpr double kMaxGrayWorldGain = 4.0;
 // subsample for step 4 is plenty for a mean and costs ~1% of classifying the frame).
 void SampleMeanRgb(const ColorSource &src, int step, double mean[3]);
 
-// Gains mapping each channel's mean to the mean of the three (brightness kept).
-ChannelGains GrayWorldGains(const double mean_rgb[3]);
+// Gains mapping each channel's mean to the mean of the three (brightness kept), raised to
+// `strength` (0 = no correction, 1 = full gray world). Full gray world assumes the scene
+// averages to grey; an open-water frame is mostly the water's own veiling light, so full
+// correction overshoots: measured on divertestsrc, yellow fins read hue 10-12 (orange) at
+// strength 1 and 15-22 (yellow, painted 26) at 0.75.
+ChannelGains GrayWorldGains(const double mean_rgb[3], double strength = 1.0);
+
+// The default strength of colorblob's white balance.
+constexpr double kDefaultGrayWorldStrength = 0.75;
 
 }  // namespace divertrack

@@ -9,6 +9,7 @@ void TrackFilter::Init(double cx, double cy, double w, double h, double frame_di
                        const TrackFilterParams &params) {
   params_ = params;
   accel_ = params.acceleration * frame_diagonal / 1000.0;
+  max_gate_variance_ = std::pow(params.max_gate_sigma * frame_diagonal, 2);
   x_[0] = cx;
   y_[0] = cy;
   x_[1] = y_[1] = 0.0;
@@ -65,7 +66,8 @@ void TrackFilter::Predict(double dt) {
 double TrackFilter::Distance2(double cx, double cy, double w, double h) const {
   const double r = MeasurementVariance(w, h);
   const double dx = cx - x_[0], dy = cy - y_[0];
-  return dx * dx / (cx_cov_[0] + r) + dy * dy / (cy_cov_[0] + r);
+  return dx * dx / (std::min(cx_cov_[0], max_gate_variance_) + r) +
+         dy * dy / (std::min(cy_cov_[0], max_gate_variance_) + r);
 }
 
 void TrackFilter::Update(double cx, double cy, double w, double h, double dt) {

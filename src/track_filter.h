@@ -4,9 +4,13 @@
 namespace divertrack {
 
 struct TrackFilterParams {
-  double position_noise = 0.05;  // measurement sigma as a fraction of the box size
-  double acceleration = 400.0;   // process noise: sigma of acceleration, px/s^2 per 1000 px
-  double size_smoothing = 0.3;   // time constant of the box size, seconds
+  double position_noise = 0.2;  // measurement sigma as a fraction of the box size
+  double acceleration = 400.0;  // process noise: sigma of acceleration, px/s^2 per 1000 px
+  double size_smoothing = 0.3;  // time constant of the box size, seconds
+  // The gate never opens wider than this fraction of the frame diagonal (one sigma of the
+  // prediction), however long the track coasts: a coasting track must not sweep the frame
+  // and latch onto a distractor.
+  double max_gate_sigma = 0.05;
 };
 
 // State x = [cx, cy, vx, vy] in pixels and pixels per second; each axis is filtered on its
@@ -41,6 +45,7 @@ class TrackFilter {
   double cx_cov_[3] = {0, 0, 0}, cy_cov_[3] = {0, 0, 0};  // var(p), cov(p, v), var(v)
   double w_ = 0, h_ = 0;
   double accel_ = 400.0;
+  double max_gate_variance_ = 1e12;
 };
 
 }  // namespace divertrack

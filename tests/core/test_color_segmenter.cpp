@@ -1,6 +1,8 @@
 // Colour segmentation on rendered underwater frames: gray-world, formats, strides.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "color_segmenter.h"
 #include "scene_source.h"
 
@@ -37,12 +39,17 @@ TEST(ColorSegmenter, GrayWorldNeutralisesTheCast) {
   const WaterScene s = Scene();
   SceneFrame f(s, SceneFormat::kI420);
   ColorSegmenter seg;
-  seg.UpdateWhiteBalance(f.source(), WhiteBalance::kGrayWorld);
-  // Water eats red: the red gain must be the largest, and balanced water nearly gray.
+  seg.UpdateWhiteBalance(f.source(), WhiteBalance::kGrayWorld, 1.0);
+  // Water eats red: the red gain must be the largest, and fully balanced water nearly gray.
   EXPECT_GT(seg.gains().r, 1.5);
   EXPECT_LT(seg.gains().b, 1.0);
   const Hsv water = seg.BalancedHsv(f.source(), kW / 4, 20);
   EXPECT_LT(water.s, 60);
+  // The default strength corrects part of the way: gains between none and full.
+  const double full_red = seg.gains().r;
+  seg.UpdateWhiteBalance(f.source(), WhiteBalance::kGrayWorld);
+  EXPECT_NEAR(seg.gains().r, std::pow(full_red, kDefaultGrayWorldStrength), 0.05 * full_red);
+  EXPECT_GT(seg.BalancedHsv(f.source(), kW / 4, 20).s, water.s);
   seg.UpdateWhiteBalance(f.source(), WhiteBalance::kNone);
   EXPECT_DOUBLE_EQ(seg.gains().r, 1.0);
   EXPECT_GT(seg.BalancedHsv(f.source(), kW / 4, 20).s, 150) << "unbalanced water is saturated";

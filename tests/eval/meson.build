@@ -1,0 +1,45 @@
+# The accuracy evaluation (issue 5; the paper's Sec. IV, Tables I and II): `meson test --suite
+# eval`. One test per scenario and seed, run in parallel, each scoring gait-only, color-only and
+# fused in one pipeline pass and writing eval/<scenario>-seed<K>.json; the seed-1 tests assert
+# the targets (fused error <= 2.2% with a diver, gait-only <= 20% on open-water, pool and
+# lateral, false outputs <= 2% on empty), the seed-2 ones are an overfitting check (reported,
+# not asserted). The last test (priority -100, alone) combines them into eval/report.md,
+# report.json and accuracy.png; scripts/eval.sh copies those into docs/.
+eval_scenarios = ['open-water', 'pool', 'reef', 'surge', 'glide', 'lateral', 'exit', 'empty']
+eval_seed = '1'
+eval_check_seed = '2'
+eval_frames = '1800' # 60 s at 30000/1001
+eval_out = meson.current_build_dir() / 'results'
+
+diver_eval = executable('diver_eval', 'diver_eval.cpp',
+  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
+
+eval_env = gst_test_env_vars + {'GST_DEBUG' : '*:2'}
+
+foreach s : eval_scenarios
+  foreach seed : [eval_seed, eval_check_seed]
+    args = ['--scenario', s, '--seed', seed, '--frames', eval_frames, '--out', eval_out]
+    name = s
+    if seed != eval_seed
+      args += '--no-assert'
+      name = s + '-seed' + seed
+    endif
+    test(name, diver_eval, args : args, suite : 'eval', timeout : 900, is_parallel : true,
+      depends : gstdivertrack_plugin,
+      env : environment(eval_env + {
+        'GST_REGISTRY' : meson.current_build_dir() / 'eval-' + name + '.registry'}))
+  endforeach
+endforeach
+
+# The tee'd branches behave as three separate pipelines (each diverfuse owns its meta copy).
+test('tee-check', diver_eval,
+  args : ['--tee-check', '--scenario', 'reef', '--seed', eval_seed, '--frames', '450'],
+  suite : 'eval', timeout : 600, depends : gstdivertrack_plugin,
+  env : environment(eval_env + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'eval-tee-check.registry'}))
+
+test('report', diver_eval,
+  args : ['--report', eval_out, '--seed', eval_seed, '--check-seed', eval_check_seed],
+  suite : 'eval', priority : -100, is_parallel : false, timeout : 60,
+  env : environment(eval_env + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'eval-report.registry'}))
