@@ -17,6 +17,7 @@ test_common_inc = include_directories('common')
 
 subdir('core')
 subdir('elements')
+subdir('pipeline')
 subdir('eval')
 if get_option('benchmarks').allowed()
   subdir('bench')

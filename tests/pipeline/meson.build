@@ -1,0 +1,9 @@
+# Whole pipelines, as gst-launch lines users write; outputs land in this build folder
+# (overlay.png is the figure docs/elements/diveroverlay.md shows).
+pipeline_exe = executable('test_pipelines', 'test_pipelines.cpp',
+  dependencies : [gst_check_dep])
+test('pipelines', pipeline_exe, args : [meson.current_build_dir()], suite : 'pipeline',
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'test_pipelines.registry',
+  }),
+  timeout : 600, depends : gstdivertrack_plugin)
