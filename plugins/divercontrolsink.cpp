@@ -710,10 +710,18 @@ static const GstDiverTrack *fill_record(State *st, GstBuffer *buf) {
   r.blobs.clear();
   r.state = nullptr;
   r.failsafe = nullptr;
+  r.has_truth = false;
 
   const GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
   if (!meta)
     return nullptr;
+  if (const GstDiverTruth *truth = gst_diver_meta_get_truth(meta)) {
+    r.has_truth = true;
+    r.truth.visible = truth->visible;
+    r.truth.kicking = truth->kicking;
+    r.truth.diver = {truth->diver.x, truth->diver.y, truth->diver.w, truth->diver.h};
+    r.truth.fins = {truth->fins.x, truth->fins.y, truth->fins.w, truth->fins.h};
+  }
   if (gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT)) {
     const guint n = gst_diver_meta_get_n_gait_candidates(meta);
     for (guint i = 0; i < n; ++i) {

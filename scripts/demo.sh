@@ -14,7 +14,7 @@ mkdir -p out
 
 have() { gst-inspect-1.0 "$1" >/dev/null 2>&1; }
 
-frames=900  # 30 s at 29.97 fps
+frames=1800  # 60 s at 29.97 fps
 if [ -z "$input" ]; then
   if have divertestsrc; then
     source="divertestsrc scenario=open-water num-buffers=$frames"
@@ -62,9 +62,8 @@ gst-launch-1.0 -m -e $pipeline > out/demo-messages.log 2>&1 || {
 }
 
 analysed=$(grep -c '(element): fouriergait,' out/demo-messages.log || true)
-detections=$(grep '(element): fouriergait,' out/demo-messages.log | grep -vc 'candidates=(uint)0' || true)
 echo "demo: wrote out/demo.webm$( [ -f out/track.jsonl ] && echo ' and out/track.jsonl')"
-echo "demo: gait analyses: $analysed frames, with a kick candidate: $detections"
-if ! have diverfuse || ! have divertestsrc; then
-  echo "demo: no error rate yet: it needs divertestsrc's truth and diverfuse's track"
+echo "demo: gait analyses: $analysed frames"
+if [ -f out/track.jsonl ]; then
+  python3 scripts/score-track.py out/track.jsonl | sed 's/^/demo: /'
 fi

@@ -181,6 +181,27 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
   line_ += ", ";
   Key("failsafe");
   String(r.failsafe);
+  line_ += ", ";
+  Key("truth");
+  if (r.has_truth) {
+    line_ += "{";
+    Key("visible");
+    Bool(r.truth.visible);
+    line_ += ", ";
+    Key("kicking");
+    Bool(r.truth.kicking);
+    line_ += ", ";
+    Key("diver");
+    line_ += "{";
+    Box(r.truth.diver);
+    line_ += "}, ";
+    Key("fins");
+    line_ += "{";
+    Box(r.truth.fins);
+    line_ += "}}";
+  } else {
+    line_ += "null";
+  }
   line_ += "}\n";
   return line_;
 }

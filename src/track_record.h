@@ -31,6 +31,12 @@ struct RecordBlob {
   unsigned area = 0;
 };
 
+// Ground truth, when the source knew it (divertestsrc).
+struct RecordTruth {
+  bool visible = false, kicking = false;
+  RecordBox diver, fins;
+};
+
 struct RecordCommand {
   double yaw = 0.0, pitch = 0.0, surge = 0.0;
   bool valid = false;
@@ -51,6 +57,8 @@ struct TrackRecord {
   // neutral, when it is a failsafe (null, "lost", "timeout").
   const char *state = nullptr;
   const char *failsafe = nullptr;
+  bool has_truth = false;  // false: "truth": null
+  RecordTruth truth;
 };
 
 // Formats records as single JSON lines ending in '\n', numbers locale-independent

@@ -44,7 +44,7 @@ const char *kExample =
     "\"frequency\": 1.4}], "
     "\"blobs\": [{\"x\": 310, \"y\": 230, \"w\": 40, \"h\": 25, \"area\": 610}], "
     "\"command\": {\"yaw\": 0.12, \"pitch\": -0.05, \"surge\": 0.4, \"valid\": true}, "
-    "\"state\": \"tracking\", \"failsafe\": null}\n";
+    "\"state\": \"tracking\", \"failsafe\": null, \"truth\": null}\n";
 
 }  // namespace
 
@@ -64,7 +64,23 @@ TEST(TrackRecord, NullsAndEmptyArrays) {
             "{\"frame\": 3, \"pts\": null, \"width\": 320, \"height\": 240, \"diver\": null, "
             "\"gait\": [], \"blobs\": [], "
             "\"command\": {\"yaw\": 0, \"pitch\": 0, \"surge\": 0, \"valid\": false}, "
-            "\"state\": null, \"failsafe\": \"timeout\"}\n");
+            "\"state\": null, \"failsafe\": \"timeout\", \"truth\": null}\n");
+}
+
+TEST(TrackRecord, TruthWhenTheSourceKnewIt) {
+  TrackRecord r = Example();
+  r.has_truth = true;
+  r.truth.visible = true;
+  r.truth.kicking = false;
+  r.truth.diver = {280, 160, 120, 200};
+  r.truth.fins = {290, 300, 100, 60};
+  TrackRecordWriter w;
+  const std::string &line = w.Write(r);
+  EXPECT_NE(line.find("\"truth\": {\"visible\": true, \"kicking\": false, \"diver\": {\"x\": 280, "
+                      "\"y\": 160, \"w\": 120, \"h\": 200}, \"fins\": {\"x\": 290, \"y\": 300, "
+                      "\"w\": 100, \"h\": 60}}}\n"),
+            std::string::npos)
+      << line;
 }
 
 TEST(TrackRecord, NonFiniteNumbersAreNullAndNegativeZeroIsZero) {

@@ -734,7 +734,7 @@ bool LoadResult(const std::string &path, ScenarioResult *r) {
 // A grouped bar chart of the every-frame error rate (fused: false-output rate on empty).
 void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_results,
               const std::vector<ScenarioResult> &check_results, guint check_seed) {
-  const int W = 1200, H = 640, left = 90, right = 30, top = 70, bottom = 110;
+  const int W = 1200, H = 670, left = 90, right = 30, top = 70, bottom = 140;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   const cv::Scalar colors[kNumModes] = {cv::Scalar(200, 120, 40), cv::Scalar(40, 160, 240),
                                         cv::Scalar(60, 160, 60)};  // BGR
@@ -776,7 +776,8 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
       const int x1 = int(x0 + bar) - 2;
       const double v = value_of(r, m);
       if (std::isnan(v)) {
-        cv::putText(img, "n/a", {x0, top + plot_h - 6}, font, 0.35, colors[m], 1, cv::LINE_AA);
+        cv::putText(img, "none", {x0, top + plot_h - 24}, font, 0.33, cv::Scalar(60, 60, 60), 1,
+                    cv::LINE_AA);
       } else {
         cv::rectangle(img, {x0, ypix(v)}, {x1, top + plot_h}, colors[m], cv::FILLED);
         char lab[16];
@@ -803,23 +804,24 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
     double v;
     const char *label;
     cv::Scalar color;
-  } lines[] = {{kGaitMaxError, "Table I: 20% (standalone Fourier)", cv::Scalar(120, 0, 120)},
-               {kFusedMaxError, "Table II: 2.2% (with colour)", cv::Scalar(0, 0, 200)}};
+  } lines[] = {
+      {kGaitMaxError, "paper, Table I: 20% (standalone Fourier tracker)", cv::Scalar(120, 0, 120)},
+      {kFusedMaxError, "paper, Table II: 2.2% (Fourier with colour cues)", cv::Scalar(0, 0, 200)}};
   for (const auto &l : lines) {
     const int y = ypix(l.v);
     for (int x = left; x < left + plot_w; x += 12)
       cv::line(img, {x, y}, {std::min(x + 7, left + plot_w), y}, l.color, 2);
-    cv::putText(img, l.label, {left + plot_w - 290, y - 6}, font, 0.45, l.color, 1, cv::LINE_AA);
   }
 
   // title, axis labels, legend
   cv::putText(img, "Error rate per scenario (every frame, tracking outputs, 60 s each)", {left, 30},
               font, 0.65, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, "error rate", {8, top - 14}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "scenario   (* empty: false-output rate = outputs / frames)",
-              {left, top + plot_h + 50}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(
+      img, "scenario   (* empty: false-output rate = outputs / frames;  none: no tracker output)",
+      {left, top + plot_h + 50}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   int lx = left;
-  const int ly = H - 25;
+  const int ly = H - 50;
   for (int m = 0; m < kNumModes; m++) {
     cv::rectangle(img, {lx, ly - 12}, {lx + 18, ly + 2}, colors[m], cv::FILLED);
     cv::putText(img, kModes[m], {lx + 24, ly}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
@@ -834,6 +836,13 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
   if (!main_results.empty()) {
     const std::string l = "bars: seed " + std::to_string(main_results[0].seed);
     cv::putText(img, l, {lx, ly}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  lx = left;
+  for (const auto &l : lines) {
+    for (int x = lx; x < lx + 24; x += 12)
+      cv::line(img, {x, ly + 22}, {x + 7, ly + 22}, l.color, 2);
+    cv::putText(img, l.label, {lx + 32, ly + 27}, font, 0.5, l.color, 1, cv::LINE_AA);
+    lx += 470;
   }
   if (!cv::imwrite(path, img))
     fprintf(stderr, "diver_eval: cannot write %s\n", path.c_str());

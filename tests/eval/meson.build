@@ -14,7 +14,8 @@ eval_out = meson.current_build_dir() / 'results'
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
 
-eval_env = gst_test_env_vars + {'GST_DEBUG' : '*:2'}
+eval_env = gst_test_env_vars + {
+  'GST_DEBUG' : '*:1,divertestsrc:2,fouriergait:2,colorblob:2,diverfuse:2'}
 
 foreach s : eval_scenarios
   foreach seed : [eval_seed, eval_check_seed]
