@@ -41,4 +41,5 @@ dirty=$(GIT_OPTIONAL_LOCKS=0 git status --porcelain --untracked-files=no 2>/dev/
     "$(nproc) cores, $(date -u +%Y-%m-%d); the eval suite took ${elapsed} s."
 } >>docs/accuracy.md
 echo "eval: wrote docs/accuracy.md, docs/figures/accuracy.png (suite ${elapsed} s)"
+[ "$status" -eq 0 ] || status=1
 exit $status

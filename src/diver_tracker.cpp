@@ -10,6 +10,9 @@ namespace {
 // Evidence of one cue carries less weight than the two agreeing.
 constexpr double kGaitOnlyWeight = 0.6;
 constexpr double kColorOnlyWeight = 0.45;
+// Supported blobs within this fraction of the frame diagonal of the strongest one are
+// taken as one diver's fins.
+constexpr double kFinClusterReach = 0.2;
 // Confidence follows the evidence with this time constant, seconds.
 constexpr double kConfidenceTime = 0.5;
 // A tentative track must be hit again within this many seconds, and within this fraction
@@ -34,7 +37,9 @@ double BlobQuality(double area, double frame_area, double min_fraction) {
 DiverTracker::DiverTracker() {
   memory_.reserve(32);
   measurements_.reserve(64);
-  blob_used_.reserve(64);
+  support_.reserve(64);
+  quality_.reserve(64);
+  cluster_.reserve(64);
 }
 
 void DiverTracker::Reset() {
@@ -64,62 +69,82 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   measurements_.clear();
   const double frame_area = double(f.width) * f.height;
   const int blobs = f.blobs_analysed ? f.blob_count : 0;
-  blob_used_.assign(blobs, 0);
   const bool use_gait = p.mode != FusionMode::kColorOnly;
   const bool use_color = p.mode != FusionMode::kGaitOnly;
+  const bool fusing = p.mode == FusionMode::kFused && f.blobs_analysed;
 
-  if (use_gait) {
+  // Gait support of each blob: the best remembered gait region (grown by a quarter) that
+  // holds its centroid, weighted by the region's age.
+  support_.assign(blobs, 0.0);
+  quality_.assign(blobs, 0.0);
+  for (int b = 0; b < blobs; ++b) {
+    quality_[b] = BlobQuality(f.blobs[b].area, frame_area, p.min_blob_area);
+    if (!fusing || quality_[b] <= 0.0)
+      continue;
     for (const RememberedGait &g : memory_) {
+      if (!g.gait.box.Grown(0.25).Contains(f.blobs[b].cx, f.blobs[b].cy))
+        continue;
       const double age_weight = 1.0 - (f.time - g.time) / std::max(1e-3, p.gait_memory);
-      const bool fresh = g.time == f.time;
-      // Fused: the blobs inside (a margin around) a gait region are the diver's fins.
-      double wx = 0, wy = 0, wsum = 0, quality = 0;
-      Box fins;
-      if (use_color && p.mode == FusionMode::kFused) {
-        const Box region = g.gait.box.Grown(0.25);
-        for (int b = 0; b < blobs; ++b) {
-          const BlobEvidence &blob = f.blobs[b];
-          const double q = BlobQuality(blob.area, frame_area, p.min_blob_area);
-          if (q <= 0.0 || !region.Contains(blob.cx, blob.cy))
-            continue;
-          blob_used_[b] = 1;
-          wx += blob.area * blob.cx;
-          wy += blob.area * blob.cy;
-          wsum += blob.area;
-          quality = std::max(quality, q);
-          fins = fins.Union(blob.box);
-        }
-      }
-      if (wsum > 0.0) {
-        const double strength = g.gait.score * age_weight * (0.5 + 0.5 * quality);
-        measurements_.push_back({wx / wsum, wy / wsum,
-                                 std::max<double>(fins.width, 0.5 * g.gait.box.width),
-                                 std::max<double>(fins.height, 0.5 * g.gait.box.height),
-                                 std::min(1.0, strength), EvidenceSource::kFused, true});
-      } else if (fresh) {
-        // Gait alone does not start a track when colour was looked for and did not agree:
-        // a swaying plant kicks too. It keeps an existing track alive.
-        const bool can_start = !(p.mode == FusionMode::kFused && f.blobs_analysed);
-        measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
-                                 double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
-                                 EvidenceSource::kGait, can_start});
-      }
+      support_[b] = std::max(support_[b], g.gait.score * age_weight);
+    }
+  }
+
+  // Fused: supported blobs near one another are one diver's fins (two fins kick in
+  // antiphase, so one fin alone swings the centre by half the kick); one measurement at
+  // their area-weighted centroid.
+  const double reach = kFinClusterReach * Diagonal(f);
+  cluster_.assign(blobs, -1);
+  for (;;) {
+    int seed = -1;
+    for (int b = 0; b < blobs; ++b)
+      if (support_[b] > 0.0 && cluster_[b] < 0 &&
+          (seed < 0 || support_[b] * f.blobs[b].area > support_[seed] * f.blobs[seed].area))
+        seed = b;
+    if (seed < 0)
+      break;
+    double wx = 0, wy = 0, wsum = 0, quality = 0, best_support = 0;
+    Box fins;
+    for (int b = 0; b < blobs; ++b) {
+      if (support_[b] <= 0.0 || cluster_[b] >= 0 ||
+          std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) > reach)
+        continue;
+      cluster_[b] = seed;
+      const BlobEvidence &blob = f.blobs[b];
+      wx += blob.area * blob.cx;
+      wy += blob.area * blob.cy;
+      wsum += blob.area;
+      quality = std::max(quality, quality_[b]);
+      best_support = std::max(best_support, support_[b]);
+      fins = fins.Union(blob.box);
+    }
+    const Box extent = fins.Grown(0.25);
+    measurements_.push_back({wx / wsum, wy / wsum, double(extent.width), double(extent.height),
+                             std::min(1.0, best_support * (0.5 + 0.5 * quality)),
+                             EvidenceSource::kFused, true});
+  }
+
+  // Gait alone: only where no colour tracker ran (or in gait-only mode). Where colour was
+  // looked for and did not agree, a kick is as likely a swaying plant or a caustic.
+  if (use_gait && !fusing) {
+    for (const RememberedGait &g : memory_) {
+      if (g.time != f.time)
+        continue;  // fresh detections only
+      measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
+                               double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
+                               EvidenceSource::kGait, true});
     }
   }
   if (use_color) {
     for (int b = 0; b < blobs; ++b) {
-      if (blob_used_[b])
-        continue;
-      const BlobEvidence &blob = f.blobs[b];
-      const double q = BlobQuality(blob.area, frame_area, p.min_blob_area);
-      if (q <= 0.0)
+      if (cluster_[b] >= 0 || quality_[b] <= 0.0)
         continue;
       // Colour alone is fooled by reefs: in fused mode it only keeps a track alive.
       const bool alone = p.mode == FusionMode::kColorOnly;
+      const BlobEvidence &blob = f.blobs[b];
       const Box grown = blob.box.Grown(0.5);
       measurements_.push_back({blob.cx, blob.cy, double(grown.width), double(grown.height),
-                               (alone ? 1.0 : kColorOnlyWeight) * q, EvidenceSource::kColor,
-                               alone});
+                               (alone ? 1.0 : kColorOnlyWeight) * quality_[b],
+                               EvidenceSource::kColor, alone});
     }
   }
 }
@@ -183,18 +208,24 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
   }
 
   filter_.Predict(dt);
-  // The gated measurement with the most support, discounted by its distance.
+  // The gated measurement of the most precise kind (fused, then colour, then gait: a gait
+  // cell locates the kick only to within a cell), and among those the one with the most
+  // support, discounted by its distance.
   const Measurement *hit = nullptr;
   double hit_value = 0.0;
+  int hit_rank = -1;
   const double gate2 = p.gate * p.gate;
   for (const Measurement &m : measurements_) {
     const double d2 = filter_.Distance2(m.cx, m.cy, m.w, m.h);
     if (d2 > gate2)
       continue;
+    const int rank =
+        m.source == EvidenceSource::kFused ? 2 : (m.source == EvidenceSource::kColor ? 1 : 0);
     const double value = m.strength * std::exp(-0.5 * d2 / gate2);
-    if (value > hit_value) {
+    if (rank > hit_rank || (rank == hit_rank && value > hit_value)) {
       hit = &m;
       hit_value = value;
+      hit_rank = rank;
     }
   }
   // A fused detection outside the gate that persists while this track has had no fused

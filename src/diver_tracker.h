@@ -94,7 +94,8 @@ class DiverTracker {
 
   std::vector<RememberedGait> memory_;
   std::vector<Measurement> measurements_;
-  std::vector<char> blob_used_;
+  std::vector<double> support_, quality_;  // per blob: gait support, size quality
+  std::vector<int> cluster_;               // per blob: the fused measurement it joined
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
   double last_time_ = 0.0, last_hit_time_ = 0.0, last_fused_time_ = -1e9;

@@ -1,10 +1,11 @@
 // diver_eval: the accuracy evaluation of issue 5 (Sattar & Dudek, Sec. IV, Tables I and II).
 //
-//   diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert]
+//   diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert] [--csv FILE]
 //       runs  divertestsrc scenario=S seed=K num-buffers=N ! videoconvert ! fouriergait
 //             ! colorblob ! tee  into three diverfuse branches (gait-only, color-only, fused),
 //       scores each branch against the truth section of GstDiverMeta, prints the tables,
-//       writes DIR/S-seedK.json, and (unless --no-assert) exits 1 when a target is missed.
+//       writes DIR/S-seedK.json (and per-frame records to FILE: --csv), and (unless
+//       --no-assert) exits 1 when a target is missed.
 //   diver_eval --tee-check --scenario S [--seed K] [--frames N]
 //       checks that the tee'd branches give frame for frame the same tracks as three
 //       separate single-mode pipelines (each branch owns its meta copy).
@@ -379,6 +380,7 @@ struct Options {
   std::string report_dir;
   guint check_seed = 2;
   std::string markdown, json, png;
+  std::string csv;
 };
 
 void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
@@ -584,6 +586,34 @@ std::string CountsJson(const Counts &c, const std::string &indent) {
   return s.str();
 }
 
+// One line per frame: the truth, then per mode the state, centre and whether it is a hit.
+void WriteCsv(const std::string &path, const std::vector<FrameRecord> records[kNumModes],
+              int frames) {
+  FILE *f = fopen(path.c_str(), "w");
+  if (!f) {
+    fprintf(stderr, "diver_eval: cannot write %s\n", path.c_str());
+    return;
+  }
+  fprintf(f, "frame,visible,kicking,diver_x,diver_y,diver_w,diver_h,fins_x,fins_y,fins_w,fins_h");
+  for (const char *m : kModes)
+    fprintf(f, ",%s_state,%s_source,%s_id,%s_cx,%s_cy,%s_hit,%s_hit_fins", m, m, m, m, m, m, m);
+  fprintf(f, "\n");
+  for (int i = 0; i < frames; i++) {
+    const FrameRecord &t = records[0][i];
+    fprintf(f, "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d", i, t.visible, t.kicking, t.diver.x, t.diver.y,
+            t.diver.w, t.diver.h, t.fins.x, t.fins.y, t.fins.w, t.fins.h);
+    for (int m = 0; m < kNumModes; m++) {
+      const FrameRecord &r = records[m][i];
+      fprintf(f, ",%s,%s,%u,%.1f,%.1f,%d,%d",
+              gst_diver_track_state_get_nick(GstDiverTrackState(r.state)),
+              gst_diver_track_source_get_nick(GstDiverTrackSource(r.source)), r.id, r.cx, r.cy,
+              r.visible && Inside(r.diver, r.cx, r.cy), r.visible && Inside(r.fins, r.cx, r.cy));
+    }
+    fprintf(f, "\n");
+  }
+  fclose(f);
+}
+
 int RunScenario(const Options &o) {
   std::vector<int> modes = {0, 1, 2};
   std::vector<FrameRecord> records[kNumModes];
@@ -593,6 +623,8 @@ int RunScenario(const Options &o) {
     return 2;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  if (!o.csv.empty())
+    WriteCsv(o.csv, records, o.frames);
   Counts every[kNumModes], paper[kNumModes];
   for (int m = 0; m < kNumModes; m++) {
     for (int i = 0; i < o.frames; i++) {
@@ -974,11 +1006,12 @@ int RunReport(const Options &o) {
 }
 
 void Usage() {
-  fprintf(stderr,
-          "usage: diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert]\n"
-          "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
-          "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
-          " [--png F]\n");
+  fprintf(
+      stderr,
+      "usage: diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert] [--csv F]\n"
+      "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
+      "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
+      " [--png F]\n");
 }
 
 }  // namespace
@@ -1017,6 +1050,8 @@ int main(int argc, char **argv) {
       o.json = next();
     else if (a == "--png")
       o.png = next();
+    else if (a == "--csv")
+      o.csv = next();
     else {
       Usage();
       return 2;
