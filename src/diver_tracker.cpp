@@ -89,7 +89,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
     }
   }
 
-  // Fused: supported blobs near one another are one diver's fins (two fins kick in
+  // Fused: blobs near a gait-supported one are one diver's fins (two fins kick in
   // antiphase, so one fin alone swings the centre by half the kick); one measurement at
   // their area-weighted centroid.
   const double reach = kFinClusterReach * Diagonal(f);
@@ -105,7 +105,9 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
     double wx = 0, wy = 0, wsum = 0, quality = 0, best_support = 0;
     Box fins;
     for (int b = 0; b < blobs; ++b) {
-      if (support_[b] <= 0.0 || cluster_[b] >= 0 ||
+      // Blobs near a supported one join it even without support of their own: the gait
+      // region is often centred on one fin's sweep and misses the other fin.
+      if (quality_[b] <= 0.0 || cluster_[b] >= 0 ||
           std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) > reach)
         continue;
       cluster_[b] = seed;
