@@ -13,6 +13,11 @@ constexpr double kColorOnlyWeight = 0.45;
 // Supported blobs within this fraction of the frame diagonal of the strongest one are
 // taken as one diver's fins.
 constexpr double kFinClusterReach = 0.2;
+// A track hands over to a rival outside its gate when it has had no evidence of the kind
+// that starts tracks for this long, or when the rival is this much stronger than the
+// track's own recent support (both for twice confirm-hits frames).
+constexpr double kHandOverTime = 1.0;
+constexpr double kHandOverMargin = 1.3;
 // Confidence follows the evidence with this time constant, seconds.
 constexpr double kConfidenceTime = 0.5;
 // A tentative track must be hit again within this many seconds, and within this fraction
@@ -47,7 +52,8 @@ void DiverTracker::Reset() {
   have_track_ = false;
   tentative_ = Tentative();
   challenger_ = Tentative();
-  last_fused_time_ = -1e9;
+  last_primary_time_ = -1e9;
+  primary_support_ = 0.0;
   out_.state = ever_tracked_ ? TrackState::kLost : TrackState::kSearching;
   out_.confidence = 0.0;
 }
@@ -176,6 +182,8 @@ void DiverTracker::StartTrack(const Tentative &t, const FrameEvidence &f) {
   have_track_ = true;
   ever_tracked_ = true;
   last_hit_time_ = f.time;
+  last_primary_time_ = f.time;
+  primary_support_ = t.strength;
   out_.id = next_id_++;
   out_.source = t.source;
   out_.confidence = t.strength;
@@ -230,18 +238,19 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
       hit_rank = rank;
     }
   }
-  // A fused detection outside the gate that persists while this track has had no fused
-  // support for a while means we are following the wrong thing: hand over.
+  // Evidence that could start a track (fused in fused mode) outside the gate, persisting
+  // while this track has had no such support for a while or clearly less of it, means we
+  // are following the wrong thing: hand over.
   const Measurement *rival = nullptr;
   for (const Measurement &m : measurements_)
-    if (m.source == EvidenceSource::kFused && &m != hit &&
-        filter_.Distance2(m.cx, m.cy, m.w, m.h) > gate2 && (!rival || m.strength > rival->strength))
+    if (m.can_start && &m != hit && filter_.Distance2(m.cx, m.cy, m.w, m.h) > gate2 &&
+        (!rival || m.strength > rival->strength))
       rival = &m;
-  if (rival && f.time - last_fused_time_ > 1.0) {
+  const bool unsupported = f.time - last_primary_time_ > kHandOverTime;
+  if (rival && (unsupported || rival->strength > kHandOverMargin * primary_support_)) {
     if (Nominate(challenger_, *rival, f.time, reach, 2 * p.confirm_hits)) {
       StartTrack(challenger_, f);
       challenger_ = Tentative();
-      last_fused_time_ = f.time;
       Publish(f);
       return out_;
     }
@@ -251,8 +260,10 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
   if (hit) {
     filter_.Update(hit->cx, hit->cy, hit->w, hit->h, dt);
     last_hit_time_ = f.time;
-    if (hit->source == EvidenceSource::kFused)
-      last_fused_time_ = f.time;
+    if (hit->can_start) {
+      last_primary_time_ = f.time;
+      primary_support_ += alpha * (hit->strength - primary_support_);
+    }
     out_.state = TrackState::kTracking;
     out_.source = hit->source;
     out_.confidence += alpha * (hit->strength - out_.confidence);

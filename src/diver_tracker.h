@@ -98,9 +98,11 @@ class DiverTracker {
   std::vector<int> cluster_;               // per blob: the fused measurement it joined
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
-  double last_time_ = 0.0, last_hit_time_ = 0.0, last_fused_time_ = -1e9;
-  Tentative tentative_;   // a candidate track while searching
-  Tentative challenger_;  // a better-supported candidate elsewhere while tracking
+  double last_time_ = 0.0, last_hit_time_ = 0.0;
+  double last_primary_time_ = -1e9;  // last hit by evidence that may start a track
+  double primary_support_ = 0.0;     // smoothed strength of those hits
+  Tentative tentative_;              // a candidate track while searching
+  Tentative challenger_;             // a better-supported candidate elsewhere while tracking
   unsigned next_id_ = 1;
   TrackOutput out_;
 };

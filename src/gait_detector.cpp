@@ -204,12 +204,29 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
   const double median = result_.energy[*mid];
   const double floor_power = 0.5 * selection.min_amplitude * selection.min_amplitude;
   result_.best_cell = -1;
+  const int cols = grid_.columns(), rows = grid_.rows();
   for (int c = 0; c < cells_; ++c) {
     const double e = result_.energy[c];
     const double purity = total_energy_[c] > 0.0 ? e / total_energy_[c] : 0.0;
     const double presence = e / (e + floor_power + 1e-12);
     const double salience = e / (e + kSalienceMedianWeight * median + 1e-12);
-    const double score = (lo <= hi) ? purity * presence * salience : 0.0;
+    // Isolation: against the ring of cells two steps away, which do not overlap this one. A
+    // kick is compact; caustics, a lit sea floor or a swaying meadow move whole regions.
+    const int cc = c % cols, cr = c / cols;
+    double ring = 0.0;
+    int ring_cells = 0;
+    for (int dr = -2; dr <= 2; ++dr)
+      for (int dc = -2; dc <= 2; ++dc) {
+        if (std::max(std::abs(dr), std::abs(dc)) != 2)
+          continue;
+        const int nc = cc + dc, nr = cr + dr;
+        if (nc < 0 || nr < 0 || nc >= cols || nr >= rows)
+          continue;
+        ring += result_.energy[grid_.index(nc, nr)];
+        ring_cells++;
+      }
+    const double isolation = ring_cells ? e / (e + ring / ring_cells + 1e-12) : 1.0;
+    const double score = (lo <= hi) ? purity * presence * salience * isolation : 0.0;
     result_.score[c] = static_cast<float>(score);
     if (result_.best_cell < 0 || score > result_.score[result_.best_cell])
       result_.best_cell = c;

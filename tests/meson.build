@@ -19,6 +19,7 @@ subdir('core')
 subdir('elements')
 subdir('pipeline')
 subdir('eval')
+subdir('realdata')
 if get_option('benchmarks').allowed()
   subdir('bench')
 endif

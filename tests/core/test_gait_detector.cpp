@@ -172,3 +172,22 @@ TEST(GaitDetector, BestSpectrumPeaksAtTheKick) {
   EXPECT_NEAR(r.spectrum_frequency[peak], 2.0, 0.25);
   EXPECT_EQ(r.best_spectrum[0], 0.0);  // DC removed
 }
+
+TEST(GaitDetector, CompactKickOutscoresARegionInMotion) {
+  // Caustics on a pool floor: the bottom three rows oscillate in the band with random
+  // phases, as strongly as the kick. Only the kick is compact.
+  SignalBench b;
+  GaitDetector d(b.grid, b.params);
+  std::vector<double> phase(b.grid.size());
+  std::uniform_real_distribution<double> u(0.0, 2 * M_PI);
+  for (double &p : phase)
+    p = u(b.rng);
+  b.Run(d, 60, 30.0, [&](int c, double t) {
+    if (c >= 28)
+      return 1.5 * std::sin(2 * M_PI * 1.6 * t + phase[c]);
+    return c == 10 ? 1.5 * std::sin(2 * M_PI * 1.5 * t) : 0.0;
+  });
+  ASSERT_FALSE(d.result().candidates.empty());
+  EXPECT_EQ(d.result().candidates[0].row * 7 + d.result().candidates[0].column, 10);
+  EXPECT_GT(d.result().score[10], 1.5 * d.result().score[38]);
+}

@@ -176,7 +176,9 @@ GST_START_TEST(test_global_flicker_rejected) {
     scene.flicker_depth = 0.1;
     scene.noise_sigma = 2.0;
     GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
-    g_object_set(h->element, "common-mode-rejection", cmr, NULL);
+    // A low threshold: the isolation term alone already keeps a whole-frame flicker below
+    // the default one, so this shows what the common-mode rejection itself removes.
+    g_object_set(h->element, "common-mode-rejection", cmr, "threshold", 0.1, NULL);
     Frames f = Run(h, scene, "GRAY8", 60);
     if (cmr) {
       fail_unless_equals_int(f.last_candidates, 0);
@@ -439,7 +441,8 @@ GST_START_TEST(test_grid_export) {
   fail_unless(spectrum != NULL && bins > 2 && bin_hz > 0);
   guint peak = 1;
   for (guint k = 1; k < bins; ++k)
-    if (spectrum[k] > spectrum[peak]) peak = k;
+    if (spectrum[k] > spectrum[peak])
+      peak = k;
   fail_unless(std::fabs(peak * bin_hz - 1.5) < 0.3, "spectrum peaks at %.2f Hz", peak * bin_hz);
   gst_buffer_unref(o);
   gst_harness_teardown(h);
