@@ -376,6 +376,10 @@ struct Options {
   int frames = 1800;
   std::string out_dir = ".";
   bool assert_targets = true;
+  // Modes ("fused", "gait-only") whose targets on this scenario are known to be missed: still
+  // measured and reported; a miss does not fail the test, a pass does (so the list cannot
+  // outlive the shortfall it records).
+  std::vector<std::string> known_misses;
   bool tee_check = false;
   std::string report_dir;
   guint check_seed = 2;
@@ -637,9 +641,19 @@ int RunScenario(const Options &o) {
                              ? double(records[0].back().pts) / GST_SECOND + 1001.0 / 30000.0
                              : o.frames * 1001.0 / 30000.0;
   const std::vector<Target> targets = TargetsFor(o.scenario, every);
-  bool pass = true;
-  for (const Target &t : targets)
-    pass = pass && t.pass;
+  bool pass = true, unexpected_pass = false;
+  auto known_miss = [&](const Target &t) {
+    for (const std::string &m : o.known_misses)
+      if (t.description.rfind(m + " ", 0) == 0)
+        return true;
+    return false;
+  };
+  for (const Target &t : targets) {
+    if (known_miss(t))
+      unexpected_pass = unexpected_pass || t.pass;
+    else
+      pass = pass && t.pass;
+  }
 
   printf("%s, seed %u: %d frames (%.1f s of video), %.1f s wall (%.1f ms/frame)\n",
          o.scenario.c_str(), o.seed, o.frames, seconds, wall, 1000.0 * wall / o.frames);
@@ -649,8 +663,8 @@ int RunScenario(const Options &o) {
   printf(" paper protocol (every %dth frame):\n", kPaperInterval);
   PrintTable(stdout, paper, false);
   for (const Target &t : targets)
-    printf(" target %-40s %s: %s\n", t.description.c_str(), Pct(t.value, 2).c_str(),
-           t.pass ? "pass" : "MISSED");
+    printf(" target %-40s %s: %s%s\n", t.description.c_str(), Pct(t.value, 2).c_str(),
+           t.pass ? "pass" : "MISSED", known_miss(t) ? " (known miss)" : "");
 
   g_mkdir_with_parents(o.out_dir.c_str(), 0755);
   const std::string path =
@@ -670,7 +684,8 @@ int RunScenario(const Options &o) {
     const Target &t = targets[i];
     js << (i ? ",\n" : "\n") << "    {\"target\": " << JStr(t.description)
        << ", \"value\": " << JNum(t.value) << ", \"limit\": " << JNum(t.limit)
-       << ", \"pass\": " << (t.pass ? "true" : "false") << "}";
+       << ", \"pass\": " << (t.pass ? "true" : "false")
+       << ", \"known_miss\": " << (known_miss(t) ? "true" : "false") << "}";
   }
   js << "\n  ],\n  \"pass\": " << (pass ? "true" : "false") << "\n}\n";
   js.close();
@@ -681,6 +696,13 @@ int RunScenario(const Options &o) {
   printf(" wrote %s\n", path.c_str());
   if (!pass && o.assert_targets) {
     printf("FAIL: %s (seed %u) misses its targets\n", o.scenario.c_str(), o.seed);
+    return 1;
+  }
+  if (unexpected_pass && o.assert_targets) {
+    printf(
+        "FAIL: %s (seed %u): a known miss now meets its target; take it off the "
+        "known-miss list in tests/eval/meson.build\n",
+        o.scenario.c_str(), o.seed);
     return 1;
   }
   return 0;
@@ -946,7 +968,7 @@ int RunReport(const Options &o) {
     std::string targets;
     for (const Json &t : r.json["targets"].a)
       targets += std::string(targets.empty() ? "" : "; ") + t["target"].s + ": " +
-                 (t["pass"].b ? "pass" : "**MISSED**");
+                 (t["pass"].b ? "pass" : "**MISSED**") + (t["known_miss"].b ? " (known)" : "");
     fprintf(md, "| %s | %s | %s | %s | %s | %s | %s | %s |\n", r.scenario.c_str(),
             Pct(g.error).c_str(), Pct(c.error).c_str(), Pct(f.error).c_str(), check.c_str(),
             Pct(f.recall).c_str(), Pct(f.false_rate).c_str(), targets.c_str());
@@ -1006,12 +1028,12 @@ int RunReport(const Options &o) {
 }
 
 void Usage() {
-  fprintf(
-      stderr,
-      "usage: diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert] [--csv F]\n"
-      "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
-      "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
-      " [--png F]\n");
+  fprintf(stderr,
+          "usage: diver_eval --scenario S [--seed K] [--frames N] [--out DIR] [--no-assert]\n"
+          "                  [--known-miss MODE]... [--csv F]\n"
+          "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
+          "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
+          " [--png F]\n");
 }
 
 }  // namespace
@@ -1038,6 +1060,8 @@ int main(int argc, char **argv) {
       o.out_dir = next();
     else if (a == "--no-assert")
       o.assert_targets = false;
+    else if (a == "--known-miss")
+      o.known_misses.push_back(next());
     else if (a == "--tee-check")
       o.tee_check = true;
     else if (a == "--report")

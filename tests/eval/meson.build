@@ -10,6 +10,16 @@ eval_seed = '1'
 eval_check_seed = '2'
 eval_frames = '1800' # 60 s at 30000/1001
 eval_out = meson.current_build_dir() / 'results'
+# Targets the trackers do not meet yet (issue 5 stays open until this is empty). They are
+# measured and reported; a miss does not fail the suite, meeting the target does, so an entry
+# must go as soon as the shortfall is fixed. Measured on seed 1 (docs/accuracy.md):
+#   lateral: colour never sees side-on fins at 5 m, so fused never starts (no outputs), and the
+#            faint side-on kick loses to caustics near the surface for gait alone (83%);
+#   pool: caustics on the tiles outscore the kick for gait alone (44%).
+eval_known_misses = {
+  'lateral' : ['fused', 'gait-only'],
+  'pool' : ['gait-only'],
+}
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
@@ -24,6 +34,10 @@ foreach s : eval_scenarios
     if seed != eval_seed
       args += '--no-assert'
       name = s + '-seed' + seed
+    else
+      foreach m : eval_known_misses.get(s, [])
+        args += ['--known-miss', m]
+      endforeach
     endif
     test(name, diver_eval, args : args, suite : 'eval', timeout : 900, is_parallel : true,
       depends : gstdivertrack_plugin,

@@ -272,7 +272,8 @@ struct Scores {
   long ref_boxes = 0, ref_recalled = 0, ref_recalled_best = 0;
   std::vector<int> lag_hits;  // best candidate vs the reference k frames earlier
   std::vector<double> miss_freq, hit_freq;
-  std::vector<cv::Point2d> misses;
+  std::vector<cv::Point2d> misses, hits;
+  long misses_trailing = 0;  // misses on a spot a walker left at most kTrailFrames ago
   double seconds = 0;
 
   double precision() const { return Ratio(best_hits, frames_with_cand); }
@@ -288,6 +289,7 @@ struct Scores {
 };
 
 constexpr int kMaxLag = 10;
+constexpr int kTrailFrames = 10;  // 1 s
 
 Scores Score(const Reference &ref, const std::vector<GaitFrame> &gait) {
   Scores s;
@@ -317,8 +319,16 @@ Scores Score(const Reference &ref, const std::vector<GaitFrame> &gait) {
     const bool hit = OnPerson(people, b.cx, b.cy);
     s.best_hits += hit;
     (hit ? s.hit_freq : s.miss_freq).push_back(b.frequency);
-    if (!hit)
-      s.misses.push_back({b.cx, b.cy});
+    (hit ? s.hits : s.misses).push_back({b.cx, b.cy});
+    if (!hit && g_getenv("VTEST_GAIT_DEBUG"))
+      printf("miss frame %zu at (%.0f, %.0f) %.2f Hz score %.2f\n", i, b.cx, b.cy, b.frequency,
+             b.score);
+    if (!hit) {
+      bool trailing = false;
+      for (int lag = 1; lag <= kTrailFrames && i >= size_t(kWarmup + lag) && !trailing; lag++)
+        trailing = OnPerson(ref.frames[i - lag].people, b.cx, b.cy);
+      s.misses_trailing += trailing;
+    }
     for (int lag = 0; lag <= kMaxLag; lag++)
       if (i >= size_t(kWarmup + lag))
         s.lag_hits[lag] += OnPerson(ref.frames[i - lag].people, b.cx, b.cy);
@@ -369,6 +379,21 @@ std::string Num(double v, int decimals = 3) {
   char buf[32];
   snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+// Share of frequencies per 0.5 Hz bin of the band.
+std::string FrequencyHistogram(const std::vector<double> &f, double lo, double hi) {
+  std::ostringstream o;
+  for (double a = lo; a < hi - 1e-9; a += 0.5) {
+    long n = 0;
+    for (double v : f)
+      n += v >= a && (v < a + 0.5 || (a + 0.5 >= hi - 1e-9 && v <= hi));
+    char buf[64];
+    snprintf(buf, sizeof buf, "%s%.1f-%.1f Hz %s", a > lo ? ", " : "", a, std::min(a + 0.5, hi),
+             Pct(Ratio(n, long(f.size()))).c_str());
+    o << buf;
+  }
+  return o.str();
 }
 
 // Where the misses are: a 4x4 split of the frame, the busiest cells first.
@@ -429,7 +454,7 @@ std::vector<Setting> AllSettings(bool sweep) {
 }
 
 struct Options {
-  std::string video, fetch, data_dir, out, png, markdown;
+  std::string video, fetch, data_dir, out, png, misses_png, markdown;
   bool sweep = false, no_assert = false, hog = false;
   int figure_frame = kDefaultFigure;
 };
@@ -464,6 +489,22 @@ void DrawFigure(const Reference &ref, const GaitFrame &g, const Setting &s, int 
     fprintf(stderr, "vtest_gait: cannot write %s\n", path.c_str());
 }
 
+// Every scored frame's best candidate over the figure frame (dimmed): hits green, misses red.
+void DrawMisses(const Reference &ref, const Scores &sc, const std::string &path) {
+  cv::Mat img = ref.figure * 0.55;
+  for (const cv::Point2d &p : sc.hits)
+    cv::circle(img, p, 2, cv::Scalar(0, 230, 0), cv::FILLED);
+  for (const cv::Point2d &p : sc.misses)
+    cv::circle(img, p, 3, cv::Scalar(0, 0, 255), cv::FILLED);
+  cv::rectangle(img, {0, img.rows - 22, img.cols, 22}, cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(img,
+              "best gait candidate of every scored frame: green = on a MOG2 walker, red = not",
+              {6, img.rows - 7}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
+  if (!cv::imwrite(path, img))
+    fprintf(stderr, "vtest_gait: cannot write %s\n", path.c_str());
+}
+
 bool WriteFile(const std::string &path, const std::string &text) {
   std::ofstream f(path);
   f << text;
@@ -476,7 +517,7 @@ bool WriteFile(const std::string &path, const std::string &text) {
 
 std::string Usage() {
   return "usage: vtest_gait (--video FILE | --fetch SCRIPT --data-dir DIR) [--out DIR] [--sweep] "
-         "[--no-assert] [--hog] [--figure-frame N] [--png FILE] [--markdown FILE]\n";
+         "[--no-assert] [--hog] [--figure-frame N] [--png FILE] [--misses-png FILE] [--markdown FILE]\n";
 }
 
 // Fetches the video with scripts/fetch-vtest.sh; returns kSkip when it cannot be had.
@@ -524,6 +565,8 @@ int main(int argc, char **argv) {
       o.out = next();
     else if (a == "--png")
       o.png = next();
+    else if (a == "--misses-png")
+      o.misses_png = next();
     else if (a == "--markdown")
       o.markdown = next();
     else if (a == "--figure-frame")
@@ -555,6 +598,8 @@ int main(int argc, char **argv) {
     g_mkdir_with_parents(o.out.c_str(), 0755);
   if (o.png.empty() && !o.out.empty())
     o.png = o.out + "/vtest.png";
+  if (o.misses_png.empty() && !o.out.empty())
+    o.misses_png = o.out + "/vtest-misses.png";
   if (o.markdown.empty() && !o.out.empty())
     o.markdown = o.out + "/vtest.md";
 
@@ -571,6 +616,19 @@ int main(int argc, char **argv) {
             ref.frames.size() - 1);
     return 2;
   }
+  // How fast the walkers move: each box's nearest box in the next frame (within 20 px).
+  std::vector<double> speeds;
+  for (size_t i = kWarmup; i + 1 < ref.frames.size(); i++) {
+    for (const cv::Rect &a : ref.frames[i].people) {
+      double best = 1e9;
+      for (const cv::Rect &b : ref.frames[i + 1].people)
+        best = std::min(best, std::hypot((b.x + b.width / 2.0) - (a.x + a.width / 2.0),
+                                         (b.y + b.height) - double(a.y + a.height)));
+      if (best < 20)
+        speeds.push_back(best);
+    }
+  }
+  const double speed = Median(speeds) * ref.fps;  // px/s, of the boxes' bottom centres
   long ref_boxes = 0, ref_frames_scored = 0;
   for (size_t i = kWarmup; i < ref.frames.size(); i++) {
     ref_boxes += ref.frames[i].people.size();
@@ -628,8 +686,15 @@ int main(int argc, char **argv) {
   printf("chosen: lag (best candidate vs reference k frames earlier):");
   for (int lag = 0; lag <= kMaxLag; lag += 2)
     printf(" %d:%s", lag, Pct(Ratio(c.lag_hits[lag], c.frames_with_cand)).c_str());
+  printf("\nchosen: %ld of %zu misses trail a walker (on one at most %d frames earlier)",
+         c.misses_trailing, c.misses.size(), kTrailFrames);
   printf("\nchosen: median frequency of hits %.2f Hz, of misses %.2f Hz; misses by quarter:\n%s",
          Median(c.hit_freq), Median(c.miss_freq), MissMap(c, ref.width, ref.height).c_str());
+  std::vector<double> all_freq = c.hit_freq;
+  all_freq.insert(all_freq.end(), c.miss_freq.begin(), c.miss_freq.end());
+  const std::string freq_hist = FrequencyHistogram(all_freq, cs.fmin, cs.fmax);
+  printf("chosen: best candidates' frequencies: %s; walkers move %.0f px/s (median)\n",
+         freq_hist.c_str(), speed);
   if (o.hog)
     printf("HOG (every %dth frame, %ld frames): %ld people, %s on a MOG2 box; %s of MOG2 boxes "
            "have a HOG person\n",
@@ -653,6 +718,8 @@ int main(int argc, char **argv) {
 
   if (!o.png.empty())
     DrawFigure(ref, chosen_frames[o.figure_frame], cs, o.figure_frame, o.png);
+  if (!o.misses_png.empty())
+    DrawMisses(ref, c, o.misses_png);
 
   // Markdown and JSON results.
   std::ostringstream md;
