@@ -15,10 +15,21 @@ bench_element_pipeline = executable('bench_element_pipeline', 'bench_element_pip
 bench_env = environment(gst_test_env_vars + {
   'GST_REGISTRY' : meson.current_build_dir() / 'bench.registry',
 })
-foreach size : [['720', '480'], ['1920', '1080']]
-  benchmark('fouriergait-pipeline-' + size[0] + 'x' + size[1], bench_element_pipeline,
-    suite : 'fouriergait', env : bench_env, timeout : 600, depends : gstdivertrack_plugin,
-    args : ['fouriergait', 'GRAY8', size[0], size[1]])
+# Each analyser in a pipeline against the same pipeline without it, on the format it is
+# usually fed (I420 from decoders; GRAY8 shows fouriergait's luma path alone).
+pipeline_benchmarks = [
+  ['fouriergait', 'GRAY8'],
+  ['fouriergait', 'I420'],
+  ['colorblob', 'I420'],
+  ['fouriergait ! colorblob ! diverfuse', 'I420'],
+]
+foreach b : pipeline_benchmarks
+  foreach size : [['720', '480'], ['1920', '1080']]
+    name = b[0].replace(' ! ', '+') + '-' + b[1] + '-' + size[0] + 'x' + size[1]
+    benchmark('pipeline-' + name, bench_element_pipeline,
+      suite : b[0] == 'fouriergait' ? 'fouriergait' : 'pipeline', env : bench_env,
+      timeout : 600, depends : gstdivertrack_plugin, args : [b[0], b[1], size[0], size[1]])
+  endforeach
 endforeach
 
 # colorblob: the core per frame (ns per frame, 720x480 and 1080p, I420 and BGRx).

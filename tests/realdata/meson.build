@@ -2,13 +2,14 @@
 # vtest_gait fetches OpenCV's vtest.avi (scripts/fetch-vtest.sh: `apt-get download opencv-doc`,
 # one file extracted into data/ of this build directory, never into the source tree), runs
 # fouriergait over it with cells sized for its ~25x70 px walkers and scores the candidates
-# against an OpenCV-only reference (MOG2 background subtraction). It skips (77) when the video
+# against an OpenCV-only reference (MOG2 background subtraction, cross-checked by HOG on every
+# 10th frame), for the chosen setting and a sensitivity sweep (~60 s in all). It skips (77) when the video
 # cannot be had. Results: results/vtest.{json,md,png}.
 vtest_gait = executable('vtest_gait', 'vtest_gait.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
 
 test('vtest-gait', vtest_gait,
-  args : ['--fetch', meson.project_source_root() / 'scripts' / 'fetch-vtest.sh',
+  args : ['--sweep', '--hog', '--fetch', meson.project_source_root() / 'scripts' / 'fetch-vtest.sh',
     '--data-dir', meson.current_build_dir() / 'data',
     '--out', meson.current_build_dir() / 'results'],
   suite : 'realdata', timeout : 300, depends : gstdivertrack_plugin,

@@ -51,7 +51,8 @@ constexpr int kDefaultFigure = 300;   // a frame with six walkers, the lamp post
 constexpr double kFloorPrecision = 0.6;  // the best candidate, chosen setting
 constexpr double kFloorOverBaseline = 0.3;
 constexpr double kFloorTop3 = 0.5;
-constexpr double kFloorRecall = 0.2;
+constexpr double kFloorRecall = 0.4;
+constexpr double kFloorHogOnReference = 0.8;  // --hog: the reference's own sanity
 
 // ---------------------------------------------------------------------------------------------
 // Gait side
@@ -712,6 +713,9 @@ int main(int argc, char **argv) {
     failures.push_back("top-3 precision " + Pct(c.precision_topk()) + " < " + Pct(kFloorTop3));
   if (!(c.recall() >= kFloorRecall))
     failures.push_back("recall " + Pct(c.recall()) + " < " + Pct(kFloorRecall));
+  if (o.hog && !(Ratio(hog_in_mog, hog_found) >= kFloorHogOnReference))
+    failures.push_back("the REFERENCE is off (not the tracker): only " +
+                       Pct(Ratio(hog_in_mog, hog_found)) + " of HOG people lie on a MOG2 box");
   if (c.frames_with_cand < c.frames / 2)
     failures.push_back("candidates on only " + std::to_string(c.frames_with_cand) + " of " +
                        std::to_string(c.frames) + " frames");
@@ -745,6 +749,14 @@ int main(int argc, char **argv) {
      << " per frame), margin " << kMargin << " px. Floors (chosen setting): precision >= "
      << Pct(floor_precision) << ", top-3 >= " << Pct(kFloorTop3) << ", recall >= "
      << Pct(kFloorRecall) << ": " << (failures.empty() ? "met" : "MISSED") << ".\n";
+  md << "\nChosen setting, what the best candidate lands on: " << Pct(c.precision())
+     << " on a walker of the same frame; on one of " << kMaxLag / 2
+     << " frames earlier: " << Pct(Ratio(c.lag_hits[kMaxLag / 2], c.frames_with_cand)) << "; "
+     << c.misses_trailing << " of its " << c.misses.size()
+     << " misses lie on a spot a walker occupied at most " << kTrailFrames
+     << " frames (1 s) earlier. Its frequencies: " << freq_hist << " (median "
+     << Num(Median(all_freq), 2) << " Hz); the walkers move " << Num(speed, 0)
+     << " px/s (median).\n";
   if (o.hog)
     md << "\nHOG cross-check (every " << kHogStride << "th frame, " << hog_frames
        << " frames): " << hog_found << " HOG people, " << Pct(Ratio(hog_in_mog, hog_found))
@@ -765,7 +777,15 @@ int main(int argc, char **argv) {
          << ", \"mog2_with_hog\": " << Num(Ratio(mog_with_hog, mog_on_hog_frames)) << "},\n";
     js << "  \"floors\": {\"precision\": " << Num(floor_precision)
        << ", \"precision_top3\": " << Num(kFloorTop3) << ", \"recall\": " << Num(kFloorRecall)
-       << "},\n  \"passed\": " << (failures.empty() ? "true" : "false")
+       << "},\n  \"walker_speed_px_per_s\": " << Num(speed, 1)
+       << ",\n  \"chosen\": {\"misses\": " << c.misses.size()
+       << ", \"misses_trailing_1s\": " << c.misses_trailing << ", \"precision_by_lag\": [";
+    for (int lag = 0; lag <= kMaxLag; lag++)
+      js << (lag ? ", " : "") << Num(Ratio(c.lag_hits[lag], c.frames_with_cand));
+    js << "], \"median_frequency_hits\": " << Num(Median(c.hit_freq), 2)
+       << ", \"median_frequency_misses\": " << Num(Median(c.miss_freq), 2)
+       << ", \"frequency_histogram\": \"" << freq_hist << "\"}"
+       << ",\n  \"passed\": " << (failures.empty() ? "true" : "false")
        << ",\n  \"settings\": [\n";
     for (size_t k = 0; k < settings.size(); k++) {
       const Setting &s = settings[k];
