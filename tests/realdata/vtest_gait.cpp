@@ -486,7 +486,7 @@ void DrawFigure(const Reference &ref, const GaitFrame &g, const Setting &s, int 
   cv::rectangle(img, {0, img.rows - 22, img.cols, 22}, cv::Scalar(0, 0, 0), cv::FILLED);
   cv::putText(img, caption, {6, img.rows - 7}, cv::FONT_HERSHEY_SIMPLEX, 0.42, white, 1,
               cv::LINE_AA);
-  if (!cv::imwrite(path, img))
+  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9}))
     fprintf(stderr, "vtest_gait: cannot write %s\n", path.c_str());
 }
 
@@ -502,7 +502,7 @@ void DrawMisses(const Reference &ref, const Scores &sc, const std::string &path)
               "best gait candidate of every scored frame: green = on a MOG2 walker, red = not",
               {6, img.rows - 7}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
               cv::LINE_AA);
-  if (!cv::imwrite(path, img))
+  if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9}))
     fprintf(stderr, "vtest_gait: cannot write %s\n", path.c_str());
 }
 
