@@ -81,13 +81,6 @@ GType gst_diver_meta_api_get_type(void) {
   return (GType)type;
 }
 
-static void gst_diver_meta_clear(GstDiverMeta *meta) {
-  g_free(meta->gait_scores);
-  g_free(meta->gait_spectrum);
-  g_free(meta->blob_mask);
-  memset((guint8 *)meta + sizeof(GstMeta), 0, sizeof(GstDiverMeta) - sizeof(GstMeta));
-}
-
 static gboolean gst_diver_meta_init(GstMeta *meta, gpointer params, GstBuffer *buffer) {
   GstDiverMeta *dmeta = (GstDiverMeta *)meta;
   memset((guint8 *)dmeta + sizeof(GstMeta), 0, sizeof(GstDiverMeta) - sizeof(GstMeta));
@@ -127,60 +120,91 @@ static void scale_rect(GstVideoRectangle *r, gdouble sx, gdouble sy) {
   r->h = y1 - y0;
 }
 
+/* Copies (and scales) the sections @src holds into @dst, section by section: when @dst
+ * already carries a meta, the sections @src lacks are kept rather than wiped. */
 static void gst_diver_meta_copy_into(GstDiverMeta *dst, const GstDiverMeta *src, gdouble sx,
                                      gdouble sy) {
-  guint i, n_scores = src->gait_grid.columns * src->gait_grid.rows;
+  const gboolean scale = sx != 1.0 || sy != 1.0;
+  guint i;
 
-  gst_diver_meta_clear(dst);
-  memcpy((guint8 *)dst + sizeof(GstMeta), (const guint8 *)src + sizeof(GstMeta),
-         sizeof(GstDiverMeta) - sizeof(GstMeta));
-  dst->gait_scores =
-      src->gait_scores ? g_memdup2(src->gait_scores, n_scores * sizeof(gfloat)) : NULL;
-  dst->gait_spectrum = src->gait_spectrum
-                           ? g_memdup2(src->gait_spectrum, src->n_gait_spectrum * sizeof(gfloat))
-                           : NULL;
-  dst->blob_mask = src->blob_mask ? g_memdup2(src->blob_mask,
-                                              (gsize)src->blob_mask_stride * src->blob_mask_height)
-                                  : NULL;
-  if (sx == 1.0 && sy == 1.0)
-    return;
+  if (src->sections & GST_DIVER_META_SECTION_GAIT) {
+    guint n_scores = src->gait_grid.columns * src->gait_grid.rows;
+    g_free(dst->gait_scores);
+    g_free(dst->gait_spectrum);
+    dst->n_gait_candidates = src->n_gait_candidates;
+    memcpy(dst->gait_candidates, src->gait_candidates, sizeof(dst->gait_candidates));
+    dst->gait_grid = src->gait_grid;
+    dst->gait_scores =
+        src->gait_scores ? g_memdup2(src->gait_scores, (gsize)n_scores * sizeof(gfloat)) : NULL;
+    dst->gait_spectrum =
+        src->gait_spectrum
+            ? g_memdup2(src->gait_spectrum, (gsize)src->n_gait_spectrum * sizeof(gfloat))
+            : NULL;
+    dst->n_gait_spectrum = src->n_gait_spectrum;
+    dst->gait_spectrum_bin_hz = src->gait_spectrum_bin_hz;
+    if (scale) {
+      for (i = 0; i < dst->n_gait_candidates; i++)
+        scale_rect(&dst->gait_candidates[i].box, sx, sy);
+      dst->gait_grid.origin_x *= sx;
+      dst->gait_grid.origin_y *= sy;
+      dst->gait_grid.step_x *= sx;
+      dst->gait_grid.step_y *= sy;
+      dst->gait_grid.cell_width *= sx;
+      dst->gait_grid.cell_height *= sy;
+    }
+  }
 
-  if (src->blob_mask) {
-    /* The mask covers the whole frame at its own resolution: keep its ratio to the frame. */
-    guint w = MAX((guint)(src->blob_mask_width * sx + 0.5), 1);
-    guint h = MAX((guint)(src->blob_mask_height * sy + 0.5), 1);
+  if (src->sections & GST_DIVER_META_SECTION_BLOBS) {
     g_free(dst->blob_mask);
-    dst->blob_mask = scale_mask(src->blob_mask, src->blob_mask_width, src->blob_mask_height,
-                                src->blob_mask_stride, w, h);
-    dst->blob_mask_width = dst->blob_mask_stride = w;
-    dst->blob_mask_height = h;
+    dst->blob_mask = NULL;
+    dst->n_blobs = src->n_blobs;
+    memcpy(dst->blobs, src->blobs, sizeof(dst->blobs));
+    dst->blob_mask_width = src->blob_mask_width;
+    dst->blob_mask_height = src->blob_mask_height;
+    dst->blob_mask_stride = src->blob_mask_stride;
+    if (src->blob_mask && scale) {
+      /* The mask covers the whole frame at its own resolution: keep its ratio to the frame. */
+      guint w = MAX((guint)(src->blob_mask_width * sx + 0.5), 1);
+      guint h = MAX((guint)(src->blob_mask_height * sy + 0.5), 1);
+      dst->blob_mask = scale_mask(src->blob_mask, src->blob_mask_width, src->blob_mask_height,
+                                  src->blob_mask_stride, w, h);
+      dst->blob_mask_width = dst->blob_mask_stride = w;
+      dst->blob_mask_height = h;
+    } else if (src->blob_mask) {
+      dst->blob_mask =
+          g_memdup2(src->blob_mask, (gsize)src->blob_mask_stride * src->blob_mask_height);
+    }
+    if (scale) {
+      for (i = 0; i < dst->n_blobs; i++) {
+        GstDiverBlob *b = &dst->blobs[i];
+        scale_rect(&b->box, sx, sy);
+        b->cx *= sx;
+        b->cy *= sy;
+        b->area = (guint)(b->area * sx * sy + 0.5);
+      }
+    }
   }
 
-  for (i = 0; i < dst->n_gait_candidates; i++)
-    scale_rect(&dst->gait_candidates[i].box, sx, sy);
-  dst->gait_grid.origin_x *= sx;
-  dst->gait_grid.origin_y *= sy;
-  dst->gait_grid.step_x *= sx;
-  dst->gait_grid.step_y *= sy;
-  dst->gait_grid.cell_width *= sx;
-  dst->gait_grid.cell_height *= sy;
-
-  for (i = 0; i < dst->n_blobs; i++) {
-    GstDiverBlob *b = &dst->blobs[i];
-    scale_rect(&b->box, sx, sy);
-    b->cx *= sx;
-    b->cy *= sy;
-    b->area = (guint)(b->area * sx * sy + 0.5);
+  if (src->sections & GST_DIVER_META_SECTION_TRACK) {
+    dst->track = src->track;
+    if (scale) {
+      scale_rect(&dst->track.box, sx, sy);
+      dst->track.cx *= sx;
+      dst->track.cy *= sy;
+      dst->track.vx *= sx;
+      dst->track.vy *= sy;
+    }
   }
 
-  scale_rect(&dst->track.box, sx, sy);
-  dst->track.cx *= sx;
-  dst->track.cy *= sy;
-  dst->track.vx *= sx;
-  dst->track.vy *= sy;
+  if (src->sections & GST_DIVER_META_SECTION_TRUTH) {
+    dst->truth = src->truth;
+    if (scale) {
+      scale_rect(&dst->truth.diver, sx, sy);
+      scale_rect(&dst->truth.fins, sx, sy);
+    }
+  }
 
-  scale_rect(&dst->truth.diver, sx, sy);
-  scale_rect(&dst->truth.fins, sx, sy);
+  dst->sections |= src->sections;
 }
 
 static gboolean gst_diver_meta_transform(GstBuffer *dest, GstMeta *meta, GstBuffer *buffer,

@@ -449,8 +449,13 @@ static void post_failsafe(GstDiverControlSink *self, GstBuffer *buf, uint64_t fr
 }
 
 static void report_write_failure(GstDiverControlSink *self, int err) {
+  // Copied under the lock: set_property may replace the string from another thread.
+  GST_OBJECT_LOCK(self);
+  gchar *location = g_strdup(self->location);
+  GST_OBJECT_UNLOCK(self);
   GST_ELEMENT_WARNING(self, RESOURCE, WRITE, ("Could not write the JSON-lines track"),
-                      ("%s: %s; commands are still sent", self->location, g_strerror(err)));
+                      ("%s: %s; commands are still sent", location, g_strerror(err)));
+  g_free(location);
 }
 
 /* ---- timer thread ---- */

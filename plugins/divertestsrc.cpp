@@ -460,7 +460,8 @@ static gboolean gst_diver_test_src_decide_allocation(GstBaseSrc *bsrc, GstQuery 
 
 static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
   GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
-  State *state = self->state;
+  // self->state is replaced in stop(): dereference it only under the object lock, since
+  // queries come from any thread.
   switch (GST_QUERY_TYPE(query)) {
     case GST_QUERY_CONVERT: {
       GstFormat src_fmt, dest_fmt;
@@ -468,14 +469,14 @@ static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
       gst_query_parse_convert(query, &src_fmt, &src_val, &dest_fmt, &dest_val);
       GST_OBJECT_LOCK(self);
       const gboolean res =
-          gst_video_info_convert(&state->info, src_fmt, src_val, dest_fmt, &dest_val);
+          gst_video_info_convert(&self->state->info, src_fmt, src_val, dest_fmt, &dest_val);
       GST_OBJECT_UNLOCK(self);
       gst_query_set_convert(query, src_fmt, src_val, dest_fmt, dest_val);
       return res;
     }
     case GST_QUERY_LATENCY: {
       GST_OBJECT_LOCK(self);
-      const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+      const gint fps_n = self->state->info.fps_n, fps_d = self->state->info.fps_d;
       GST_OBJECT_UNLOCK(self);
       if (fps_n <= 0)
         return FALSE;
@@ -489,7 +490,7 @@ static gboolean gst_diver_test_src_query(GstBaseSrc *bsrc, GstQuery *query) {
       gst_query_parse_duration(query, &format, nullptr);
       if (bsrc->num_buffers != -1 && format == GST_FORMAT_TIME) {
         GST_OBJECT_LOCK(self);
-        const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
+        const gint fps_n = self->state->info.fps_n, fps_d = self->state->info.fps_d;
         GST_OBJECT_UNLOCK(self);
         if (fps_n > 0) {
           gst_query_set_duration(
@@ -529,9 +530,9 @@ static gboolean gst_diver_test_src_is_seekable(GstBaseSrc *bsrc) {
 
 static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment) {
   GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
-  State *state = self->state;
   segment->time = segment->start;
   GST_OBJECT_LOCK(self);
+  State *state = self->state;
   const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
   if (fps_n > 0) {
     state->n_frames =

@@ -41,8 +41,9 @@ if ! (cd "$tmp" && apt-get download -q opencv-doc >"$tmp/apt.log" 2>&1); then
   sed 's/^/  apt: /' "$tmp/apt.log" >&2
   skip "'apt-get download opencv-doc' failed (no network or no package list? try apt-get update)"
 fi
-deb=$(ls "$tmp"/opencv-doc_*.deb 2>/dev/null | head -n 1)
-[ -n "$deb" ] || skip "apt-get download left no opencv-doc .deb"
+debs=("$tmp"/opencv-doc_*.deb)
+deb="${debs[0]}"
+[ -f "$deb" ] || skip "apt-get download left no opencv-doc .deb"
 if ! dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$tmp" "$member" 2>"$tmp/tar.log"; then
   sed 's/^/  tar: /' "$tmp/tar.log" >&2
   skip "$member is not in $(basename "$deb")"
@@ -50,7 +51,10 @@ fi
 [ -s "$tmp/$member" ] || skip "$member extracted empty"
 mkdir -p "$dest" || skip "cannot create $dest"
 # Move via a temporary name in DEST so that concurrent callers never see a partial file.
-mv "$tmp/$member" "$dest/vtest.avi.part.$$" && mv "$dest/vtest.avi.part.$$" "$dest/vtest.avi" ||
+if ! mv "$tmp/$member" "$dest/vtest.avi.part.$$" ||
+  ! mv "$dest/vtest.avi.part.$$" "$dest/vtest.avi"; then
+  rm -f "$dest/vtest.avi.part.$$"
   skip "cannot write $dest/vtest.avi"
+fi
 echo "fetch-vtest: $dest/vtest.avi ($(stat -c %s "$dest/vtest.avi") bytes, from $(basename "$deb"))"
 exit 0

@@ -13,6 +13,9 @@ constexpr double kColorOnlyWeight = 0.45;
 // Supported blobs within this fraction of the frame diagonal of the strongest one are
 // taken as one diver's fins.
 constexpr double kFinClusterReach = 0.2;
+// A blob without gait support joins a cluster only if its area changes at least this much
+// like a fin's (0..1, see BlobDynamics).
+constexpr double kMinJoinLiveliness = 0.25;
 // A track hands over to a rival outside its gate when it has had no evidence of the kind
 // that starts tracks for this long, or when the rival is this much stronger than the
 // track's own recent support (both for twice confirm-hits frames).
@@ -49,6 +52,7 @@ DiverTracker::DiverTracker() {
 
 void DiverTracker::Reset() {
   memory_.clear();
+  dynamics_.Reset();
   have_track_ = false;
   tentative_ = Tentative();
   challenger_ = Tentative();
@@ -80,9 +84,12 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   const bool fusing = p.mode == FusionMode::kFused && f.blobs_analysed;
 
   // Gait support of each blob: the best remembered gait region (grown by a quarter) that
-  // holds its centroid, weighted by the region's age.
+  // holds its centroid, weighted by the region's age and by how fin-like the blob's own
+  // changes are (a static sponge next to a swaying plant is not the diver).
   support_.assign(blobs, 0.0);
   quality_.assign(blobs, 0.0);
+  if (f.blobs_analysed)
+    dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_);
   for (int b = 0; b < blobs; ++b) {
     quality_[b] = BlobQuality(f.blobs[b].area, frame_area, p.min_blob_area);
     if (!fusing || quality_[b] <= 0.0)
@@ -91,7 +98,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       if (!g.gait.box.Grown(0.25).Contains(f.blobs[b].cx, f.blobs[b].cy))
         continue;
       const double age_weight = 1.0 - (f.time - g.time) / std::max(1e-3, p.gait_memory);
-      support_[b] = std::max(support_[b], g.gait.score * age_weight);
+      support_[b] = std::max(support_[b], g.gait.score * age_weight * liveliness_[b]);
     }
   }
 
@@ -113,7 +120,8 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
     for (int b = 0; b < blobs; ++b) {
       // Blobs near a supported one join it even without support of their own: the gait
       // region is often centred on one fin's sweep and misses the other fin.
-      if (quality_[b] <= 0.0 || cluster_[b] >= 0 ||
+      if (quality_[b] <= 0.0 || (b != seed && liveliness_[b] < kMinJoinLiveliness) ||
+          cluster_[b] >= 0 ||
           std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) > reach)
         continue;
       cluster_[b] = seed;

@@ -6,7 +6,9 @@
 
 #include <vector>
 
+#include "blob_dynamics.h"
 #include "box.h"
+#include "evidence.h"
 #include "track_filter.h"
 
 namespace divertrack {
@@ -14,30 +16,6 @@ namespace divertrack {
 enum class FusionMode { kFused, kGaitOnly, kColorOnly };
 enum class TrackState { kSearching, kTracking, kCoasting, kLost };
 enum class EvidenceSource { kFused, kGait, kColor };
-
-struct GaitEvidence {
-  Box box;
-  double score = 0.0;  // 0..1
-};
-
-struct BlobEvidence {
-  Box box;
-  double cx = 0.0, cy = 0.0;
-  double area = 0.0;  // pixels
-};
-
-// What the analysers said about one frame. A section that was not analysed this frame (the
-// gait tracker running every Nth frame, or absent from the pipeline) is marked so.
-struct FrameEvidence {
-  double time = 0.0;  // seconds, monotonic within a stream
-  int width = 0, height = 0;
-  bool gait_analysed = false;
-  const GaitEvidence *gait = nullptr;
-  int gait_count = 0;
-  bool blobs_analysed = false;
-  const BlobEvidence *blobs = nullptr;
-  int blob_count = 0;
-};
 
 struct DiverTrackerParams {
   FusionMode mode = FusionMode::kFused;
@@ -96,6 +74,8 @@ class DiverTracker {
   std::vector<Measurement> measurements_;
   std::vector<double> support_, quality_;  // per blob: gait support, size quality
   std::vector<int> cluster_;               // per blob: the fused measurement it joined
+  std::vector<double> liveliness_;         // per blob: how fin-like its area changes are
+  BlobDynamics dynamics_;
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
   double last_time_ = 0.0, last_hit_time_ = 0.0;

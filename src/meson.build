@@ -1,5 +1,6 @@
 # libdivertrack: the algorithms, plain C++17, no GStreamer or GLib type in the interface.
 divertrack_sources = files(
+  'blob_dynamics.cpp',
   'blob_extractor.cpp',
   'cell_grid.cpp',
   'cell_sampler.cpp',

@@ -16,9 +16,15 @@ constexpr double kFps = 30.0;
 struct Scene {
   std::vector<GaitEvidence> gait;
   std::vector<BlobEvidence> blobs;
+  std::vector<bool> fins;  // per blob: a kicking fin, whose apparent area swings
   bool gait_analysed = true, blobs_analysed = true;
+  std::vector<BlobEvidence> now;  // this frame's blobs
 
-  FrameEvidence At(int frame) const {
+  FrameEvidence At(int frame) {
+    now = blobs;
+    for (size_t b = 0; b < now.size(); ++b)
+      if (b < fins.size() && fins[b])  // two fins in antiphase, +-40% at 1.5 Hz
+        now[b].area *= 1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / kFps + M_PI * b);
     FrameEvidence f;
     f.time = frame / kFps;
     f.width = kW;
@@ -27,8 +33,8 @@ struct Scene {
     f.gait = gait.data();
     f.gait_count = int(gait.size());
     f.blobs_analysed = blobs_analysed;
-    f.blobs = blobs.data();
-    f.blob_count = int(blobs.size());
+    f.blobs = now.data();
+    f.blob_count = int(now.size());
     return f;
   }
 };
@@ -46,6 +52,7 @@ Scene Disagreeing() {
   Scene s;
   s.gait = {Gait(600, 100, 0.8), Gait(300, 290, 0.7)};
   s.blobs = {Blob(100, 420, 50, 40), Blob(305, 305, 40, 26), Blob(285, 300, 36, 24)};
+  s.fins = {false, true, true};
   return s;
 }
 
@@ -54,7 +61,7 @@ Scene Disagreeing() {
 TEST(DiverTracker, FusedPicksTheDiverWhenTheCuesDisagree) {
   DiverTracker t;
   DiverTrackerParams p;
-  const Scene s = Disagreeing();
+  Scene s = Disagreeing();
   for (int i = 0; i < 30; ++i)
     t.Update(s.At(i), p);
   const TrackOutput &o = t.output();
@@ -67,7 +74,7 @@ TEST(DiverTracker, FusedPicksTheDiverWhenTheCuesDisagree) {
 }
 
 TEST(DiverTracker, SingleCuesAreFooledWhereFusionIsNot) {
-  const Scene s = Disagreeing();
+  Scene s = Disagreeing();
   DiverTrackerParams gait_only, color_only;
   gait_only.mode = FusionMode::kGaitOnly;
   color_only.mode = FusionMode::kColorOnly;
@@ -104,7 +111,7 @@ TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
   DiverTracker t;
   DiverTrackerParams p;
   p.coast_time = 1.0;
-  const Scene s = Disagreeing();
+  Scene s = Disagreeing();
   int i = 0;
   for (; i < 30; ++i)
     t.Update(s.At(i), p);
@@ -128,28 +135,35 @@ TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
 }
 
 TEST(DiverTracker, OneOutlierFrameDoesNotMoveTheTrack) {
-  DiverTracker t;
+  // Two trackers see the same dive; one of them also sees one frame where both cues jump
+  // across the frame. Their tracks must stay together.
+  DiverTracker t, twin;
   DiverTrackerParams p;
-  const Scene s = Disagreeing();
+  Scene s = Disagreeing();
   int i = 0;
-  for (; i < 60; ++i)
+  for (; i < 60; ++i) {
     t.Update(s.At(i), p);
-  const double cx = t.output().cx, cy = t.output().cy;
-  Scene jump;  // one frame where both cues jump across the frame
+    twin.Update(s.At(i), p);
+  }
+  Scene jump;
   jump.gait = {Gait(620, 380, 0.9)};
   jump.blobs = {Blob(620, 390, 40, 26)};
-  t.Update(jump.At(i++), p);
-  EXPECT_LT(std::hypot(t.output().cx - cx, t.output().cy - cy), 5.0);
-  for (; i < 70; ++i)
+  jump.fins = {true};
+  t.Update(jump.At(i), p);
+  twin.Update(s.At(i), p);
+  EXPECT_LT(std::hypot(t.output().cx - twin.output().cx, t.output().cy - twin.output().cy), 5.0);
+  for (++i; i < 70; ++i) {
     t.Update(s.At(i), p);
-  EXPECT_NEAR(t.output().cx, cx, 5.0);
+    twin.Update(s.At(i), p);
+  }
+  EXPECT_LT(std::hypot(t.output().cx - twin.output().cx, t.output().cy - twin.output().cy), 5.0);
   EXPECT_EQ(t.output().id, 1u);
 }
 
 TEST(DiverTracker, GaitEveryNthFrameStillFuses) {
   DiverTracker t;
   DiverTrackerParams p;
-  const Scene s = Disagreeing();
+  Scene s = Disagreeing();
   Scene between = s;
   between.gait_analysed = false;
   between.gait.clear();
@@ -170,11 +184,31 @@ TEST(DiverTracker, FollowsAMovingDiver) {
     Scene s;
     s.gait = {Gait(x, 290, 0.7)};
     s.blobs = {Blob(x, 300, 40, 26)};
+    s.fins = {true};
     t.Update(s.At(i), p);
   }
   ASSERT_EQ(t.output().state, TrackState::kTracking);
   EXPECT_NEAR(t.output().cx, 200 + 2 * 119, 8);
   EXPECT_NEAR(t.output().vx, 60.0, 15.0);
+}
+
+TEST(DiverTracker, AStaticBlobBesideAPeriodicDistractorIsNotTheDiver) {
+  // A sponge of the fin colour at the foot of a swaying plant: both cues agree on the
+  // place, but the blob never changes shape as a kicking fin does.
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene reef;
+  reef.gait = {Gait(600, 100, 0.8)};
+  reef.blobs = {Blob(610, 120, 50, 36)};
+  for (int i = 0; i < 150; ++i)
+    t.Update(reef.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  // The same place with a kicking fin is a diver.
+  DiverTracker u;
+  reef.fins = {true};
+  for (int i = 0; i < 150; ++i)
+    u.Update(reef.At(i), p);
+  EXPECT_TRUE(u.output().valid());
 }
 
 TEST(DiverTracker, NothingToTrackKeepsSearching) {

@@ -43,7 +43,8 @@ GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
     fin.box = {285, 292, 40, 26};
     fin.cx = 305;
     fin.cy = 305;
-    fin.area = 830;
+    // A kicking fin's apparent area swings (a static blob is not taken for a fin).
+    fin.area = guint(830 * (1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / 30.0)));
     gst_diver_meta_add_blob(meta, &fin);
   }
   return buf;

@@ -11,7 +11,7 @@
 //   reference  cv::VideoCapture (no GStreamer, no libgstdivertrack, none of our elements):
 //              MOG2 background subtraction, morphology and connected components give the
 //              boxes of the people who move in each frame. With --hog, OpenCV's HOG people
-//              detector cross-checks those boxes on every 10th frame.
+//              detector cross-checks those boxes on every 20th frame.
 // Scores (frames 50.., after MOG2's warm-up): precision (a candidate's centre lies in a
 // reference box grown by kMargin), against two naive baselines (a random cell of the same
 // lattice, the centre of the frame), and recall (reference boxes with a candidate).
@@ -43,11 +43,11 @@
 namespace {
 
 constexpr int kSkip = 77;
-constexpr int kWarmup = 50;           // MOG2 (history 200) needs ~5 s before its mask is clean
-constexpr int kMargin = 15;           // px a reference box is grown by before "landing"
-constexpr int kTopK = 3;              // the top-k precision
-constexpr int kHogStride = 10;        // --hog: every Nth scored frame
-constexpr int kDefaultFigure = 300;   // a frame with six walkers, the lamp post and the lawn
+constexpr int kWarmup = 50;              // MOG2 (history 200) needs ~5 s before its mask is clean
+constexpr int kMargin = 15;              // px a reference box is grown by before "landing"
+constexpr int kTopK = 3;                 // the top-k precision
+constexpr int kHogStride = 20;           // --hog: every Nth scored frame
+constexpr int kDefaultFigure = 300;      // a frame with six walkers, the lamp post and the lawn
 constexpr double kFloorPrecision = 0.6;  // the best candidate, chosen setting
 constexpr double kFloorOverBaseline = 0.3;
 constexpr double kFloorTop3 = 0.5;
@@ -84,8 +84,8 @@ void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user) {
     f.has_gait = true;
     for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); i++) {
       const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-      f.candidates.push_back({c->box, c->box.x + c->box.w / 2.0, c->box.y + c->box.h / 2.0,
-                              c->score, c->frequency});
+      f.candidates.push_back(
+          {c->box, c->box.x + c->box.w / 2.0, c->box.y + c->box.h / 2.0, c->score, c->frequency});
     }
     if (const GstDiverGaitGrid *g = gst_diver_meta_get_gait_grid(meta)) {
       if (g->columns > 0 && g->rows > 0) {
@@ -134,8 +134,8 @@ bool RunGait(const std::string &video, const Setting &s, std::vector<GaitFrame> 
       GError *e = nullptr;
       gchar *dbg = nullptr;
       gst_message_parse_error(msg, &e, &dbg);
-      fprintf(stderr, "vtest_gait: error from %s: %s (%s)\n", GST_OBJECT_NAME(msg->src),
-              e->message, dbg ? dbg : "");
+      fprintf(stderr, "vtest_gait: error from %s: %s (%s)\n", GST_OBJECT_NAME(msg->src), e->message,
+              dbg ? dbg : "");
       g_clear_error(&e);
       g_free(dbg);
       ok = false;
@@ -229,8 +229,8 @@ bool BuildReference(const std::string &video, bool hog, int figure_frame, Refere
       for (size_t k = 0; k < found.size(); k++) {
         const cv::Rect &b = found[k];
         // The detector's window has a margin around the person: keep its middle.
-        r.hog.push_back({b.x / 2 + b.width / 8, b.y / 2 + b.height / 16, b.width * 3 / 8,
-                         b.height * 7 / 16});
+        r.hog.push_back(
+            {b.x / 2 + b.width / 8, b.y / 2 + b.height / 16, b.width * 3 / 8, b.height * 7 / 16});
       }
       r.hog_run = true;
     }
@@ -275,6 +275,9 @@ struct Scores {
   std::vector<double> miss_freq, hit_freq;
   std::vector<cv::Point2d> misses, hits;
   long misses_trailing = 0;  // misses on a spot a walker left at most kTrailFrames ago
+  long best_hits_m0 = 0, best_hits_m30 = 0;  // the best candidate with margins 0 and 30 px
+  long best_hits_m0_lag5 = 0;                // margin 0, against the reference 5 frames earlier
+  double random_cell_m0_sum = 0;             // the random-cell baseline with margin 0
   double seconds = 0;
 
   double precision() const { return Ratio(best_hits, frames_with_cand); }
@@ -310,8 +313,8 @@ Scores Score(const Reference &ref, const std::vector<GaitFrame> &gait) {
       for (const Candidate &c : g.candidates)
         any = any || InGrown(r, c.cx, c.cy);
       s.ref_recalled += any;
-      s.ref_recalled_best += !g.candidates.empty() && InGrown(r, g.candidates[0].cx,
-                                                               g.candidates[0].cy);
+      s.ref_recalled_best +=
+          !g.candidates.empty() && InGrown(r, g.candidates[0].cx, g.candidates[0].cy);
     }
     if (g.candidates.empty())
       continue;
@@ -319,16 +322,20 @@ Scores Score(const Reference &ref, const std::vector<GaitFrame> &gait) {
     const Candidate &b = g.candidates[0];
     const bool hit = OnPerson(people, b.cx, b.cy);
     s.best_hits += hit;
+    s.best_hits_m0 += OnPerson(people, b.cx, b.cy, 0);
+    s.best_hits_m30 += OnPerson(people, b.cx, b.cy, 30);
+    if (i >= size_t(kWarmup + 5))
+      s.best_hits_m0_lag5 += OnPerson(ref.frames[i - 5].people, b.cx, b.cy, 0);
     (hit ? s.hit_freq : s.miss_freq).push_back(b.frequency);
     (hit ? s.hits : s.misses).push_back({b.cx, b.cy});
-    if (!hit && g_getenv("VTEST_GAIT_DEBUG"))
-      printf("miss frame %zu at (%.0f, %.0f) %.2f Hz score %.2f\n", i, b.cx, b.cy, b.frequency,
-             b.score);
     if (!hit) {
       bool trailing = false;
       for (int lag = 1; lag <= kTrailFrames && i >= size_t(kWarmup + lag) && !trailing; lag++)
         trailing = OnPerson(ref.frames[i - lag].people, b.cx, b.cy);
       s.misses_trailing += trailing;
+      if (g_getenv("VTEST_GAIT_DEBUG"))
+        printf("miss frame %zu at (%.0f, %.0f) %.2f Hz score %.2f%s\n", i, b.cx, b.cy, b.frequency,
+               b.score, trailing ? " (trailing a walker)" : "");
     }
     for (int lag = 0; lag <= kMaxLag; lag++)
       if (i >= size_t(kWarmup + lag))
@@ -348,12 +355,17 @@ Scores Score(const Reference &ref, const std::vector<GaitFrame> &gait) {
     s.centre_hits += OnPerson(people, cx, cy);
     // A random cell of the same lattice: the share of cell centres that land.
     if (g.has_grid) {
-      long in = 0;
-      for (guint r = 0; r < g.grid.rows; r++)
-        for (guint c = 0; c < g.grid.columns; c++)
-          in += OnPerson(people, g.grid.origin_x + c * g.grid.step_x + g.grid.cell_width / 2,
-                         g.grid.origin_y + r * g.grid.step_y + g.grid.cell_height / 2);
+      long in = 0, in0 = 0;
+      for (guint r = 0; r < g.grid.rows; r++) {
+        for (guint c = 0; c < g.grid.columns; c++) {
+          const double x = g.grid.origin_x + c * g.grid.step_x + g.grid.cell_width / 2;
+          const double y = g.grid.origin_y + r * g.grid.step_y + g.grid.cell_height / 2;
+          in += OnPerson(people, x, y);
+          in0 += OnPerson(people, x, y, 0);
+        }
+      }
       s.random_cell_sum += double(in) / double(g.grid.rows * g.grid.columns);
+      s.random_cell_m0_sum += double(in0) / double(g.grid.rows * g.grid.columns);
     }
   }
   return s;
@@ -498,8 +510,7 @@ void DrawMisses(const Reference &ref, const Scores &sc, const std::string &path)
   for (const cv::Point2d &p : sc.misses)
     cv::circle(img, p, 3, cv::Scalar(0, 0, 255), cv::FILLED);
   cv::rectangle(img, {0, img.rows - 22, img.cols, 22}, cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(img,
-              "best gait candidate of every scored frame: green = on a MOG2 walker, red = not",
+  cv::putText(img, "best gait candidate of every scored frame: green = on a MOG2 walker, red = not",
               {6, img.rows - 7}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
               cv::LINE_AA);
   if (!cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9}))
@@ -518,7 +529,8 @@ bool WriteFile(const std::string &path, const std::string &text) {
 
 std::string Usage() {
   return "usage: vtest_gait (--video FILE | --fetch SCRIPT --data-dir DIR) [--out DIR] [--sweep] "
-         "[--no-assert] [--hog] [--figure-frame N] [--png FILE] [--misses-png FILE] [--markdown FILE]\n";
+         "[--no-assert] [--hog] [--figure-frame N] [--png FILE] [--misses-png FILE] [--markdown "
+         "FILE]\n";
 }
 
 // Fetches the video with scripts/fetch-vtest.sh; returns kSkip when it cannot be had.
@@ -610,8 +622,9 @@ int main(int argc, char **argv) {
   if (!BuildReference(o.video, o.hog, o.figure_frame, &ref))
     return 1;
   const double ref_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  printf("reference: %zu frames %dx%d at %.2f fps (cv::VideoCapture, %s), MOG2 in %.1f s\n",
-         ref.frames.size(), ref.width, ref.height, ref.fps, ref.backend.c_str(), ref_seconds);
+  printf("reference: %zu frames %dx%d at %.2f fps (cv::VideoCapture, %s), MOG2%s in %.1f s\n",
+         ref.frames.size(), ref.width, ref.height, ref.fps, ref.backend.c_str(),
+         o.hog ? " and HOG" : "", ref_seconds);
   if (o.figure_frame < kWarmup || o.figure_frame >= int(ref.frames.size())) {
     fprintf(stderr, "vtest_gait: --figure-frame must be in %d..%zu\n", kWarmup,
             ref.frames.size() - 1);
@@ -672,12 +685,13 @@ int main(int argc, char **argv) {
               frames.size(), ref.frames.size());
       return 1;
     }
-    printf("%-14s precision %s (top-%d %s), random cell %s, centre %s, recall %s (best %s), "
-           "%.2f cand/frame, %ld/%ld frames with candidates, %.1f s\n",
-           s.name.c_str(), Pct(sc.precision()).c_str(), kTopK, Pct(sc.precision_topk()).c_str(),
-           Pct(sc.random_cell()).c_str(), Pct(sc.centre()).c_str(), Pct(sc.recall()).c_str(),
-           Pct(sc.recall_best()).c_str(), sc.candidates_per_frame(), sc.frames_with_cand,
-           sc.frames, sc.seconds);
+    printf(
+        "%-14s precision %s (top-%d %s), random cell %s, centre %s, recall %s (best %s), "
+        "%.2f cand/frame, %ld/%ld frames with candidates, %.1f s\n",
+        s.name.c_str(), Pct(sc.precision()).c_str(), kTopK, Pct(sc.precision_topk()).c_str(),
+        Pct(sc.random_cell()).c_str(), Pct(sc.centre()).c_str(), Pct(sc.recall()).c_str(),
+        Pct(sc.recall_best()).c_str(), sc.candidates_per_frame(), sc.frames_with_cand, sc.frames,
+        sc.seconds);
     if (scores.empty())
       chosen_frames = std::move(frames);
     scores.push_back(std::move(sc));
@@ -697,10 +711,11 @@ int main(int argc, char **argv) {
   printf("chosen: best candidates' frequencies: %s; walkers move %.0f px/s (median)\n",
          freq_hist.c_str(), speed);
   if (o.hog)
-    printf("HOG (every %dth frame, %ld frames): %ld people, %s on a MOG2 box; %s of MOG2 boxes "
-           "have a HOG person\n",
-           kHogStride, hog_frames, hog_found, Pct(Ratio(hog_in_mog, hog_found)).c_str(),
-           Pct(Ratio(mog_with_hog, mog_on_hog_frames)).c_str());
+    printf(
+        "HOG (every %dth frame, %ld frames): %ld people, %s on a MOG2 box; %s of MOG2 boxes "
+        "have a HOG person\n",
+        kHogStride, hog_frames, hog_found, Pct(Ratio(hog_in_mog, hog_found)).c_str(),
+        Pct(Ratio(mog_with_hog, mog_on_hog_frames)).c_str());
 
   // The floors: the best candidate lands on a walker at least kFloorPrecision of the time and
   // kFloorOverBaseline more often than the better naive baseline; its top 3 and its recall
@@ -737,20 +752,26 @@ int main(int argc, char **argv) {
     snprintf(row, sizeof row,
              "| %s%s%s | %dx%d | %.1f s | %.1f-%.1f Hz | %s | %s | %s | %s | %s | %s | %.2f | "
              "%.1f s |\n",
-             k == 0 ? "**" : "", s.name.c_str(), k == 0 ? "**" : "", s.cell_w, s.cell_h,
-             s.window, s.fmin, s.fmax, Pct(sc.precision()).c_str(),
-             Pct(sc.precision_topk()).c_str(), Pct(sc.random_cell()).c_str(),
-             Pct(sc.centre()).c_str(), Pct(sc.recall()).c_str(), Pct(sc.recall_best()).c_str(),
-             sc.candidates_per_frame(), sc.seconds);
+             k == 0 ? "**" : "", s.name.c_str(), k == 0 ? "**" : "", s.cell_w, s.cell_h, s.window,
+             s.fmin, s.fmax, Pct(sc.precision()).c_str(), Pct(sc.precision_topk()).c_str(),
+             Pct(sc.random_cell()).c_str(), Pct(sc.centre()).c_str(), Pct(sc.recall()).c_str(),
+             Pct(sc.recall_best()).c_str(), sc.candidates_per_frame(), sc.seconds);
     md << row;
   }
-  md << "\nScored frames " << kWarmup << ".." << ref.frames.size() - 1 << " (" << c.frames
-     << "), " << ref_boxes << " reference boxes (" << Num(double(ref_boxes) / ref_frames_scored, 2)
-     << " per frame), margin " << kMargin << " px. Floors (chosen setting): precision >= "
-     << Pct(floor_precision) << ", top-3 >= " << Pct(kFloorTop3) << ", recall >= "
-     << Pct(kFloorRecall) << ": " << (failures.empty() ? "met" : "MISSED") << ".\n";
+  md << "\nScored frames " << kWarmup << ".." << ref.frames.size() - 1 << " (" << c.frames << "), "
+     << ref_boxes << " reference boxes (" << Num(double(ref_boxes) / ref_frames_scored, 2)
+     << " per frame), margin " << kMargin
+     << " px. Floors (chosen setting): precision >= " << Pct(floor_precision)
+     << ", top-3 >= " << Pct(kFloorTop3) << ", recall >= " << Pct(kFloorRecall) << ": "
+     << (failures.empty() ? "met" : "MISSED") << ".\n";
   md << "\nChosen setting, what the best candidate lands on: " << Pct(c.precision())
-     << " on a walker of the same frame; on one of " << kMaxLag / 2
+     << " on a walker of the same frame (margin 0 px: "
+     << Pct(Ratio(c.best_hits_m0, c.frames_with_cand)) << " against a random cell's "
+     << Pct(c.random_cell_m0_sum / c.frames_with_cand) << ", and "
+     << Pct(Ratio(c.best_hits_m0_lag5, c.frames_with_cand))
+     << " against the walkers of 5 frames earlier; 30 px: "
+     << Pct(Ratio(c.best_hits_m30, c.frames_with_cand)) << "); on where a walker was "
+     << kMaxLag / 2
      << " frames earlier: " << Pct(Ratio(c.lag_hits[kMaxLag / 2], c.frames_with_cand)) << "; "
      << c.misses_trailing << " of its " << c.misses.size()
      << " misses lie on a spot a walker occupied at most " << kTrailFrames
@@ -779,14 +800,18 @@ int main(int argc, char **argv) {
        << ", \"precision_top3\": " << Num(kFloorTop3) << ", \"recall\": " << Num(kFloorRecall)
        << "},\n  \"walker_speed_px_per_s\": " << Num(speed, 1)
        << ",\n  \"chosen\": {\"misses\": " << c.misses.size()
-       << ", \"misses_trailing_1s\": " << c.misses_trailing << ", \"precision_by_lag\": [";
+       << ", \"misses_trailing_1s\": " << c.misses_trailing
+       << ", \"precision_margin_0\": " << Num(Ratio(c.best_hits_m0, c.frames_with_cand))
+       << ", \"precision_margin_0_lag5\": " << Num(Ratio(c.best_hits_m0_lag5, c.frames_with_cand))
+       << ", \"baseline_random_cell_margin_0\": " << Num(c.random_cell_m0_sum / c.frames_with_cand)
+       << ", \"precision_margin_30\": " << Num(Ratio(c.best_hits_m30, c.frames_with_cand))
+       << ", \"precision_by_lag\": [";
     for (int lag = 0; lag <= kMaxLag; lag++)
       js << (lag ? ", " : "") << Num(Ratio(c.lag_hits[lag], c.frames_with_cand));
     js << "], \"median_frequency_hits\": " << Num(Median(c.hit_freq), 2)
        << ", \"median_frequency_misses\": " << Num(Median(c.miss_freq), 2)
        << ", \"frequency_histogram\": \"" << freq_hist << "\"}"
-       << ",\n  \"passed\": " << (failures.empty() ? "true" : "false")
-       << ",\n  \"settings\": [\n";
+       << ",\n  \"passed\": " << (failures.empty() ? "true" : "false") << ",\n  \"settings\": [\n";
     for (size_t k = 0; k < settings.size(); k++) {
       const Setting &s = settings[k];
       const Scores &sc = scores[k];
