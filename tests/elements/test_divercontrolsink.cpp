@@ -89,7 +89,10 @@ void AddTrack(GstBuffer *buf, GstDiverTrackState state, double cx = 500, double 
 GstHarness *Harness(GstElement *sink, GstBus *bus = NULL) {
   if (bus)
     gst_element_set_bus(sink, bus);
+  // The harness takes a reference of its own: drop the test's (floating) one, or every
+  // test leaks its element.
   GstHarness *h = gst_harness_new_with_element(sink, "sink", NULL);
+  gst_object_unref(sink);
   gst_harness_set_src_caps_str(h, "video/x-raw,format=I420,width=720,height=480,framerate=30/1");
   return h;
 }
