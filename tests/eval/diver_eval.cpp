@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "run_pipeline.h"
+
 namespace {
 
 const char *const kScenarios[] = {"open-water", "pool",    "reef", "surge",
@@ -456,28 +458,7 @@ bool RunPipeline(const std::string &desc, const std::vector<int> &modes,
     g_signal_connect(sink, "handoff", G_CALLBACK(OnHandoff), &records[m]);
     gst_object_unref(sink);
   }
-  bool ok = true;
-  if (gst_element_set_state(pipeline, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE) {
-    fprintf(stderr, "diver_eval: the pipeline does not start\n");
-    ok = false;
-  } else {
-    GstBus *bus = gst_element_get_bus(pipeline);
-    GstMessage *msg = gst_bus_timed_pop_filtered(
-        bus, GST_CLOCK_TIME_NONE, GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
-    if (GST_MESSAGE_TYPE(msg) == GST_MESSAGE_ERROR) {
-      GError *e = nullptr;
-      gchar *dbg = nullptr;
-      gst_message_parse_error(msg, &e, &dbg);
-      fprintf(stderr, "diver_eval: error from %s: %s (%s)\n", GST_OBJECT_NAME(msg->src), e->message,
-              dbg ? dbg : "");
-      g_clear_error(&e);
-      g_free(dbg);
-      ok = false;
-    }
-    gst_message_unref(msg);
-    gst_object_unref(bus);
-  }
-  gst_element_set_state(pipeline, GST_STATE_NULL);
+  const bool ok = divertrack_test::PlayToEos(pipeline, "diver_eval");
   gst_object_unref(pipeline);
   return ok;
 }

@@ -22,7 +22,8 @@ eval_known_misses = {
 }
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
-  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
+  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],
+  include_directories : test_common_inc)
 
 eval_env = gst_test_env_vars + {
   'GST_DEBUG' : '*:1,divertestsrc:2,fouriergait:2,colorblob:2,diverfuse:2'}

@@ -6,7 +6,8 @@
 # 20th frame), for the chosen setting and a sensitivity sweep (~40 s on 2 cores). It skips (77)
 # when the video cannot be had. Results: results/vtest.{json,md,png}, results/vtest-misses.png.
 vtest_gait = executable('vtest_gait', 'vtest_gait.cpp',
-  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep])
+  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],
+  include_directories : test_common_inc)
 
 test('vtest-gait', vtest_gait,
   args : ['--sweep', '--hog', '--fetch', meson.project_source_root() / 'scripts' / 'fetch-vtest.sh',
