@@ -12,6 +12,19 @@ gst_test_env_vars = {
   'GST_DEBUG' : '*:1',
 }
 
+# `meson test --setup valgrind --suite core --suite elements`: upstream's flags
+# (gstreamer/tests/check/meson.build), GLib's and our suppressions, gc-friendly GLib.
+valgrind = find_program('valgrind', required : false)
+if valgrind.found()
+  add_test_setup('valgrind',
+    exe_wrapper : [valgrind, '--tool=memcheck', '--leak-check=full', '--trace-children=yes',
+                   '--errors-for-leak-kinds=definite,indirect', '--error-exitcode=42',
+                   '--suppressions=' + meson.current_source_dir() / 'gst.supp',
+                   '--suppressions=/usr/share/glib-2.0/valgrind/glib.supp'],
+    env : {'G_DEBUG' : 'gc-friendly', 'G_SLICE' : 'always-malloc', 'CK_FORK' : 'no'},
+    timeout_multiplier : 20)
+endif
+
 gtest_dep = dependency('gtest', main : true, required : false)
 test_common_inc = include_directories('common')
 
