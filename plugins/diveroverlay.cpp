@@ -212,6 +212,19 @@ static GstFlowReturn gst_diver_overlay_transform_frame_ip(GstVideoFilter *filter
   return GST_FLOW_OK;
 }
 
+// Nothing to draw on a buffer without GstDiverMeta, or with every layer off: pass it through
+// untouched, so it is not made writable (a full pixel copy behind a tee). The pattern of
+// upstream's videobalance; set_passthrough takes the object lock, so ours is released first.
+static void gst_diver_overlay_before_transform(GstBaseTransform *trans, GstBuffer *buf) {
+  GstDiverOverlay *self = GST_DIVER_OVERLAY(trans);
+  GST_OBJECT_LOCK(self);
+  const divertrack::OverlayLayers l = self->settings.layers;
+  GST_OBJECT_UNLOCK(self);
+  const bool any_layer =
+      l.track || l.gait || l.blobs || l.mask || l.heatmap || l.spectrum || l.truth;
+  gst_base_transform_set_passthrough(trans, !any_layer || !gst_buffer_get_diver_meta(buf));
+}
+
 static void gst_diver_overlay_finalize(GObject *object) {
   GstDiverOverlay *self = GST_DIVER_OVERLAY(object);
   delete self->scene;
@@ -274,6 +287,9 @@ static void gst_diver_overlay_class_init(GstDiverOverlayClass *klass) {
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);
   filter_class->transform_frame_ip = GST_DEBUG_FUNCPTR(gst_diver_overlay_transform_frame_ip);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  trans_class->before_transform = GST_DEBUG_FUNCPTR(gst_diver_overlay_before_transform);
+  trans_class->transform_ip_on_passthrough = FALSE;
 
   GST_DEBUG_CATEGORY_INIT(gst_diver_overlay_debug, "diveroverlay", 0, "Diver overlay");
 }

@@ -103,6 +103,31 @@ GST_START_TEST(test_no_meta_or_layer_off_leaves_pixels) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_nothing_to_draw_makes_no_copy) {
+  // Behind a tee the buffer is not writable: without meta it must pass as it is.
+  GstHarness *h = gst_harness_new("diveroverlay");
+  gst_harness_set_src_caps_str(h, "video/x-raw,format=I420,width=320,height=240,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, kW, kH);
+  GstBuffer *in = GreyFrameWithTrack(&info, false);
+  GstMemory *mem = gst_buffer_peek_memory(in, 0);
+  gst_buffer_ref(in);
+  GstBuffer *out = gst_harness_push_and_pull(h, in);
+  fail_unless(gst_buffer_peek_memory(out, 0) == mem, "pixels copied with nothing to draw");
+  gst_buffer_unref(out);
+  gst_buffer_unref(in);
+  // With a track it draws (into a copy, since the buffer is shared).
+  GstBuffer *with = GreyFrameWithTrack(&info, true);
+  gst_buffer_ref(with);
+  out = gst_harness_push_and_pull(h, with);
+  fail_unless(Redness(out, &info, kCx, kCy) > 60, "no marker after a passthrough buffer");
+  fail_unless(Redness(with, &info, kCx, kCy) == 0, "drew into the shared input");
+  gst_buffer_unref(out);
+  gst_buffer_unref(with);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_properties_round_trip) {
   GstElement *e = gst_element_factory_make("diveroverlay", NULL);
   const char *flags[] = {"show-track",   "show-gait",     "show-blobs", "show-mask",
@@ -128,6 +153,7 @@ static Suite *diveroverlay_suite(void) {
   suite_add_tcase(s, tc);
   tcase_add_test(tc, test_draws_the_track_in_every_format);
   tcase_add_test(tc, test_no_meta_or_layer_off_leaves_pixels);
+  tcase_add_test(tc, test_nothing_to_draw_makes_no_copy);
   tcase_add_test(tc, test_properties_round_trip);
   return s;
 }
