@@ -9,6 +9,6 @@ dir="${1:-recording}"
 mkdir -p "$dir"
 src="${SRC:-v4l2src ! video/x-raw,framerate=30/1}"
 exec gst-launch-1.0 -e $src ! videoconvert ! fouriergait ! colorblob ! diverfuse ! tee name=t \
-  t. ! queue ! videoconvert ! vp8enc deadline=1 ! webmmux ! filesink location="$dir/raw.webm" \
-  t. ! queue ! diveroverlay ! videoconvert ! vp8enc deadline=1 ! webmmux ! filesink location="$dir/annotated.webm" \
+  t. ! queue ! videoconvert ! vp8enc deadline=1 cpu-used=4 target-bitrate=4000000 keyframe-max-dist=60 ! webmmux ! filesink location="$dir/raw.webm" \
+  t. ! queue ! diveroverlay ! videoconvert ! vp8enc deadline=1 cpu-used=4 target-bitrate=4000000 keyframe-max-dist=60 ! webmmux ! filesink location="$dir/annotated.webm" \
   t. ! queue ! divercontrolsink location="$dir/track.jsonl"

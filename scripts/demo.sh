@@ -42,7 +42,7 @@ ran="fouriergait"
 for e in colorblob diverfuse; do
   if have "$e"; then chain="$chain ! $e"; ran="$ran, $e"; fi
 done
-video_branch="videoconvert ! vp8enc deadline=1 ! webmmux ! filesink location=out/demo.webm"
+video_branch="videoconvert ! vp8enc deadline=1 cpu-used=4 target-bitrate=4000000 keyframe-max-dist=60 ! webmmux ! filesink location=out/demo.webm"
 if have diveroverlay; then video_branch="diveroverlay ! $video_branch"; ran="$ran, diveroverlay"; fi
 track_branch="fakesink sync=false"
 if have divercontrolsink; then

@@ -67,20 +67,21 @@ long FileSize(const std::string &path) {
 }
 
 const char *kChain = "videoconvert ! fouriergait ! colorblob ! diverfuse";
+// What the demo and the examples use: VP8's defaults (256 kbit/s, no keyframe interval) turn
+// a 720x480 dive into smears.
+const char *kEncoder = "vp8enc deadline=1 cpu-used=4 target-bitrate=4000000 keyframe-max-dist=60";
 
 }  // namespace
 
 GST_START_TEST(test_file_in_annotated_file_and_track_out) {
   const std::string in = g_out_dir + "/dive-in.webm", out = g_out_dir + "/dive-annotated.webm",
                     track = g_out_dir + "/dive-track.jsonl";
-  fail_unless(
-      RunToEos("divertestsrc num-buffers=240 ! videoconvert ! vp8enc deadline=1 ! "
-               "webmmux ! filesink location=" +
-               in));
+  fail_unless(RunToEos(std::string("divertestsrc num-buffers=240 ! videoconvert ! ") + kEncoder +
+                       " ! webmmux ! filesink location=" + in));
   fail_unless(RunToEos("filesrc location=" + in + " ! decodebin ! " + kChain +
-                       " ! tee name=t t. ! queue ! diveroverlay ! videoconvert ! vp8enc "
-                       "deadline=1 ! webmmux ! filesink location=" +
-                       out + " t. ! queue ! divercontrolsink location=" + track));
+                       " ! tee name=t t. ! queue ! diveroverlay ! videoconvert ! " + kEncoder +
+                       " ! webmmux ! filesink location=" + out +
+                       " t. ! queue ! divercontrolsink location=" + track));
   fail_unless(FileSize(out) > 10000, "annotated file is %ld bytes", FileSize(out));
   int with_diver = 0;
   const int records = CountRecords(track, &with_diver);
