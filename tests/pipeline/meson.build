@@ -17,3 +17,12 @@ test('examples', find_program('bash'),
     'GST_REGISTRY' : meson.current_build_dir() / 'test_examples.registry',
   }),
   timeout : 300, depends : gstdivertrack_plugin)
+
+# Awkward frame sizes and formats through the whole chain.
+test('sizes', find_program('bash'),
+  args : [files('run_sizes.sh'), meson.current_build_dir()],
+  suite : 'pipeline',
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'test_sizes.registry',
+  }),
+  timeout : 600, depends : gstdivertrack_plugin)
