@@ -16,6 +16,8 @@ constexpr double kMemory = 0.6;
 // newly seen blob starts at none: it has to show its changes before it counts as a fin,
 // or a sponge appearing beside a swaying plant would start a track before it is watched.
 constexpr double kFinSpread = 0.2;
+// What a rigid blob shows from pixels flickering across the colour thresholds: no credit.
+constexpr double kRigidSpread = 0.08;
 // Tracks not seen for this long are dropped.
 constexpr double kForget = 0.5;
 constexpr size_t kMaxTracks = 64;
@@ -66,7 +68,8 @@ void BlobDynamics::Update(const BlobEvidence *blobs, int count, double time, dou
     t.cx = blob.cx;
     t.cy = blob.cy;
     t.time = time;
-    (*liveliness)[b] = std::min(1.0, std::sqrt(t.variance) / kFinSpread);
+    (*liveliness)[b] =
+        std::clamp((std::sqrt(t.variance) - kRigidSpread) / (kFinSpread - kRigidSpread), 0.0, 1.0);
     if (next_.size() < kMaxTracks)
       next_.push_back(t);
   }

@@ -16,6 +16,9 @@ constexpr double kFinClusterReach = 0.2;
 // A blob without gait support joins a cluster only if its area changes at least this much
 // like a fin's (0..1, see BlobDynamics).
 constexpr double kMinJoinLiveliness = 0.25;
+// Fused evidence weaker than this never starts a track (a weak kick score meeting a small
+// blob is a coincidence: a fish's tail, a flickering speck); it may still keep one alive.
+constexpr double kMinFusedStartStrength = 0.4;
 // A track hands over to a rival outside its gate when it has had no evidence of the kind
 // that starts tracks for this long, or when the rival is this much stronger than the
 // track's own recent support (both for twice confirm-hits frames).
@@ -211,7 +214,9 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     // Searching (or lost): confirm the strongest startable evidence over a few frames.
     const Measurement *best = nullptr;
     for (const Measurement &m : measurements_)
-      if (m.can_start && (!best || m.strength > best->strength))
+      if (m.can_start &&
+          (m.source != EvidenceSource::kFused || m.strength >= kMinFusedStartStrength) &&
+          (!best || m.strength > best->strength))
         best = &m;
     if (best && Nominate(tentative_, *best, f.time, reach, p.confirm_hits)) {
       StartTrack(tentative_, f);

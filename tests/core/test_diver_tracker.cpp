@@ -211,6 +211,27 @@ TEST(DiverTracker, AStaticBlobBesideAPeriodicDistractorIsNotTheDiver) {
   EXPECT_TRUE(u.output().valid());
 }
 
+TEST(DiverTracker, AWeakCoincidenceDoesNotStartATrack) {
+  // A faint in-band score over a small lively blob (a fish's tail) is not a diver; the same
+  // blob under a strong kick is.
+  DiverTrackerParams p;
+  Scene weak;
+  weak.gait = {Gait(400, 300, 0.3)};
+  weak.blobs = {Blob(400, 305, 24, 12)};
+  weak.fins = {true};
+  DiverTracker t;
+  for (int i = 0; i < 90; ++i)
+    t.Update(weak.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  Scene strong = weak;
+  strong.gait = {Gait(400, 300, 0.8)};
+  strong.blobs = {Blob(400, 305, 40, 26)};
+  DiverTracker u;
+  for (int i = 0; i < 90; ++i)
+    u.Update(strong.At(i), p);
+  EXPECT_TRUE(u.output().valid());
+}
+
 TEST(DiverTracker, NothingToTrackKeepsSearching) {
   DiverTracker t;
   DiverTrackerParams p;
