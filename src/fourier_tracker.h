@@ -37,7 +37,6 @@ class FourierTracker {
   // Returns false when no cell fits in the frame (the tracker then produces nothing).
   bool Configure(int frame_width, int frame_height, const CellLayout &layout,
                  const GaitParams &params);
-  bool configured() const { return detector_ != nullptr; }
 
   void Reset();
   // Samples one frame and advances the analysis; true when result() is new for this frame.
@@ -46,8 +45,6 @@ class FourierTracker {
   const CellGrid &grid() const { return grid_; }
   const GaitResult &result() const { return detector_->result(); }
   const GaitDetector *detector() const { return detector_.get(); }
-  // The most recent frame's cell means (grid().size() values).
-  const std::vector<float> &means() const { return means_; }
 
  private:
   int frame_width_ = 0, frame_height_ = 0;

@@ -61,7 +61,6 @@ class GaitDetector {
 
   const GaitParams &params() const { return params_; }
   int window_frames() const { return window_; }
-  int fft_size() const { return bank_.fft_size(); }
   bool filled() const { return count_ >= window_; }
 
   // Forgets the history (flush, discontinuity, gap).

@@ -81,8 +81,4 @@ void TrackFilter::Update(double cx, double cy, double w, double h, double dt) {
   h_ += alpha * (h - h_);
 }
 
-double TrackFilter::position_sigma() const {
-  return std::sqrt(std::max(cx_cov_[0], cy_cov_[0]));
-}
-
 }  // namespace divertrack

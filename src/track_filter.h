@@ -32,8 +32,6 @@ class TrackFilter {
   double vy() const { return y_[1]; }
   double width() const { return w_; }
   double height() const { return h_; }
-  // Standard deviation of the predicted position, pixels (the larger axis).
-  double position_sigma() const;
 
  private:
   void PredictAxis(double *s, double *c, double dt) const;
