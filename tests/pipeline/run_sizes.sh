@@ -21,9 +21,11 @@ for size in 1x1 7x5 3x2 33x17 2x720 1921x1081 7680x4320; do
       failed=1
       continue
     fi
-    lines=$(wc -l <"$track")
+    # One record per buffer; a slow 8K frame may also let the failsafe timer write its own
+    # records ("failsafe": "timeout"), which are not buffers.
+    lines=$(grep -c '"failsafe": null' "$track" || true)
     if [ "$lines" -ne "$n" ]; then
-      echo "FAIL $size $format: $lines JSON lines for $n buffers"
+      echo "FAIL $size $format: $lines buffer records for $n buffers"
       failed=1
     fi
   done
