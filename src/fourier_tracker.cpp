@@ -1,5 +1,6 @@
 #include "fourier_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace divertrack {
@@ -25,15 +26,20 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
     grid_ = (cw > 0 && ch > 0) ? CellGrid(frame_width, frame_height, cw, ch, layout.overlap)
                                : CellGrid();
     sampler_ = grid_.empty() ? nullptr : std::make_unique<CellSampler>(grid_);
+    localizer_ = KickLocalizer();
     means_.assign(grid_.size(), 0.0f);
   }
   detector_ = sampler_ ? std::make_unique<GaitDetector>(grid_, params) : nullptr;
+  if (detector_)
+    localizer_ = KickLocalizer(frame_width, frame_height, grid_.cell_width() / kTilesPerCell,
+                               grid_.cell_height() / kTilesPerCell, detector_->window_frames());
   return detector_ != nullptr;
 }
 
 void FourierTracker::Reset() {
   if (detector_)
     detector_->Reset();
+  localizer_.Reset();
 }
 
 bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
@@ -41,7 +47,25 @@ bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
   if (!detector_ || !frame.valid() || frame.width != frame_width_ || frame.height != frame_height_)
     return false;
   sampler_->Sample(frame, means_.data());
-  return detector_->Push(means_.data(), time_seconds, selection);
+  localizer_.Push(frame);
+  if (!detector_->Push(means_.data(), time_seconds, selection))
+    return false;
+  Localize();
+  return true;
+}
+
+void FourierTracker::Localize() {
+  GaitResult &result = detector_->mutable_result();
+  const int cw = grid_.cell_width(), ch = grid_.cell_height();
+  for (GaitCandidate &cand : result.candidates) {
+    // The candidate's box and a quarter cell around it: the kick straddles cells.
+    const Box region{cand.box.x - cw / 4, cand.box.y - ch / 4, cw + cw / 2, ch + ch / 2};
+    double x, y;
+    if (!localizer_.Locate(region, cand.frequency, result.sample_rate, &x, &y))
+      continue;
+    cand.box.x = std::clamp(static_cast<int>(std::lround(x - 0.5 * cw)), 0, frame_width_ - cw);
+    cand.box.y = std::clamp(static_cast<int>(std::lround(y - 0.5 * ch)), 0, frame_height_ - ch);
+  }
 }
 
 }  // namespace divertrack

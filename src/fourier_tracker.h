@@ -7,6 +7,7 @@
 #include "cell_grid.h"
 #include "cell_sampler.h"
 #include "gait_detector.h"
+#include "kick_localizer.h"
 #include "luma_source.h"
 
 namespace divertrack {
@@ -47,12 +48,17 @@ class FourierTracker {
   const GaitDetector *detector() const { return detector_.get(); }
 
  private:
+  // Fine tiles per cell side for locating the kick inside a candidate.
+  static constexpr int kTilesPerCell = 4;
+  void Localize();
+
   int frame_width_ = 0, frame_height_ = 0;
   CellLayout layout_;
   CellGrid grid_;
   std::unique_ptr<CellSampler> sampler_;
   std::unique_ptr<GaitDetector> detector_;
   std::vector<float> means_;
+  KickLocalizer localizer_;
 };
 
 }  // namespace divertrack

@@ -69,6 +69,8 @@ class GaitDetector {
   // Returns true when this frame produced a new result(). Allocates nothing.
   bool Push(const float *means, double time_seconds, const GaitSelection &selection);
   const GaitResult &result() const { return result_; }
+  // For the owner's refinements of the candidates (FourierTracker's localisation).
+  GaitResult &mutable_result() { return result_; }
 
  private:
   void Analyse(const GaitSelection &selection);

@@ -17,6 +17,7 @@ divertrack_sources = files(
   'gray_world.cpp',
   'hsv_box.cpp',
   'hsv_calibration.cpp',
+  'kick_localizer.cpp',
   'luma_source.cpp',
   'overlay_canvas.cpp',
   'overlay_painter.cpp',

@@ -4,9 +4,9 @@
 namespace divertrack {
 
 struct TrackFilterParams {
-  double position_noise = 0.1;  // measurement sigma as a fraction of the box size
-  double acceleration = 1000.0; // process noise: sigma of acceleration, px/s^2 per 1000 px
-  double size_smoothing = 0.3;  // time constant of the box size, seconds
+  double position_noise = 0.1;   // measurement sigma as a fraction of the box size
+  double acceleration = 1000.0;  // process noise: sigma of acceleration, px/s^2 per 1000 px
+  double size_smoothing = 0.3;   // time constant of the box size, seconds
   // The gate never opens wider than this fraction of the frame diagonal (one sigma of the
   // prediction), however long the track coasts: a coasting track must not sweep the frame
   // and latch onto a distractor.

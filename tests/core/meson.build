@@ -4,6 +4,7 @@ core_tests = [
   'cell_sampler',
   'spectral_peak',
   'gait_detector',
+  'kick_localizer',
   'frame_rate_estimator',
   'diver_tracker',
   'hsv_box',

@@ -200,8 +200,10 @@ GST_START_TEST(test_blob_mask) {
   const guint mw = 360, mh = 240, mstride = 368;
   guint8 *mask = (guint8 *)g_malloc0(mstride * mh);
   for (guint y = 0; y < mh; y++)
-    for (guint x = 0; x < mw / 2; x++) mask[y * mstride + x] = 255;
-  for (guint y = 0; y < mh; y++) mask[y * mstride + mw] = 77;  // padding must not be read
+    for (guint x = 0; x < mw / 2; x++)
+      mask[y * mstride + x] = 255;
+  for (guint y = 0; y < mh; y++)
+    mask[y * mstride + mw] = 77;  // padding must not be read
   gst_diver_meta_set_blob_mask(meta, mw, mh, mask, mstride);
   g_free(mask);
   const guint8 *got = gst_diver_meta_get_blob_mask(meta, &w, &h, &stride);
@@ -230,7 +232,8 @@ GST_START_TEST(test_blob_mask) {
   gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
   mask = (guint8 *)g_malloc0(mw * mh);
   for (guint y = 0; y < mh; y++)
-    for (guint x = 0; x < mw / 2; x++) mask[y * mw + x] = 255;
+    for (guint x = 0; x < mw / 2; x++)
+      mask[y * mw + x] = 255;
   gst_diver_meta_set_blob_mask(gst_buffer_add_diver_meta(in), mw, mh, mask, mw);
   g_free(mask);
   fail_unless_equals_int(gst_harness_push(hs, in), GST_FLOW_OK);
@@ -239,8 +242,7 @@ GST_START_TEST(test_blob_mask) {
   fail_unless(got != NULL, "videoscale dropped the mask");
   fail_unless_equals_int(w, 180);
   fail_unless_equals_int(h, 120);
-  fail_unless(got[60 * stride + 89] == 255 && got[60 * stride + 90] == 0,
-              "the mask's edge moved");
+  fail_unless(got[60 * stride + 89] == 255 && got[60 * stride + 90] == 0, "the mask's edge moved");
   gst_buffer_unref(out);
   gst_harness_teardown(hs);
 }

@@ -1,0 +1,130 @@
+#include "kick_localizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace divertrack {
+
+KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height,
+                             int window)
+    : frame_width_(frame_width),
+      frame_height_(frame_height),
+      tile_width_(std::clamp(tile_width, 1, std::max(1, frame_width))),
+      tile_height_(std::clamp(tile_height, 1, std::max(1, frame_height))),
+      window_(window) {
+  if (frame_width <= 0 || frame_height <= 0 || window < 4)
+    return;
+  columns_ = std::max(1, frame_width / tile_width_);
+  rows_ = std::max(1, frame_height / tile_height_);
+  rings_.assign(static_cast<size_t>(columns_) * rows_ * 2 * window_, 0.0f);
+  row_sums_.resize(columns_);
+  luma_row_.resize(frame_width);
+  power_.resize(static_cast<size_t>(columns_) * rows_);
+  tiles_.reserve(power_.size());
+}
+
+void KickLocalizer::Reset() {
+  count_ = 0;
+  write_ = 0;
+}
+
+void KickLocalizer::Push(const LumaSource &frame) {
+  if (empty() || frame.width != frame_width_ || frame.height != frame_height_)
+    return;
+  // The tiles cover columns_ * tile_width_ pixels, centred; the rest of the frame is a margin.
+  const int x0 = (frame_width_ - columns_ * tile_width_) / 2;
+  const int y0 = (frame_height_ - rows_ * tile_height_) / 2;
+  const int tw = tile_width_, th = tile_height_;
+  const int slot = write_;
+  for (int r = 0; r < rows_; ++r) {
+    std::fill(row_sums_.begin(), row_sums_.end(), 0u);
+    int lines = 0;
+    for (int y = y0 + r * th; y < y0 + (r + 1) * th; y += 2, ++lines) {
+      const uint8_t *line;
+      if (frame.contiguous()) {
+        line = frame.row(y);
+      } else {
+        ExtractLumaRow(frame, y, luma_row_.data());
+        line = luma_row_.data();
+      }
+      for (int c = 0; c < columns_; ++c) {
+        const uint8_t *p = line + x0 + c * tw;
+        uint32_t s = 0;
+        for (int i = 0; i < tw; ++i)
+          s += p[i];
+        row_sums_[c] += s;
+      }
+    }
+    const float scale = 1.0f / (static_cast<float>(lines) * tw);
+    for (int c = 0; c < columns_; ++c) {
+      float *ring = &rings_[(static_cast<size_t>(r) * columns_ + c) * 2 * window_];
+      ring[slot] = ring[slot + window_] = row_sums_[c] * scale;
+    }
+  }
+  write_ = (write_ + 1) % window_;
+  ++count_;
+}
+
+double KickLocalizer::TilePower(int tile, double frequency, double sample_rate) const {
+  // The window after removing its least-squares line (a diver gliding across a tile is a ramp,
+  // not a kick), projected on the frequency.
+  const float *x = &rings_[static_cast<size_t>(tile) * 2 * window_ + write_];
+  const double n = window_, t_mean = 0.5 * (n - 1);
+  double mean = 0.0, slope_num = 0.0, slope_den = 0.0;
+  for (int k = 0; k < window_; ++k)
+    mean += x[k];
+  mean /= n;
+  for (int k = 0; k < window_; ++k) {
+    slope_num += (k - t_mean) * (x[k] - mean);
+    slope_den += (k - t_mean) * (k - t_mean);
+  }
+  const double slope = slope_den > 0.0 ? slope_num / slope_den : 0.0;
+  const double w = 2.0 * M_PI * frequency / sample_rate;
+  double re = 0.0, im = 0.0;
+  for (int k = 0; k < window_; ++k) {
+    const double v = x[k] - mean - slope * (k - t_mean);
+    re += v * std::cos(w * k);
+    im += v * std::sin(w * k);
+  }
+  return re * re + im * im;
+}
+
+bool KickLocalizer::Locate(const Box &region, double frequency, double sample_rate, double *x,
+                           double *y) {
+  if (empty() || count_ < window_ || !(frequency > 0.0) || !(sample_rate > 0.0))
+    return false;
+  const int x0 = (frame_width_ - columns_ * tile_width_) / 2;
+  const int y0 = (frame_height_ - rows_ * tile_height_) / 2;
+  tiles_.clear();
+  double strongest = 0.0;
+  for (int r = 0; r < rows_; ++r) {
+    const double cy = y0 + (r + 0.5) * tile_height_;
+    if (cy < region.y || cy >= region.y + region.height)
+      continue;
+    for (int c = 0; c < columns_; ++c) {
+      const double cx = x0 + (c + 0.5) * tile_width_;
+      if (cx < region.x || cx >= region.x + region.width)
+        continue;
+      const int t = r * columns_ + c;
+      power_[t] = TilePower(t, frequency, sample_rate);
+      strongest = std::max(strongest, power_[t]);
+      tiles_.push_back(t);
+    }
+  }
+  if (!(strongest > 0.0))
+    return false;
+  double wsum = 0.0, xsum = 0.0, ysum = 0.0;
+  for (int t : tiles_) {
+    const double wt = power_[t] - 0.5 * strongest;
+    if (wt <= 0.0)
+      continue;
+    wsum += wt;
+    xsum += wt * (x0 + (t % columns_ + 0.5) * tile_width_);
+    ysum += wt * (y0 + (t / columns_ + 0.5) * tile_height_);
+  }
+  *x = xsum / wsum;
+  *y = ysum / wsum;
+  return true;
+}
+
+}  // namespace divertrack
