@@ -187,7 +187,7 @@ typedef struct {
   guint n_gait_candidates;
   GstDiverGaitCandidate gait_candidates[GST_DIVER_META_MAX_GAIT_CANDIDATES];
   GstDiverGaitGrid gait_grid;
-  gfloat *gait_scores; /* columns x rows, row-major, or NULL */
+  gfloat *gait_scores;   /* columns x rows, row-major, or NULL */
   gfloat *gait_spectrum; /* amplitude per bin from DC, or NULL */
   guint n_gait_spectrum;
   gdouble gait_spectrum_bin_hz;

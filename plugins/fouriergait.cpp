@@ -78,7 +78,7 @@ struct State {
   bool warned_no_cells = false;
   bool warned_band = false;
   bool warned_no_rate = false;
-  std::vector<float> spectrum;  // the best cell's spectrum as the meta stores it
+  std::vector<float> spectrum;             // the best cell's spectrum as the meta stores it
   std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
 };
 
