@@ -58,8 +58,8 @@ void FourierTracker::Localize() {
   GaitResult &result = detector_->mutable_result();
   const int cw = grid_.cell_width(), ch = grid_.cell_height();
   for (GaitCandidate &cand : result.candidates) {
-    // The candidate's box and a quarter cell around it: the kick straddles cells.
-    const Box region{cand.box.x - cw / 4, cand.box.y - ch / 4, cw + cw / 2, ch + ch / 2};
+    // The candidate's box and half a cell around it: the cells its neighbours share.
+    const Box region{cand.box.x - cw / 2, cand.box.y - ch / 2, 2 * cw, 2 * ch};
     double x, y;
     if (!localizer_.Locate(region, cand.frequency, result.sample_rate, &x, &y))
       continue;

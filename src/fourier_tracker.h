@@ -49,7 +49,7 @@ class FourierTracker {
 
  private:
   // Fine tiles per cell side for locating the kick inside a candidate.
-  static constexpr int kTilesPerCell = 4;
+  static constexpr int kTilesPerCell = 6;
   void Localize();
 
   int frame_width_ = 0, frame_height_ = 0;

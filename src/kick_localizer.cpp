@@ -17,10 +17,12 @@ KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, 
   columns_ = std::max(1, frame_width / tile_width_);
   rows_ = std::max(1, frame_height / tile_height_);
   rings_.assign(static_cast<size_t>(columns_) * rows_ * 2 * window_, 0.0f);
-  row_sums_.resize(columns_);
+  column_sums_.resize(static_cast<size_t>(columns_) * tile_width_);
   luma_row_.resize(frame_width);
   power_.resize(static_cast<size_t>(columns_) * rows_);
   tiles_.reserve(power_.size());
+  cosine_.resize(window_);
+  sine_.resize(window_);
 }
 
 void KickLocalizer::Reset() {
@@ -36,57 +38,53 @@ void KickLocalizer::Push(const LumaSource &frame) {
   const int y0 = (frame_height_ - rows_ * tile_height_) / 2;
   const int tw = tile_width_, th = tile_height_;
   const int slot = write_;
+  const int span = columns_ * tw;
   for (int r = 0; r < rows_; ++r) {
-    std::fill(row_sums_.begin(), row_sums_.end(), 0u);
+    // Down each pixel column first (one add per byte read, vectorised), then along the tiles.
+    std::fill(column_sums_.begin(), column_sums_.end(), 0u);
     int lines = 0;
     for (int y = y0 + r * th; y < y0 + (r + 1) * th; y += 2, ++lines) {
       const uint8_t *line;
       if (frame.contiguous()) {
-        line = frame.row(y);
+        line = frame.row(y) + x0;
       } else {
         ExtractLumaRow(frame, y, luma_row_.data());
-        line = luma_row_.data();
+        line = luma_row_.data() + x0;
       }
-      for (int c = 0; c < columns_; ++c) {
-        const uint8_t *p = line + x0 + c * tw;
-        uint32_t s = 0;
-        for (int i = 0; i < tw; ++i)
-          s += p[i];
-        row_sums_[c] += s;
-      }
+      uint32_t *acc = column_sums_.data();
+      for (int i = 0; i < span; ++i)
+        acc[i] += line[i];
     }
     const float scale = 1.0f / (static_cast<float>(lines) * tw);
     for (int c = 0; c < columns_; ++c) {
+      const uint32_t *acc = &column_sums_[static_cast<size_t>(c) * tw];
+      uint32_t sum = 0;
+      for (int i = 0; i < tw; ++i)
+        sum += acc[i];
       float *ring = &rings_[(static_cast<size_t>(r) * columns_ + c) * 2 * window_];
-      ring[slot] = ring[slot + window_] = row_sums_[c] * scale;
+      ring[slot] = ring[slot + window_] = sum * scale;
     }
   }
   write_ = (write_ + 1) % window_;
   ++count_;
 }
 
-double KickLocalizer::TilePower(int tile, double frequency, double sample_rate) const {
-  // The window after removing its least-squares line (a diver gliding across a tile is a ramp,
-  // not a kick), projected on the frequency.
+double KickLocalizer::TilePower(int tile) const {
   const float *x = &rings_[static_cast<size_t>(tile) * 2 * window_ + write_];
-  const double n = window_, t_mean = 0.5 * (n - 1);
-  double mean = 0.0, slope_num = 0.0, slope_den = 0.0;
-  for (int k = 0; k < window_; ++k)
-    mean += x[k];
-  mean /= n;
-  for (int k = 0; k < window_; ++k) {
-    slope_num += (k - t_mean) * (x[k] - mean);
-    slope_den += (k - t_mean) * (k - t_mean);
+  // Four partial sums each: the additions do not wait on one another.
+  double re[4] = {0, 0, 0, 0}, im[4] = {0, 0, 0, 0};
+  int k = 0;
+  for (; k + 4 <= window_; k += 4)
+    for (int j = 0; j < 4; ++j) {
+      re[j] += x[k + j] * cosine_[k + j];
+      im[j] += x[k + j] * sine_[k + j];
+    }
+  for (; k < window_; ++k) {
+    re[0] += x[k] * cosine_[k];
+    im[0] += x[k] * sine_[k];
   }
-  const double slope = slope_den > 0.0 ? slope_num / slope_den : 0.0;
-  const double w = 2.0 * M_PI * frequency / sample_rate;
-  double re = 0.0, im = 0.0;
-  for (int k = 0; k < window_; ++k) {
-    const double v = x[k] - mean - slope * (k - t_mean);
-    re += v * std::cos(w * k);
-    im += v * std::sin(w * k);
-  }
-  return re * re + im * im;
+  const double r = (re[0] + re[1]) + (re[2] + re[3]), i = (im[0] + im[1]) + (im[2] + im[3]);
+  return r * r + i * i;
 }
 
 bool KickLocalizer::Locate(const Box &region, double frequency, double sample_rate, double *x,
@@ -95,6 +93,27 @@ bool KickLocalizer::Locate(const Box &region, double frequency, double sample_ra
     return false;
   const int x0 = (frame_width_ - columns_ * tile_width_) / 2;
   const int y0 = (frame_height_ - rows_ * tile_height_) / 2;
+  // Probes with their least-squares line removed: projecting a tile's window on them is
+  // projecting its detrended window (a diver gliding across a tile is a ramp, not a kick),
+  // two dot products a tile.
+  const double w = 2.0 * M_PI * frequency / sample_rate;
+  const double t_mean = 0.5 * (window_ - 1);
+  double t_var = 0.0;
+  for (int k = 0; k < window_; ++k)
+    t_var += (k - t_mean) * (k - t_mean);
+  for (std::vector<double> *probe : {&cosine_, &sine_}) {
+    double mean = 0.0, slope = 0.0;
+    for (int k = 0; k < window_; ++k) {
+      const double v = probe == &cosine_ ? std::cos(w * k) : std::sin(w * k);
+      (*probe)[k] = v;
+      mean += v;
+      slope += (k - t_mean) * v;
+    }
+    mean /= window_;
+    slope /= t_var;
+    for (int k = 0; k < window_; ++k)
+      (*probe)[k] -= mean + slope * (k - t_mean);
+  }
   tiles_.clear();
   double strongest = 0.0;
   for (int r = 0; r < rows_; ++r) {
@@ -106,7 +125,7 @@ bool KickLocalizer::Locate(const Box &region, double frequency, double sample_ra
       if (cx < region.x || cx >= region.x + region.width)
         continue;
       const int t = r * columns_ + c;
-      power_[t] = TilePower(t, frequency, sample_rate);
+      power_[t] = TilePower(t);
       strongest = std::max(strongest, power_[t]);
       tiles_.push_back(t);
     }

@@ -29,7 +29,7 @@ class KickLocalizer {
   bool Locate(const Box &region, double frequency, double sample_rate, double *x, double *y);
 
  private:
-  double TilePower(int tile, double frequency, double sample_rate) const;
+  double TilePower(int tile) const;
 
   int frame_width_ = 0, frame_height_ = 0;
   int tile_width_ = 0, tile_height_ = 0;
@@ -38,9 +38,10 @@ class KickLocalizer {
   std::vector<float> rings_;
   int write_ = 0;
   int64_t count_ = 0;
-  std::vector<uint32_t> row_sums_;
+  std::vector<uint32_t> column_sums_;  // per pixel column of the current tile row
   std::vector<uint8_t> luma_row_;
   std::vector<double> power_;
+  std::vector<double> cosine_, sine_;  // the probe frequency over the window
   std::vector<int> tiles_;
 };
 

@@ -13,12 +13,11 @@ eval_out = meson.current_build_dir() / 'results'
 # Targets the trackers do not meet yet (issue 5 stays open until this is empty). They are
 # measured and reported; a miss does not fail the suite, meeting the target does, so an entry
 # must go as soon as the shortfall is fixed. Measured on seed 1 (docs/accuracy.md):
-#   lateral: colour never sees side-on fins at 5 m, so fused never starts (no outputs), and the
-#            faint side-on kick loses to caustics near the surface for gait alone (83%);
-#   pool: caustics on the tiles outscore the kick for gait alone (44%).
+#   lateral: colour never sees side-on fins at 5 m (yellow is washed to a pale green), so fused
+#            never starts (no outputs); for gait alone the faint side-on kick of thin fins loses
+#            to the diver's own body sweeping across the cells and to passing fish.
 eval_known_misses = {
   'lateral' : ['fused', 'gait-only'],
-  'pool' : ['gait-only'],
 }
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
