@@ -27,6 +27,7 @@ gst_check_dep = dependency('gstreamer-check-1.0', version : gst_req, required : 
 fftw_dep = dependency('fftw3')
 opencv_dep = dependency('opencv4', version : '>= 4.5')
 thread_dep = dependency('threads')
+libm_dep = cc.find_library('m', required : false)
 
 plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
 gst_plugins_system_dir = gst_dep.get_variable('pluginsdir')

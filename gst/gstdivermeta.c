@@ -4,6 +4,8 @@
 
 #include "gstdivermeta.h"
 
+#include <math.h>
+
 #include <string.h>
 
 GType gst_diver_meta_sections_get_type(void) {
@@ -111,9 +113,10 @@ static guint8 *scale_mask(const guint8 *src, guint src_w, guint src_h, guint src
 }
 
 static void scale_rect(GstVideoRectangle *r, gdouble sx, gdouble sy) {
-  /* Scale the edges, not the size, so adjacent boxes stay adjacent. */
-  gint x0 = (gint)(r->x * sx + 0.5), y0 = (gint)(r->y * sy + 0.5);
-  gint x1 = (gint)((r->x + r->w) * sx + 0.5), y1 = (gint)((r->y + r->h) * sy + 0.5);
+  /* Scale the edges, not the size, so adjacent boxes stay adjacent; round half up also for
+   * edges left of or above the frame (a cast would round those toward zero). */
+  gint x0 = (gint)floor(r->x * sx + 0.5), y0 = (gint)floor(r->y * sy + 0.5);
+  gint x1 = (gint)floor((r->x + r->w) * sx + 0.5), y1 = (gint)floor((r->y + r->h) * sy + 0.5);
   r->x = x0;
   r->y = y0;
   r->w = x1 - x0;

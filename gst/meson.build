@@ -8,7 +8,7 @@ gstdivertrack_lib = library('gstdivertrack-' + api_version,
   gnu_symbol_visibility : 'hidden',
   version : '0.1.0',
   soversion : '0',
-  dependencies : [gst_dep, gst_video_dep],
+  dependencies : [gst_dep, gst_video_dep, libm_dep],
   install : true,
 )
 

@@ -161,6 +161,30 @@ GST_START_TEST(test_videoscale_scales_every_box) {
 }
 GST_END_TEST;
 
+// A coasting track may reach past the frame's edge: its edges round like the others.
+GST_START_TEST(test_videoscale_rounds_edges_past_the_frame) {
+  GstHarness *h = gst_harness_new("videoscale");
+  gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=720,height=480,framerate=30/1",
+                           "video/x-raw,format=I420,width=360,height=240,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 720, 480);
+  GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+  gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
+  GstDiverTrack track = {};
+  track.state = GST_DIVER_TRACK_STATE_COASTING;
+  track.box = {-4, -7, 10, 20};
+  gst_diver_meta_set_track(gst_buffer_add_diver_meta(in), &track);
+  fail_unless_equals_int(gst_harness_push(h, in), GST_FLOW_OK);
+  GstBuffer *out = gst_harness_pull(h);
+  const GstDiverTrack *scaled = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
+  fail_unless(scaled != NULL);
+  // Edges -2.0 and 3.0 (x), -3.5 and 6.5 (y), each rounded half up.
+  check_box(&scaled->box, -2, -3, 5, 10);
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_videoconvert_keeps_meta) {
   GstHarness *h = gst_harness_new("videoconvert");
   gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=64,height=48,framerate=30/1",
@@ -255,6 +279,7 @@ static Suite *diver_meta_suite(void) {
   tcase_add_test(tc, test_accessors);
   tcase_add_test(tc, test_copy);
   tcase_add_test(tc, test_videoscale_scales_every_box);
+  tcase_add_test(tc, test_videoscale_rounds_edges_past_the_frame);
   tcase_add_test(tc, test_videoconvert_keeps_meta);
   tcase_add_test(tc, test_api_tags);
   tcase_add_test(tc, test_blob_mask);
