@@ -32,7 +32,8 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
   detector_ = sampler_ ? std::make_unique<GaitDetector>(grid_, params) : nullptr;
   if (detector_)
     localizer_ = KickLocalizer(frame_width, frame_height, grid_.cell_width() / kTilesPerCell,
-                               grid_.cell_height() / kTilesPerCell, detector_->window_frames());
+                               grid_.cell_height() / kTilesPerCell, detector_->window_frames(),
+                               params.decay_seconds);
   return detector_ != nullptr;
 }
 

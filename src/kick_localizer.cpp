@@ -6,12 +6,13 @@
 namespace divertrack {
 
 KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height,
-                             int window)
+                             int window, double decay_seconds)
     : frame_width_(frame_width),
       frame_height_(frame_height),
       tile_width_(std::clamp(tile_width, 1, std::max(1, frame_width))),
       tile_height_(std::clamp(tile_height, 1, std::max(1, frame_height))),
-      window_(window) {
+      window_(window),
+      decay_seconds_(decay_seconds) {
   if (frame_width <= 0 || frame_height <= 0 || window < 4)
     return;
   columns_ = std::max(1, frame_width / tile_width_);
@@ -23,6 +24,7 @@ KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, 
   tiles_.reserve(power_.size());
   cosine_.resize(window_);
   sine_.resize(window_);
+  weights_.resize(window_);
 }
 
 void KickLocalizer::Reset() {
@@ -93,26 +95,32 @@ bool KickLocalizer::Locate(const Box &region, double frequency, double sample_ra
     return false;
   const int x0 = (frame_width_ - columns_ * tile_width_) / 2;
   const int y0 = (frame_height_ - rows_ * tile_height_) / 2;
-  // Probes with their least-squares line removed: projecting a tile's window on them is
-  // projecting its detrended window (a diver gliding across a tile is a ramp, not a kick),
-  // two dot products a tile.
+  // Probes weighted like the detector's window (causal exponential: where the kick is now, not
+  // where a walker was a second ago) with their weighted least-squares line removed: projecting
+  // a tile's window on them is the weighted transform of its detrended window (a diver gliding
+  // across a tile is a ramp, not a kick), two dot products a tile.
   const double w = 2.0 * M_PI * frequency / sample_rate;
-  const double t_mean = 0.5 * (window_ - 1);
-  double t_var = 0.0;
-  for (int k = 0; k < window_; ++k)
-    t_var += (k - t_mean) * (k - t_mean);
+  const double tau = decay_seconds_ * sample_rate;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+  for (int k = 0; k < window_; ++k) {
+    weights_[k] = tau > 0.0 ? std::exp(-(window_ - 1 - k) / tau) : 1.0;
+    s0 += weights_[k];
+    s1 += weights_[k] * k;
+    s2 += weights_[k] * k * k;
+  }
+  const double det = s0 * s2 - s1 * s1;
   for (std::vector<double> *probe : {&cosine_, &sine_}) {
-    double mean = 0.0, slope = 0.0;
+    double m0 = 0.0, m1 = 0.0;
     for (int k = 0; k < window_; ++k) {
       const double v = probe == &cosine_ ? std::cos(w * k) : std::sin(w * k);
       (*probe)[k] = v;
-      mean += v;
-      slope += (k - t_mean) * v;
+      m0 += weights_[k] * v;
+      m1 += weights_[k] * k * v;
     }
-    mean /= window_;
-    slope /= t_var;
+    const double a = det != 0.0 ? (s2 * m0 - s1 * m1) / det : m0 / s0;
+    const double b = det != 0.0 ? (s0 * m1 - s1 * m0) / det : 0.0;
     for (int k = 0; k < window_; ++k)
-      (*probe)[k] -= mean + slope * (k - t_mean);
+      (*probe)[k] = weights_[k] * ((*probe)[k] - a - b * k);
   }
   tiles_.clear();
   double strongest = 0.0;

@@ -15,8 +15,10 @@ namespace divertrack {
 class KickLocalizer {
  public:
   KickLocalizer() = default;
-  // Tiles of tile_width x tile_height pixels over the frame, a window of `window` frames.
-  KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height, int window);
+  // Tiles of tile_width x tile_height pixels over the frame, a window of `window` frames
+  // weighted as GaitDetector weights it (causal exponential of decay_seconds; 0 = flat).
+  KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height, int window,
+                double decay_seconds);
 
   bool empty() const { return columns_ == 0; }
   void Reset();
@@ -34,6 +36,7 @@ class KickLocalizer {
   int frame_width_ = 0, frame_height_ = 0;
   int tile_width_ = 0, tile_height_ = 0;
   int columns_ = 0, rows_ = 0, window_ = 0;
+  double decay_seconds_ = 0.0;
   // Mirrored ring per tile (as GaitDetector's): the window, oldest first, is contiguous.
   std::vector<float> rings_;
   int write_ = 0;
@@ -42,6 +45,7 @@ class KickLocalizer {
   std::vector<uint8_t> luma_row_;
   std::vector<double> power_;
   std::vector<double> cosine_, sine_;  // the probe frequency over the window
+  std::vector<double> weights_;
   std::vector<int> tiles_;
 };
 

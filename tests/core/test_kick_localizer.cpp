@@ -45,7 +45,7 @@ void Paint(Frames *f, int frame, std::mt19937 *rng, double hz, int px, int py, i
 }
 
 TEST(KickLocalizer, FindsTheOscillationNotTheRamp) {
-  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow);
+  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
   Frames f;
   std::mt19937 rng(3);
   const int px = 170, py = 150;  // the kick, off the region's centre
@@ -63,7 +63,7 @@ TEST(KickLocalizer, FindsTheOscillationNotTheRamp) {
 }
 
 TEST(KickLocalizer, OnlyTilesInsideTheRegionCount) {
-  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow);
+  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
   Frames f;
   std::mt19937 rng(4);
   for (int i = 0; i < kWindow; ++i) {
@@ -77,7 +77,7 @@ TEST(KickLocalizer, OnlyTilesInsideTheRegionCount) {
 }
 
 TEST(KickLocalizer, ResetEmptiesTheWindow) {
-  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow);
+  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
   Frames f;
   std::mt19937 rng(5);
   for (int i = 0; i < kWindow; ++i) {
@@ -91,7 +91,7 @@ TEST(KickLocalizer, ResetEmptiesTheWindow) {
 }
 
 TEST(KickLocalizer, WrongSizedFramesAndTinyFramesAreIgnored) {
-  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow);
+  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
   std::vector<uint8_t> small(16 * 16, 7);
   LumaSource s;
   s.data = small.data();
@@ -102,7 +102,7 @@ TEST(KickLocalizer, WrongSizedFramesAndTinyFramesAreIgnored) {
   double x, y;
   EXPECT_FALSE(loc.Locate({0, 0, kWidth, kHeight}, 1.5, kRate, &x, &y));
 
-  KickLocalizer tiny(3, 2, 40, 40, kWindow);  // tiles larger than the frame: one tile
+  KickLocalizer tiny(3, 2, 40, 40, kWindow, 1.0);  // tiles larger than the frame: one tile
   std::vector<uint8_t> px(6, 0);
   LumaSource t;
   t.data = px.data();
