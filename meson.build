@@ -45,6 +45,9 @@ add_project_arguments('-DHAVE_CONFIG_H', language : ['c', 'cpp'])
 subdir('src')
 subdir('gst')
 subdir('plugins')
+if get_option('examples').allowed()
+  subdir('examples')
+endif
 if get_option('tests').allowed()
   subdir('tests')
 endif

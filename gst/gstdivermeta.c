@@ -72,6 +72,11 @@ const gchar *gst_diver_track_source_get_nick(GstDiverTrackSource source) {
   return nick_of(track_source_values, source);
 }
 
+/**
+ * gst_diver_meta_api_get_type:
+ *
+ * Returns: the #GType of the GstDiverMeta API, for gst_buffer_get_meta() and meta queries
+ */
 GType gst_diver_meta_api_get_type(void) {
   static gsize type = 0;
   /* video + size: videoconvert and videoscale keep the meta and call our SCALE transform. */
@@ -235,6 +240,11 @@ static gboolean gst_diver_meta_transform(GstBuffer *dest, GstMeta *meta, GstBuff
   return TRUE;
 }
 
+/**
+ * gst_diver_meta_get_info:
+ *
+ * Returns: (transfer none): the registered #GstMetaInfo of #GstDiverMeta
+ */
 const GstMetaInfo *gst_diver_meta_get_info(void) {
   static const GstMetaInfo *info = NULL;
   if (g_once_init_enter((GstMetaInfo **)&info)) {
@@ -276,6 +286,13 @@ GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer) {
   return (GstDiverMeta *)gst_buffer_add_meta(buffer, GST_DIVER_META_INFO, NULL);
 }
 
+/**
+ * gst_diver_meta_has_section:
+ * @meta: a #GstDiverMeta
+ * @section: one or more #GstDiverMetaSections
+ *
+ * Returns: TRUE when every section in @section is present (FALSE for none)
+ */
 gboolean gst_diver_meta_has_section(const GstDiverMeta *meta, GstDiverMetaSections section) {
   g_return_val_if_fail(meta != NULL, FALSE);
   return (meta->sections & section) == section && section != 0;
@@ -358,6 +375,12 @@ gboolean gst_diver_meta_add_gait_candidate(GstDiverMeta *meta,
   return TRUE;
 }
 
+/**
+ * gst_diver_meta_get_n_gait_candidates:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: the number of gait candidates, 0 when the section is absent or empty
+ */
 guint gst_diver_meta_get_n_gait_candidates(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, 0);
   return meta->n_gait_candidates;
@@ -377,12 +400,14 @@ const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate(const GstDiverMet
 }
 
 /**
- * gst_diver_meta_set_gait_grid:
+ * gst_diver_meta_set_gait_grid: (skip)
  * @meta: a #GstDiverMeta
  * @grid: the lattice geometry
  * @scores: (array) (nullable): columns x rows scores, row-major (copied), or NULL
  *
  * Sets the whole score grid of the gait section.
+ *
+ * Skipped by bindings: the length of @scores comes from @grid, which introspection cannot say.
  */
 void gst_diver_meta_set_gait_grid(GstDiverMeta *meta, const GstDiverGaitGrid *grid,
                                   const gfloat *scores) {
@@ -449,6 +474,12 @@ gboolean gst_diver_meta_add_blob(GstDiverMeta *meta, const GstDiverBlob *blob) {
   return TRUE;
 }
 
+/**
+ * gst_diver_meta_get_n_blobs:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: the number of blobs, 0 when the section is absent or empty
+ */
 guint gst_diver_meta_get_n_blobs(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, 0);
   return meta->n_blobs;
@@ -467,7 +498,7 @@ const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta, guint inde
 }
 
 /**
- * gst_diver_meta_set_blob_mask:
+ * gst_diver_meta_set_blob_mask: (skip)
  * @meta: a #GstDiverMeta
  * @width: mask width in mask pixels
  * @height: mask height in mask pixels
@@ -479,6 +510,8 @@ const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta, guint inde
  * frame at its own resolution (colorblob's is half the frame's in each direction): mask
  * pixel (i, j) covers frame pixels (i * frame_width / width, j * frame_height / height).
  * It is copied with the meta and resampled (nearest neighbour) when the frame is scaled.
+ *
+ * Skipped by bindings (the length of @data is @stride x @height).
  */
 void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height, const guint8 *data,
                                   guint stride) {
@@ -499,11 +532,13 @@ void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height,
 }
 
 /**
- * gst_diver_meta_get_blob_mask:
+ * gst_diver_meta_get_blob_mask: (skip)
  * @meta: a #GstDiverMeta
  * @width: (out) (optional): mask width
  * @height: (out) (optional): mask height
  * @stride: (out) (optional): bytes between mask rows
+ *
+ * Bindings get a copy from gst_diver_meta_dup_blob_mask() under this name.
  *
  * Returns: (transfer none) (nullable): the mask set with gst_diver_meta_set_blob_mask(), or
  *   NULL (sizes set to 0) when there is none
@@ -520,6 +555,41 @@ const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta, guint *widt
   return meta->blob_mask;
 }
 
+/**
+ * gst_diver_meta_dup_blob_mask: (rename-to gst_diver_meta_get_blob_mask)
+ * @meta: a #GstDiverMeta
+ * @width: (out) (optional): mask width, which is also its stride: the copy is tightly packed
+ * @height: (out) (optional): mask height
+ *
+ * Returns: (transfer full) (nullable): a copy of the blob mask, or NULL (sizes set to 0)
+ *   when there is none
+ */
+GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta, guint *width, guint *height) {
+  guint w, h, stride, y;
+  const guint8 *mask;
+  guint8 *copy;
+
+  g_return_val_if_fail(meta != NULL, NULL);
+  mask = gst_diver_meta_get_blob_mask(meta, &w, &h, &stride);
+  if (width)
+    *width = w;
+  if (height)
+    *height = h;
+  if (!mask)
+    return NULL;
+  copy = g_malloc((gsize)w * h);
+  for (y = 0; y < h; y++)
+    memcpy(copy + (gsize)y * w, mask + (gsize)y * stride, w);
+  return g_bytes_new_take(copy, (gsize)w * h);
+}
+
+/**
+ * gst_diver_meta_set_track:
+ * @meta: a #GstDiverMeta
+ * @track: the fused track (copied)
+ *
+ * Sets the track section and marks it present.
+ */
 void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track) {
   g_return_if_fail(meta != NULL && track != NULL);
   meta->sections |= GST_DIVER_META_SECTION_TRACK;
@@ -537,6 +607,13 @@ const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta) {
   return (meta->sections & GST_DIVER_META_SECTION_TRACK) ? &meta->track : NULL;
 }
 
+/**
+ * gst_diver_meta_set_truth:
+ * @meta: a #GstDiverMeta
+ * @truth: the scene's ground truth (copied)
+ *
+ * Sets the truth section and marks it present.
+ */
 void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth) {
   g_return_if_fail(meta != NULL && truth != NULL);
   meta->sections |= GST_DIVER_META_SECTION_TRUTH;

@@ -187,7 +187,7 @@ typedef struct {
   guint n_gait_candidates;
   GstDiverGaitCandidate gait_candidates[GST_DIVER_META_MAX_GAIT_CANDIDATES];
   GstDiverGaitGrid gait_grid;
-  gfloat *gait_scores; /* columns x rows, row-major, or NULL */
+  gfloat *gait_scores;   /* columns x rows, row-major, or NULL */
   gfloat *gait_spectrum; /* amplitude per bin from DC, or NULL */
   guint n_gait_spectrum;
   gdouble gait_spectrum_bin_hz;
@@ -250,6 +250,8 @@ GST_DIVERTRACK_API void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint w
 GST_DIVERTRACK_API const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta,
                                                               guint *width, guint *height,
                                                               guint *stride);
+GST_DIVERTRACK_API GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta, guint *width,
+                                                        guint *height);
 
 /* track */
 GST_DIVERTRACK_API void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track);

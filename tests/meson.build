@@ -26,11 +26,28 @@ if valgrind.found()
 endif
 
 gtest_dep = dependency('gtest', main : true, required : false)
+
+# Python tests of the typelib. python3-gi is built for Debian's interpreter; a python3 earlier
+# on PATH (pyenv, a venv) may lack it.
+pymod = import('python')
+python_gi = pymod.find_installation('python3', modules : ['gi'], required : false)
+if not python_gi.found()
+  python_gi = pymod.find_installation('/usr/bin/python3', modules : ['gi'], required : false)
+endif
+python_gi_found = python_gi.found() and gir_dep.found()
+# The typelib and the library it names, from the build tree.
+gir_test_env_vars = gst_test_env_vars + {
+  'GI_TYPELIB_PATH' : gir_build_dir,
+  'LD_LIBRARY_PATH' : gir_build_dir,
+}
+python_gi_skip = ['-c', 'print("needs python3-gi and the GstDivertrack typelib ' +
+                  '(-Dintrospection): run scripts/install-deps.sh"); raise SystemExit(77)']
 test_common_inc = include_directories('common')
 
 subdir('core')
 subdir('elements')
 subdir('pipeline')
+subdir('python')
 subdir('docs')
 subdir('eval')
 subdir('realdata')

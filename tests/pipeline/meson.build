@@ -26,3 +26,29 @@ test('sizes', find_program('bash'),
     'GST_REGISTRY' : meson.current_build_dir() / 'test_sizes.registry',
   }),
   timeout : 600, depends : gstdivertrack_plugin)
+
+# The C program (examples/c) and the Python one (examples/python, through the typelib) on the
+# same scene: sane track lines, and the same lines from both.
+check_track_lines = files('check_track_lines.py')
+example_source_dir = meson.project_source_root() / 'examples'
+example_scene = ['--frames', '150', '--width', '640', '--height', '360']
+if get_option('examples').allowed()
+  test('c-example', python3_prog,
+    args : [check_track_lines] + example_scene + ['--', diver_track_c.full_path()],
+    suite : 'pipeline', timeout : 300, depends : [gstdivertrack_plugin, diver_track_c],
+    env : environment(gir_test_env_vars + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'test_c_example.registry'}))
+endif
+
+if python_gi_found and get_option('examples').allowed()
+  test('python-example', python3_prog,
+    args : [check_track_lines] + example_scene +
+           ['--same-as', diver_track_c.full_path(), '--',
+            python_gi.full_path(), example_source_dir / 'python' / 'diver_track.py'],
+    suite : ['pipeline', 'python'], timeout : 300,
+    depends : [gstdivertrack_plugin, diver_track_c, gstdivertrack_gir],
+    env : environment(gir_test_env_vars + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'test_python_example.registry'}))
+else
+  test('python-example', python3_prog, args : python_gi_skip, suite : ['pipeline', 'python'])
+endif
