@@ -7,6 +7,11 @@ project('gst-divertrack', 'c', 'cpp',
     'cpp_std=c++17',
     'warning_level=2',
     'buildtype=debugoptimized',
+    # GStreamer scans only its own plugin directory (and ~/.local/share/gstreamer-1.0/plugins),
+    # and PyGObject only its own typelib directory: Debian's are under /usr. Installing to
+    # meson's usual /usr/local would leave gst-inspect-1.0 and Python blind to ours. Another
+    # prefix works with GST_PLUGIN_PATH and GI_TYPELIB_PATH (the summary says so).
+    'prefix=/usr',
   ])
 
 api_version = '1.0'
@@ -50,4 +55,28 @@ if get_option('examples').allowed()
 endif
 if get_option('tests').allowed()
   subdir('tests')
+endif
+
+# `meson devenv -C build`: GStreamer, PyGObject, the dynamic linker and pkg-config find this
+# build's plugin, typelib, library and (uninstalled) pkg-config file.
+devenv = environment()
+devenv.prepend('GST_PLUGIN_PATH', plugin_build_dir)
+devenv.prepend('GI_TYPELIB_PATH', gir_build_dir)
+devenv.prepend('LD_LIBRARY_PATH', gir_build_dir)
+devenv.prepend('PKG_CONFIG_PATH', meson.global_build_root() / 'meson-uninstalled')
+meson.add_devenv(devenv)
+
+prefix = get_option('prefix')
+plugins_found_by_gst = prefix / plugins_install_dir == gst_plugins_system_dir
+summary({
+  'prefix' : prefix,
+  'plugin' : prefix / plugins_install_dir,
+  'found by GStreamer without GST_PLUGIN_PATH' : plugins_found_by_gst,
+  'introspection (typelib)' : gir_dep.found(),
+}, section : 'Install', bool_yn : true)
+if not plugins_found_by_gst
+  warning('the plugin installs to @0@, which GStreamer (@1@) does not scan: '.format(
+    prefix / plugins_install_dir, gst_plugins_system_dir) +
+    'set GST_PLUGIN_PATH (and GI_TYPELIB_PATH for Python), or use --prefix=@0@'.format(
+      gst_dep.get_variable('prefix')))
 endif
