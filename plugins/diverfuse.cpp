@@ -11,6 +11,7 @@
 #include "diver_tracker.h"
 #include "elementmessage.h"
 #include "gstdivermeta.h"
+#include "timestamporder.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_fuse_debug);
 #define GST_CAT_DEFAULT gst_diver_fuse_debug
@@ -49,6 +50,7 @@ struct State {
   std::vector<divertrack::GaitEvidence> gait;
   std::vector<divertrack::BlobEvidence> blobs;
   guint64 frames = 0;  // since the last reset, for streams without timestamps
+  TimestampOrder timestamps;
   std::atomic<bool> reset_pending{false};
 };
 
@@ -210,6 +212,7 @@ static gboolean gst_diver_fuse_start(GstBaseTransform *trans) {
   self->state->tracker = divertrack::DiverTracker();
   self->state->have_info = false;
   self->state->frames = 0;
+  self->state->timestamps.Restart();
   return TRUE;
 }
 
@@ -334,9 +337,13 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
     GST_DEBUG_OBJECT(self, "discontinuity: the track restarts");
     state->tracker.Reset();
     state->frames = 0;
+    state->timestamps.Restart();
   }
-  // Time of this frame: the PTS, else frames counted at the caps' rate.
-  const GstClockTime pts = GST_BUFFER_PTS(buf);
+  // Time of this frame: the PTS (a stray one held at the last in-order time, so that one bad
+  // timestamp does not restart the track), else frames counted at the caps' rate.
+  GstClockTime pts = GST_BUFFER_PTS(buf);
+  if (state->timestamps.Check(pts) == TimestampOrder::Verdict::kStray)
+    pts = state->timestamps.last();
   double t;
   if (GST_CLOCK_TIME_IS_VALID(pts)) {
     t = double(pts) / GST_SECOND;

@@ -15,6 +15,7 @@
 #include "frame_rate_estimator.h"
 #include "frameaccess.h"
 #include "gstdivermeta.h"
+#include "timestamporder.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_fourier_gait_debug);
 #define GST_CAT_DEFAULT gst_fourier_gait_debug
@@ -73,12 +74,12 @@ struct State {
   divertrack::FourierTracker tracker;
   divertrack::FrameRateEstimator rate_estimator;
   double caps_rate = 0.0;  // 0 for variable-rate caps
-  GstClockTime last_pts = GST_CLOCK_TIME_NONE;
+  TimestampOrder timestamps;
   double band_min = kDefaultMinFrequency, band_max = kDefaultMaxFrequency;  // last valid band
   bool warned_no_cells = false;
   bool warned_band = false;
   bool warned_no_rate = false;
-  std::vector<float> spectrum;  // the best cell's spectrum as the meta stores it
+  std::vector<float> spectrum;             // the best cell's spectrum as the meta stores it
   std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
 };
 
@@ -126,7 +127,7 @@ static GstStaticPadTemplate src_template =
 static void reset_state(State *state) {
   state->tracker.Reset();
   state->rate_estimator.Reset();
-  state->last_pts = GST_CLOCK_TIME_NONE;
+  state->timestamps.Restart();
 }
 
 static void gst_fourier_gait_set_property(GObject *object, guint prop_id, const GValue *value,
@@ -420,16 +421,21 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   }
 
   const GstClockTime pts = GST_BUFFER_PTS(buf);
+  const GstClockTime last_pts = state->timestamps.last();
+  const TimestampOrder::Verdict order = state->timestamps.Check(pts);
   if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf) ||
-      (GST_CLOCK_TIME_IS_VALID(pts) && GST_CLOCK_TIME_IS_VALID(state->last_pts) &&
-       pts < state->last_pts)) {
+      order == TimestampOrder::Verdict::kWentBack) {
     GST_DEBUG_OBJECT(self, "discontinuity at %" GST_TIME_FORMAT ": window restarts",
                      GST_TIME_ARGS(pts));
     reset_state(state);
+    state->timestamps.Restart(pts);
+  } else if (order == TimestampOrder::Verdict::kStray) {
+    GST_DEBUG_OBJECT(self, "%" GST_TIME_FORMAT " is before %" GST_TIME_FORMAT ": not analysed",
+                     GST_TIME_ARGS(pts), GST_TIME_ARGS(last_pts));
+    return GST_FLOW_OK;
   }
   const double t = GST_CLOCK_TIME_IS_VALID(pts) ? double(pts) / GST_SECOND
                                                 : std::numeric_limits<double>::quiet_NaN();
-  state->last_pts = pts;
 
   divertrack::CellLayout layout;
   layout.cell_width = s.cell_width;

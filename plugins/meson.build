@@ -9,6 +9,7 @@ plugin_sources = files(
   'fouriergait.cpp',
   'frameaccess.cpp',
   'plugin.cpp',
+  'timestamporder.cpp',
 )
 
 gstdivertrack_plugin = shared_library('gstdivertrack',

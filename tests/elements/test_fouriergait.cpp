@@ -260,6 +260,29 @@ GST_START_TEST(test_buffers_without_timestamps) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_stray_timestamp_keeps_the_window) {
+  // Frame 20 stamped 0.1 s early (a glitch): left out, the window goes on (full one frame
+  // later, at 30 instead of 29). From frame 20 on all 1 s early (the stream went back): two
+  // strays, then the window restarts at frame 22 and is not full again by frame 44.
+  GaitScene scene = KickScene();
+  GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
+  Frames glitch = Run(h, scene, "GRAY8", 45, 30.0, [](int i) {
+    return GstClockTime(i * GST_SECOND / 30 - (i == 20 ? GST_SECOND / 10 : 0));
+  });
+  fail_unless_equals_int(glitch.analysed, 15);
+  fail_unless_equals_int(glitch.analysed_indices.front(), 30);
+  fail_unless(glitch.have_best && Contains(glitch.best.box, kKickX, kKickY));
+  gst_harness_teardown(h);
+
+  h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
+  Frames back = Run(h, scene, "GRAY8", 45, 30.0, [](int i) {
+    return GstClockTime((i + 30) * GST_SECOND / 30 - (i >= 20 ? GST_SECOND : 0));
+  });
+  fail_unless_equals_int(back.analysed, 0);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_flush_and_discont_restart_the_window) {
   GaitScene scene = KickScene();
   GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
@@ -487,6 +510,7 @@ static Suite *fouriergait_suite(void) {
   tcase_add_test(tc, test_interval_reproduces_the_paper);
   tcase_add_test(tc, test_variable_framerate_uses_timestamps);
   tcase_add_test(tc, test_buffers_without_timestamps);
+  tcase_add_test(tc, test_stray_timestamp_keeps_the_window);
   tcase_add_test(tc, test_flush_and_discont_restart_the_window);
   tcase_add_test(tc, test_frame_smaller_than_a_cell_warns);
   tcase_add_test(tc, test_invalid_band_warns_and_keeps_the_last_valid);

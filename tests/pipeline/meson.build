@@ -52,3 +52,15 @@ if python_gi_found and get_option('examples').allowed()
 else
   test('python-example', python3_prog, args : python_gi_skip, suite : ['pipeline', 'python'])
 endif
+
+# Bad input through whole pipelines (caps, property values, timestamps, rate 0/1,
+# renegotiation, a flushing seek, properties changed from another thread while PLAYING).
+bad_input_exe = executable('test_bad_input', 'test_bad_input.cpp',
+  dependencies : [gst_check_dep, gst_video_dep, gstdivertrack_dep])
+test('bad-input', bad_input_exe, suite : 'pipeline',
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'test_bad_input.registry',
+    'DIVERTRACK_CHECK_JSONL' : meson.project_source_root() / 'tests' / 'elements' / 'check_jsonl.py',
+    'PYTHON3' : python3_prog.full_path(),
+  }),
+  timeout : 600, depends : gstdivertrack_plugin)
