@@ -12,6 +12,21 @@ gst_test_env_vars = {
   'GST_DEBUG' : '*:1',
 }
 
+# ThreadSanitizer builds (meson setup build-tsan -Db_sanitize=thread -Db_lundef=false): GLib's
+# futex-based GMutex/GCond are invisible to TSan, so every test preloads pthread versions
+# (tsan/glib_locks.c); the registry is scanned in-process, as the uninstrumented
+# gst-plugin-scanner cannot load an instrumented plugin.
+if get_option('b_sanitize').contains('thread')
+  glib_locks = shared_library('glib_locks', 'tsan/glib_locks.c',
+    dependencies : dependency('glib-2.0'))
+  gst_test_env_vars += {
+    'LD_PRELOAD' : glib_locks.full_path(),
+    'GST_REGISTRY_FORK' : 'no',
+    'TSAN_OPTIONS' : 'halt_on_error=1 second_deadlock_stack=1 suppressions=' +
+                     meson.current_source_dir() / 'tsan' / 'tsan.supp',
+  }
+endif
+
 # `meson test --setup valgrind --suite core --suite elements`: upstream's flags
 # (gstreamer/tests/check/meson.build), GLib's and our suppressions, gc-friendly GLib.
 valgrind = find_program('valgrind', required : false)

@@ -7,6 +7,7 @@
 #include <gst/check/gstcheck.h>
 #include <gst/video/video.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -225,13 +226,25 @@ std::vector<std::string> ReadLines(const std::string &path) {
   return lines;
 }
 
-// The JSON-lines file parses line by line with the record's fields (check_jsonl.py).
-void AssertJsonLines(const std::string &path, size_t n) {
+bool IsFailsafeTimeoutLine(const std::string &line) {
+  return line.find("\"failsafe\": \"timeout\"") != std::string::npos &&
+         line.find("\"pts\": null") != std::string::npos;
+}
+
+// The JSON-lines file parses line by line with the record's fields (check_jsonl.py), and
+// holds one line per buffer: `buffers`, besides the failsafe lines a stall longer than
+// divercontrolsink's timeout adds (a loaded machine, a sanitizer build). Returns the buffer
+// lines.
+std::vector<std::string> AssertJsonLines(const std::string &path, size_t buffers) {
+  std::vector<std::string> lines = ReadLines(path);
+  const size_t n = lines.size();
+  lines.erase(std::remove_if(lines.begin(), lines.end(), IsFailsafeTimeoutLine), lines.end());
+  fail_unless_equals_int(lines.size(), buffers);
   const gchar *script = g_getenv("DIVERTRACK_CHECK_JSONL");
   fail_unless(script != nullptr, "DIVERTRACK_CHECK_JSONL not set");
   const gchar *python = g_getenv("PYTHON3") ? g_getenv("PYTHON3") : "python3";
-  const std::string lines = std::to_string(n);
-  const gchar *argv[] = {python, script, path.c_str(), "--lines", lines.c_str(), nullptr};
+  const std::string total = std::to_string(n);
+  const gchar *argv[] = {python, script, path.c_str(), "--lines", total.c_str(), nullptr};
   gchar *out = nullptr, *err = nullptr;
   gint status = -1;
   fail_unless(g_spawn_sync(nullptr, (gchar **)argv, nullptr, G_SPAWN_SEARCH_PATH, nullptr, nullptr,
@@ -239,6 +252,7 @@ void AssertJsonLines(const std::string &path, size_t n) {
   fail_unless(g_spawn_check_wait_status(status, nullptr), "check_jsonl: %s %s", out, err);
   g_free(out);
   g_free(err);
+  return lines;
 }
 
 }  // namespace
@@ -437,8 +451,7 @@ GST_START_TEST(test_timestamps_missing_backwards_and_gaps) {
     fail_unless_equals_int(tap.records.size(), frames);
     AssertTrackedOnTheDiver(
         tap.records, 0, [](size_t i) { return original[i]; }, names[mode]);
-    AssertJsonLines(track, frames);
-    const std::vector<std::string> lines = ReadLines(track);
+    const std::vector<std::string> lines = AssertJsonLines(track, frames);
     for (size_t i = 0; i < lines.size(); ++i) {
       const bool null_pts = lines[i].find("\"pts\": null") != std::string::npos;
       fail_unless(null_pts == (mode == kNone), "%s: line %zu: %s", names[mode], i,
