@@ -12,6 +12,8 @@ packages=(
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   gstreamer1.0-plugins-bad gstreamer1.0-libav
   libgtest-dev libbenchmark-dev
+  # memory checking (scripts/test-valgrind.sh) and the libFuzzer build (docs/fuzzing.md)
+  valgrind clang libclang-rt-14-dev
 )
 
 missing=()

@@ -174,8 +174,10 @@ Hsv ColorSegmenter::BalancedHsv(const ColorSource &src, int bx, int by) const {
 
 void ColorSegmenter::SampleRegion(const ColorSource &src, int x, int y, int w, int h,
                                   std::vector<Hsv> *out) const {
+  // In 64 bits: the calibrate action takes any int region, and x + w may overflow an int.
   const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = std::min(x + w, src.width), y1 = std::min(y + h, src.height);
+  const int x1 = int(std::min<int64_t>(int64_t(x) + w, src.width));
+  const int y1 = int(std::min<int64_t>(int64_t(y) + h, src.height));
   if (x1 <= x0 || y1 <= y0)
     return;
   // Blocks whose top-left pixel lies inside: a block straddling the edge is half outside.

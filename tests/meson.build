@@ -34,6 +34,8 @@ subdir('pipeline')
 subdir('docs')
 subdir('eval')
 subdir('realdata')
+subdir('fuzz')
+subdir('soak')
 if get_option('benchmarks').allowed()
   subdir('bench')
 endif

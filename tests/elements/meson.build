@@ -22,6 +22,8 @@ endforeach
 # divercontrolsink: the element test parses its JSON lines back with Python's json module; a
 # gst-launch pipeline test checks the same file format; the MAVLink bytes are decoded by an
 # independent implementation (node-mavlink, installed into tests/node by install-deps.sh).
+# Those driven by Python or Node are also in suite 'interpreted', which scripts/test-valgrind.sh
+# leaves out: valgrind would check the interpreter and gst-launch-1.0, not our code.
 python3_prog = find_program('python3')
 check_jsonl = files('check_jsonl.py')
 control_env_vars = gst_test_env_vars + {
@@ -42,7 +44,7 @@ if gst_launch_prog.found()
   test('divercontrolsink-jsonl-pipeline', python3_prog,
     args : [check_jsonl, '--launch', gst_launch_prog.full_path(),
             meson.current_build_dir() / 'divercontrolsink-pipeline.jsonl'],
-    suite : 'elements', timeout : 120, depends : gstdivertrack_plugin,
+    suite : ['elements', 'interpreted'], timeout : 120, depends : gstdivertrack_plugin,
     env : environment(control_env_vars + {
       'GST_REGISTRY' : meson.current_build_dir() / 'divercontrolsink-jsonl.registry'}))
 endif
@@ -53,11 +55,11 @@ node_prog = find_program('node', 'nodejs', required : false)
 if node_prog.found()
   test('divercontrolsink-mavlink-node', node_prog,
     args : [files('../node/check_mavlink.cjs'), mavlink_capture.full_path()],
-    suite : 'elements', timeout : 120, depends : [gstdivertrack_plugin, mavlink_capture],
+    suite : ['elements', 'interpreted'], timeout : 120, depends : [gstdivertrack_plugin, mavlink_capture],
     env : environment(control_env_vars + {
       'GST_REGISTRY' : meson.current_build_dir() / 'divercontrolsink-mavlink.registry'}))
 else
   test('divercontrolsink-mavlink-node', python3_prog,
     args : ['-c', 'print("node not found: run scripts/install-deps.sh"); raise SystemExit(77)'],
-    suite : 'elements')
+    suite : ['elements', 'interpreted'])
 endif

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The test suites under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer,
+# built by gcc in their own directory (BUILD_DIR, default build-asan). Any report fails the
+# test it happens in. Ends with one line "N passed, N failed". Arguments go to `meson test`.
+#
+# Left out: `eval` (17 runs of 1800 frames each, the slowest suite uninstrumented; ASan's
+# slowdown would take it past CI's budget, and it drives the same code as the pipeline, sizes
+# and fuzz tests, which run here) and `soak` (its resident-memory check would measure ASan's quarantine, not us; the plain run
+# has it, and LeakSanitizer checks every other test at exit).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+. scripts/test-common.sh
+build_dir="${BUILD_DIR:-build-asan}"
+root="$(pwd)"
+
+build_for_tests "$build_dir" -Db_sanitize=address,undefined -Db_lundef=false \
+  -Dbenchmarks=disabled
+
+# Uninstrumented programs load our instrumented plugin too (gst-plugin-scanner, gst-launch-1.0
+# in the pipeline tests): the runtimes must come first in every process.
+export LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
+
+meson test -C "$build_dir" --print-errorlogs --num-processes "${JOBS:-$(nproc)}" \
+  --no-suite eval --no-suite soak --timeout-multiplier 4 "$@"
+finish_tests $? "$build_dir/meson-logs/testlog.json"

@@ -1,0 +1,11 @@
+# Soak (suite 'soak'): the whole chain over 100,000 small frames; resident memory and the
+# per-frame CPU time must level off after warm-up (soak_chain.cpp says how it is measured).
+soak_chain = executable('soak_chain', 'soak_chain.cpp',
+  dependencies : [gst_dep],
+  include_directories : test_common_inc)
+test('chain', soak_chain,
+  args : ['--frames', '100000', '--width', '64', '--height', '48',
+          '--out', meson.current_build_dir() / 'soak.jsonl'],
+  suite : 'soak', timeout : 900, depends : gstdivertrack_plugin,
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'soak.registry'}))
