@@ -65,7 +65,8 @@ size_t Encoder::Frame(uint32_t msgid, uint8_t crc_extra, const uint8_t *payload,
   out[7] = uint8_t(msgid & 0xFF);
   out[8] = uint8_t((msgid >> 8) & 0xFF);
   out[9] = uint8_t((msgid >> 16) & 0xFF);
-  std::memcpy(out + kHeaderLength, payload, length);
+  if (length > 0)  // an empty payload may come with a null pointer, which memcpy must not get
+    std::memcpy(out + kHeaderLength, payload, length);
   uint16_t crc = Crc16(out + 1, kHeaderLength - 1 + length);
   crc = Crc16Accumulate(crc_extra, crc);
   PutU16(out + kHeaderLength + length, crc);
