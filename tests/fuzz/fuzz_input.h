@@ -56,6 +56,8 @@ class FuzzInput {
   // Fills out[0..n) with the unread bytes, repeated when there are fewer than n (zeros when
   // none are left). Consumes at most n bytes.
   void Fill(uint8_t *out, size_t n) {
+    if (n == 0)
+      return;  // out may be null (an empty vector's data())
     const size_t available = remaining();
     if (available == 0) {
       std::memset(out, 0, n);

@@ -1,10 +1,10 @@
-# Soak (suite 'soak'): the whole chain over 100,000 small frames; resident memory and the
+# Soak (suite 'soak'): the whole chain over 100,000 frames of 96x72; resident memory and the
 # per-frame CPU time must level off after warm-up (soak_chain.cpp says how it is measured).
 soak_chain = executable('soak_chain', 'soak_chain.cpp',
   dependencies : [gst_dep],
   include_directories : test_common_inc)
 test('chain', soak_chain,
-  args : ['--frames', '100000', '--width', '64', '--height', '48',
+  args : ['--frames', '100000', '--width', '96', '--height', '72',
           '--out', meson.current_build_dir() / 'soak.jsonl'],
   suite : 'soak', timeout : 900, depends : gstdivertrack_plugin,
   env : environment(gst_test_env_vars + {

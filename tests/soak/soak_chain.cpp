@@ -87,15 +87,27 @@ std::vector<T> Slice(const std::vector<T> &v, double from, double to) {
   return std::vector<T>(v.begin() + long(from * v.size()), v.begin() + long(to * v.size()));
 }
 
-long CountLines(const char *path) {
+struct RecordCounts {
+  long lines = 0, with_diver = 0;
+};
+
+// JSON lines written, and those with a tracked diver (so the soak went through the track's
+// states, not only "searching").
+RecordCounts CountRecords(const char *path) {
   std::ifstream f(path);
-  return std::count(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>(), '\n');
+  RecordCounts c;
+  std::string line;
+  while (std::getline(f, line)) {
+    c.lines++;
+    c.with_diver += line.find("\"diver\": {") != std::string::npos;
+  }
+  return c;
 }
 
 }  // namespace
 
 int main(int argc, char **argv) {
-  int frames = 100000, width = 64, height = 48;
+  int frames = 100000, width = 96, height = 72;
   const char *out = nullptr;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames"))
@@ -114,9 +126,11 @@ int main(int argc, char **argv) {
   }
   gst_init(&argc, &argv);
 
-  // The open-water scene with exits and glides, so the track goes through all its states.
+  // divertestsrc's open-water scene without caustics, snow and fish (they cost the source
+  // more than the whole chain costs at this size and are not what is soaked); at 96x72 the
+  // track goes through searching, tracking and coasting.
   gchar *description = g_strdup_printf(
-      "divertestsrc num-buffers=%d exit=true glide=true ! "
+      "divertestsrc num-buffers=%d caustics=false snow=false fish=false ! "
       "video/x-raw,format=I420,width=%d,height=%d,framerate=30/1 ! queue ! "
       "fouriergait name=gait ! colorblob ! diverfuse ! diveroverlay show-heatmap=true ! "
       "divercontrolsink sync=false location=\"%s\"",
@@ -146,11 +160,16 @@ int main(int argc, char **argv) {
     return 1;
 
   bool ok = true;
-  const long lines = CountLines(out);
-  std::printf("soak: %d frames of %dx%d, %ld JSON lines, %llu element messages\n", samples.frames,
-              width, height, lines, (unsigned long long)samples.messages.load());
-  if (samples.frames != frames || lines < frames || samples.messages < guint64(frames)) {
-    std::fprintf(stderr, "soak: expected %d frames through the chain, a line and messages each\n",
+  const RecordCounts records = CountRecords(out);
+  std::printf(
+      "soak: %d frames of %dx%d, %ld JSON lines (%ld with a diver), %llu element messages\n",
+      samples.frames, width, height, records.lines, records.with_diver,
+      (unsigned long long)samples.messages.load());
+  if (samples.frames != frames || records.lines < frames || records.with_diver == 0 ||
+      samples.messages < guint64(frames)) {
+    std::fprintf(stderr,
+                 "soak: expected %d frames through the chain, a line and messages each, and a "
+                 "tracked diver\n",
                  frames);
     return 1;
   }
