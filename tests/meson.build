@@ -67,6 +67,8 @@ subdir('install')
 subdir('docs')
 subdir('eval')
 subdir('realdata')
+subdir('fuzz')
+subdir('soak')
 if get_option('benchmarks').allowed()
   subdir('bench')
 endif
