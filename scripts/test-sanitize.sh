@@ -5,8 +5,10 @@
 #
 # Left out: `eval` (17 runs of 1800 frames each, the slowest suite uninstrumented; ASan's
 # slowdown would take it past CI's budget, and it drives the same code as the pipeline, sizes
-# and fuzz tests, which run here) and `soak` (its resident-memory check would measure ASan's quarantine, not us; the plain run
-# has it, and LeakSanitizer checks every other test at exit).
+# and fuzz tests, which run here), `soak` (its resident-memory check would measure ASan's
+# quarantine, not us; the plain run has it, and LeakSanitizer checks every other test at exit)
+# and `interpreted` (tests driven by Python or Node, the install and devenv checks: the
+# preloaded runtime would report the interpreters' and system tools' own allocations).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 . scripts/test-common.sh
@@ -24,5 +26,5 @@ export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 
 meson test -C "$build_dir" --print-errorlogs --num-processes "${JOBS:-$(nproc)}" \
-  --no-suite eval --no-suite soak --timeout-multiplier 4 "$@"
+  --no-suite eval --no-suite soak --no-suite interpreted --timeout-multiplier 4 "$@"
 finish_tests $? "$build_dir/meson-logs/testlog.json"

@@ -49,15 +49,17 @@ fi
 
 # The installed copies work, found the way a system installation finds them: the plugin
 # through the system plugin path only (no GST_PLUGIN_PATH), the library through the linker.
+# (With another prefix than GStreamer's, the system path is pointed at where it installed.)
+installed_plugins_dir="$prefix/$libdir/gstreamer-1.0"
 run_installed() {
   env -u GST_PLUGIN_PATH -u GST_PLUGIN_PATH_1_0 \
-    GST_PLUGIN_SYSTEM_PATH_1_0="$dest$gst_plugins_dir:$gst_plugins_dir" \
+    GST_PLUGIN_SYSTEM_PATH_1_0="$dest$installed_plugins_dir:$gst_plugins_dir" \
     GST_REGISTRY_1_0="$dest/registry.bin" \
     LD_LIBRARY_PATH="$dest$prefix/$libdir" \
     GI_TYPELIB_PATH="$dest$prefix/$libdir/girepository-1.0" "$@"
 }
 inspect="$(run_installed gst-inspect-1.0 divertrack)" || fail "gst-inspect-1.0 divertrack failed"
-grep -q "$dest$gst_plugins_dir/libgstdivertrack.so" <<<"$inspect" ||
+grep -q "$dest$installed_plugins_dir/libgstdivertrack.so" <<<"$inspect" ||
   fail "gst-inspect-1.0 loaded another copy of the plugin: $(grep Filename <<<"$inspect")"
 for e in fouriergait colorblob diverfuse diveroverlay divercontrolsink divertestsrc; do
   grep -q "^  $e:" <<<"$inspect" || fail "the installed plugin lacks $e"

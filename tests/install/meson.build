@@ -9,9 +9,9 @@ test('install', find_program('bash'),
           meson.project_source_root(), get_option('prefix'), get_option('libdir'),
           get_option('includedir'), get_option('datadir'), gst_plugins_system_dir,
           gi_typelib_dir] + python_gi_arg,
-  suite : 'install', timeout : 300, depends : install_depends)
+  suite : ['install', 'interpreted'], timeout : 300, depends : install_depends)
 
 test('devenv', find_program('bash'),
   args : [files('check_devenv.sh'), meson_prog.full_path(), meson.project_build_root(),
           meson.project_source_root()] + python_gi_arg,
-  suite : 'install', timeout : 300, depends : install_depends)
+  suite : ['install', 'interpreted'], timeout : 300, depends : install_depends)

@@ -35,7 +35,7 @@ example_scene = ['--frames', '150', '--width', '640', '--height', '360']
 if get_option('examples').allowed()
   test('c-example', python3_prog,
     args : [check_track_lines] + example_scene + ['--', diver_track_c.full_path()],
-    suite : 'pipeline', timeout : 300, depends : [gstdivertrack_plugin, diver_track_c],
+    suite : ['pipeline', 'interpreted'], timeout : 300, depends : [gstdivertrack_plugin, diver_track_c],
     env : environment(gir_test_env_vars + {
       'GST_REGISTRY' : meson.current_build_dir() / 'test_c_example.registry'}))
 endif
@@ -45,7 +45,7 @@ if python_gi_found and get_option('examples').allowed()
     args : [check_track_lines] + example_scene +
            ['--same-as', diver_track_c.full_path(), '--',
             python_gi.full_path(), example_source_dir / 'python' / 'diver_track.py'],
-    suite : ['pipeline', 'python'], timeout : 300,
+    suite : ['pipeline', 'python', 'interpreted'], timeout : 300,
     depends : [gstdivertrack_plugin, diver_track_c, gstdivertrack_gir],
     env : environment(gir_test_env_vars + {
       'GST_REGISTRY' : meson.current_build_dir() / 'test_python_example.registry'}))

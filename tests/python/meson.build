@@ -1,6 +1,6 @@
 # The GstDivertrack-1.0 typelib read from Python (PyGObject).
 if python_gi_found
-  test('gir', python_gi, args : [files('test_gir.py')], suite : 'python', timeout : 120,
+  test('gir', python_gi, args : [files('test_gir.py')], suite : ['python', 'interpreted'], timeout : 120,
     depends : [gstdivertrack_plugin, gstdivertrack_gir],
     env : environment(gir_test_env_vars + {
       'GST_REGISTRY' : meson.current_build_dir() / 'test_gir.registry',
