@@ -12,6 +12,8 @@ packages=(
   gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   gstreamer1.0-plugins-bad gstreamer1.0-libav
   libgtest-dev libbenchmark-dev
+  # the compare benchmark (docs/performance.md): OpenCV's MOSSE/KCF/CSRT, and motioncells
+  libopencv-contrib-dev gstreamer1.0-opencv
 )
 
 missing=()

@@ -48,3 +48,52 @@ benchmark('divercontrolsink', bench_divercontrolsink, suite : 'divercontrolsink'
   timeout : 600, depends : gstdivertrack_plugin,
   env : environment(gst_test_env_vars + {
     'GST_REGISTRY' : meson.current_build_dir() / 'bench_divercontrolsink.registry'}))
+
+# Speed, side by side (issue 7; docs/performance.md): the floor, our cores and elements,
+# OpenCV's trackers and motioncells on the same frames in memory, plus scaling, several
+# streams, latency and memory (~10 min on 2 loaded cores). scripts/bench-compare.sh publishes
+# its report into docs/. OpenCV's trackers come from the contrib tracking module: without it
+# the program is built and run without them.
+opencv_tracking_code = '''#include <opencv2/tracking.hpp>
+#include <opencv2/tracking/tracking_legacy.hpp>
+int main() { return cv::TrackerKCF::create() && cv::legacy::TrackerMOSSE::create() ? 0 : 1; }
+'''
+have_opencv_tracking = cxx.links(opencv_tracking_code, dependencies : opencv_dep,
+  name : 'OpenCV contrib tracking (MOSSE, KCF, CSRT)')
+compare_sources = files(
+  'bench_compare.cpp',
+  'compare/core_chain.cpp',
+  'compare/core_runner.cpp',
+  'compare/frame_loop.cpp',
+  'compare/frame_set.cpp',
+  'compare/interleaved.cpp',
+  'compare/latency.cpp',
+  'compare/measure_set.cpp',
+  'compare/memory_floor.cpp',
+  'compare/memory_growth.cpp',
+  'compare/multi_stream.cpp',
+  'compare/pipeline_run.cpp',
+  'compare/report.cpp',
+  'compare/scaling.cpp',
+  'compare/targets.cpp',
+  # The elements' own frame views, so the cores read the frames exactly as the elements do.
+  '../../plugins/frameaccess.cpp',
+)
+compare_args = []
+if have_opencv_tracking
+  compare_sources += files('compare/opencv_trackers.cpp')
+  compare_args += '-DWITH_OPENCV_TRACKERS'
+endif
+bench_compare = executable('bench_compare', compare_sources,
+  cpp_args : compare_args,
+  dependencies : [divertrack_core_dep, gstdivertrack_dep, gst_dep, gst_video_dep, gst_app_dep,
+                  opencv_dep, thread_dep],
+  include_directories : [test_common_inc, include_directories('../../plugins')],
+  override_options : ['optimization=3'])
+benchmark('compare', bench_compare, suite : 'compare', timeout : 1200,
+  depends : gstdivertrack_plugin,
+  args : ['--out', meson.current_build_dir() / 'compare',
+          '--fetch', meson.project_source_root() / 'scripts' / 'fetch-vtest.sh',
+          '--data-dir', meson.current_build_dir() / 'data'],
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'bench_compare.registry'}))

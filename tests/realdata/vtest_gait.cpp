@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "fetch_vtest.h"
 #include "run_pipeline.h"
 
 namespace {
@@ -516,23 +517,7 @@ std::string Usage() {
 
 // Fetches the video with scripts/fetch-vtest.sh; returns kSkip when it cannot be had.
 int Fetch(const Options &o, std::string *video) {
-  const char *argv[] = {o.fetch.c_str(), o.data_dir.c_str(), nullptr};
-  gint status = 0;
-  GError *err = nullptr;
-  if (!g_spawn_sync(nullptr, const_cast<gchar **>(argv), nullptr, G_SPAWN_CHILD_INHERITS_STDIN,
-                    nullptr, nullptr, nullptr, nullptr, &status, &err)) {
-    fprintf(stderr, "vtest_gait: cannot run %s: %s; skipping\n", o.fetch.c_str(), err->message);
-    g_clear_error(&err);
-    return kSkip;
-  }
-  if (!g_spawn_check_wait_status(status, nullptr)) {
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    fprintf(stderr, "vtest_gait: vtest.avi cannot be had (%s exited %d); skipping\n",
-            o.fetch.c_str(), code);
-    return kSkip;
-  }
-  *video = o.data_dir + "/vtest.avi";
-  return 0;
+  return divertrack_test::FetchVtest(o.fetch, o.data_dir, "vtest_gait", video) ? 0 : kSkip;
 }
 
 }  // namespace
