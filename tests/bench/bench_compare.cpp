@@ -36,7 +36,7 @@ namespace {
 
 struct Options {
   std::string out, fetch, data_dir;
-  int passes = 7;
+  int passes = 5;
   bool quick = false;  // fewer frames and passes: checks the program, not the machine
 };
 
@@ -134,7 +134,7 @@ int main(int argc, char **argv) {
   const int small_frames = o.quick ? 40 : 120, large_frames = o.quick ? 40 : 60;
   PassPlan plan;
   plan.passes = o.quick ? 2 : o.passes;
-  plan.target_seconds = o.quick ? 0.02 : 0.2;
+  plan.target_seconds = o.quick ? 0.02 : 0.15;
   struct SetSpec {
     bool file;
     int width, height, frames;
@@ -171,14 +171,15 @@ int main(int argc, char **argv) {
       report.latency = MeasureLatency(*set, o.quick ? 200 : 2000);
       report.memory =
           MeasureMemoryGrowth(*set, o.quick ? std::vector<long>{200, 400, 800}
-                                            : std::vector<long>{1000, 5000, 10000, 20000});
-      report.multi = MeasureMultiStream(*set, {1, 2, 3, 4}, o.quick ? 120 : 600, o.quick ? 1 : 3);
+                                            : std::vector<long>{1000, 4000, 7000, 10000});
+      report.multi = MeasureMultiStream(*set, {1, 2, 3, 4}, o.quick ? 120 : 300, o.quick ? 1 : 3);
       PassPlan scale = plan;
       scale.passes = o.quick ? 2 : 5;
       scale.target_seconds = plan.target_seconds / 2;
-      scale.min_frames = PipelineWarmup(*set);  // fills the default window
+      scale.min_frames = 4;
+      scale.warmup_frames = PipelineWarmup(*set);  // fills the default window
       report.scaling.push_back(ScaleCells(*set, {0.25, 0.125, 0.0625, 0.03125}, scale));
-      scale.min_frames = 2 * 4 * 30;  // fills the longest window below
+      scale.warmup_frames = long(1.5 * 4 * set->fps);  // fills the longest window below
       report.scaling.push_back(ScaleWindow(*set, {0.5, 1.0, 2.0, 4.0}, scale));
     }
   }
@@ -187,7 +188,8 @@ int main(int argc, char **argv) {
   PassPlan scale = plan;
   scale.passes = o.quick ? 2 : 5;
   scale.target_seconds = plan.target_seconds / 2;
-  scale.min_frames = 60;
+  scale.min_frames = 4;
+  scale.warmup_frames = 60;  // twice the default window
   report.scaling.insert(
       report.scaling.begin(),
       ScaleFrameSize({{320, 240}, {720, 480}, {1280, 720}, {1920, 1080}, {3840, 2160}},

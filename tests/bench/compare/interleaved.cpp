@@ -14,7 +14,8 @@ double Median(std::vector<double> v) {
 }
 
 std::vector<Stats> RunInterleaved(std::vector<Method> &methods, const PassPlan &plan) {
-  const long warm = std::max(plan.min_frames, plan.round_to);
+  const long warm =
+      plan.warmup_frames > 0 ? plan.warmup_frames : std::max(plan.min_frames, plan.round_to);
   for (Method &m : methods) {
     // Sized by the wall time the warm-up took, not by what it returned: a difference of two
     // pipelines can be near zero.

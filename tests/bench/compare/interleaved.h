@@ -74,11 +74,12 @@ struct PassPlan {
   int passes = 7;
   double target_seconds = 0.2;  // a sized pass lasts about this long (wall clock)
   long min_frames = 1, max_frames = 1 << 20;
-  long round_to = 1;  // sized passes are a multiple of this (the stored frame count)
+  long round_to = 1;       // sized passes are a multiple of this (the stored frame count)
+  long warmup_frames = 0;  // the untimed first pass; 0: max(min_frames, round_to)
 };
 
-// Warms every method up (one pass of max(min_frames, round_to) frames, untimed, which also
-// sizes the passes of methods with frames == 0), then runs plan.passes interleaved passes.
+// Warms every method up (one untimed pass, which also sizes the passes of methods with
+// frames == 0), then runs plan.passes interleaved passes.
 std::vector<Stats> RunInterleaved(std::vector<Method> &methods, const PassPlan &plan);
 
 double Median(std::vector<double> v);

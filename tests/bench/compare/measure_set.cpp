@@ -50,7 +50,7 @@ double MedianCpu(const std::vector<Cost> &costs) {
 }  // namespace
 
 long PipelineWarmup(const FrameSet &set) {
-  return std::max<long>(set.size(), long(std::ceil(2.0 * set.fps)));
+  return long(std::ceil(1.5 * set.fps));
 }
 
 Cost ElementCost(const FrameSeries &series, const FrameSet &set, const std::string &elements,

@@ -18,8 +18,8 @@ inline constexpr const char *kFusedChain = "fouriergait ! colorblob ! diverfuse"
 inline constexpr unsigned kFusedChainSections =
     GST_DIVER_META_SECTION_BLOBS | GST_DIVER_META_SECTION_TRACK;
 
-// Frames pushed through a pipeline before its clock starts: a whole cycle of the stored
-// frames and at least two seconds, so the gait window is full and the track settled.
+// Frames pushed through a pipeline before its clock starts: a second and a half, so the
+// gait window (one second by default) is full and the track has started.
 long PipelineWarmup(const FrameSet &set);
 
 // The cost per frame of `elements` in a pipeline: the pipeline with them minus the same

@@ -79,8 +79,8 @@ ScalingTable ScaleCells(const FrameSet &set, const std::vector<double> &fraction
     std::snprintf(label, sizeof label, "cell-fraction %.4g", f);
     variants.push_back({label, &set, s});
   }
-  return Measure("Cost against cell count (" + set.label() + ", 50% overlap)", "cells", variants,
-                 {CorePath::kGait, CorePath::kChain}, plan);
+  return Measure("Cost against cell count (" + set.label() + ", 50% overlap)", "cell size",
+                 variants, {CorePath::kGait, CorePath::kChain}, plan);
 }
 
 ScalingTable ScaleWindow(const FrameSet &set, const std::vector<double> &seconds,
