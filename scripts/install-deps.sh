@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   # memory checking (scripts/test-valgrind.sh) and the libFuzzer build (docs/fuzzing.md)
   valgrind clang libclang-rt-14-dev
+  # the compare benchmark (docs/performance.md): OpenCV's MOSSE/KCF/CSRT, and motioncells
+  libopencv-contrib-dev gstreamer1.0-opencv
 )
 
 missing=()
