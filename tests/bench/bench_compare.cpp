@@ -168,11 +168,11 @@ int main(int argc, char **argv) {
     if (!s.file && s.width == 720) {
       std::printf("[%4.0f s] latency, memory, several streams, cells and window\n", Elapsed(start));
       std::fflush(stdout);
-      report.latency = MeasureLatency(*set, o.quick ? 200 : 2000);
+      report.latency = MeasureLatency(*set, o.quick ? 200 : 1000);
       report.memory =
           MeasureMemoryGrowth(*set, o.quick ? std::vector<long>{200, 400, 800}
                                             : std::vector<long>{1000, 4000, 7000, 10000});
-      report.multi = MeasureMultiStream(*set, {1, 2, 3, 4}, o.quick ? 120 : 300, o.quick ? 1 : 3);
+      report.multi = MeasureMultiStream(*set, {1, 2, 3, 4}, o.quick ? 120 : 200, o.quick ? 1 : 3);
       PassPlan scale = plan;
       scale.passes = o.quick ? 2 : 5;
       scale.target_seconds = plan.target_seconds / 2;

@@ -339,7 +339,7 @@ bool DrawPlot(const Report &report, const std::string &path) {
   const std::vector<std::string> sets = SetsOf(report), methods = MethodsOf(report);
   const int bar = 9, gap = 12, left = 230, right = 40, top = 70;
   const int group = int(sets.size()) * bar + gap;
-  const int plot_w = 900, height = top + int(methods.size()) * group + 100;
+  const int plot_w = 900, height = top + int(methods.size()) * group + 116;
   cv::Mat img(height, left + plot_w + right, CV_8UC3, cv::Scalar(255, 255, 255));
   const double lo = 1.0, hi = 9.0;  // log10 ns: 10 ns .. 1 s
   auto xpix = [&](double ns) {
@@ -377,12 +377,13 @@ bool DrawPlot(const Report &report, const std::string &path) {
     double ns;
     const char *label;
   } targets[] = {{1e9 / 2000, "2000 fps (720x480 target)"}, {1e9 / 500, "500 fps (1080p)"}};
+  int label_y = plot_bottom + 36;
   for (const auto &t : targets) {
     const int x = xpix(t.ns);
     for (int y = top - 5; y < plot_bottom; y += 10)
       cv::line(img, {x, y}, {x, std::min(y + 5, plot_bottom)}, cv::Scalar(0, 0, 160), 1);
-    cv::putText(img, t.label, {x + 4, plot_bottom + 34}, font, 0.4, cv::Scalar(0, 0, 160), 1,
-                cv::LINE_AA);
+    cv::putText(img, t.label, {x + 4, label_y}, font, 0.4, cv::Scalar(0, 0, 160), 1, cv::LINE_AA);
+    label_y += 16;  // the lines are close: one label per row
   }
   cv::putText(img, "CPU ns per frame, median of interleaved passes (log scale; one thread)",
               {left, 28}, font, 0.6, black, 1, cv::LINE_AA);

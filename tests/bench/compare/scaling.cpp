@@ -47,6 +47,21 @@ ScalingTable Measure(const std::string &title, const std::string &axis,
   return table;
 }
 
+// The default settings on `set`, one variant per value, changed by apply(value, settings).
+template <typename Apply>
+std::vector<Variant> Variants(const FrameSet &set, const std::vector<double> &values,
+                              const char *label_format, Apply apply) {
+  std::vector<Variant> variants;
+  for (double value : values) {
+    ChainSettings s = SettingsFor(set);
+    apply(value, &s);
+    char label[48];
+    std::snprintf(label, sizeof label, label_format, value);
+    variants.push_back({label, &set, s});
+  }
+  return variants;
+}
+
 }  // namespace
 
 ScalingTable ScaleFrameSize(const std::vector<std::pair<int, int>> &sizes, int frames,
@@ -71,30 +86,18 @@ ScalingTable ScaleFrameSize(const std::vector<std::pair<int, int>> &sizes, int f
 
 ScalingTable ScaleCells(const FrameSet &set, const std::vector<double> &fractions,
                         const PassPlan &plan) {
-  std::vector<Variant> variants;
-  for (double f : fractions) {
-    ChainSettings s = SettingsFor(set);
-    s.layout.cell_fraction = f;
-    char label[32];
-    std::snprintf(label, sizeof label, "cell-fraction %.4g", f);
-    variants.push_back({label, &set, s});
-  }
   return Measure("Cost against cell count (" + set.label() + ", 50% overlap)", "cell size",
-                 variants, {CorePath::kGait, CorePath::kChain}, plan);
+                 Variants(set, fractions, "cell-fraction %.4g",
+                          [](double f, ChainSettings *s) { s->layout.cell_fraction = f; }),
+                 {CorePath::kGait, CorePath::kChain}, plan);
 }
 
 ScalingTable ScaleWindow(const FrameSet &set, const std::vector<double> &seconds,
                          const PassPlan &plan) {
-  std::vector<Variant> variants;
-  for (double w : seconds) {
-    ChainSettings s = SettingsFor(set);
-    s.gait.window_seconds = w;
-    char label[32];
-    std::snprintf(label, sizeof label, "window %.3g s", w);
-    variants.push_back({label, &set, s});
-  }
   return Measure("Cost against window length (" + set.label() + ", decay = 1 s)", "window",
-                 variants, {CorePath::kGait, CorePath::kChain}, plan);
+                 Variants(set, seconds, "window %.3g s",
+                          [](double w, ChainSettings *s) { s->gait.window_seconds = w; }),
+                 {CorePath::kGait, CorePath::kChain}, plan);
 }
 
 }  // namespace compare
