@@ -123,14 +123,25 @@ static void check_box(const GstVideoRectangle *r, gint x, gint y, gint w, gint h
               "box %d,%d %dx%d, expected %d,%d %dx%d", r->x, r->y, r->w, r->h, x, y, w, h);
 }
 
-GST_START_TEST(test_videoscale_scales_every_box) {
+// videoscale from 720x480 to 360x240, and a grey I420 frame to push through it.
+static GstHarness *videoscale_halving(void) {
   GstHarness *h = gst_harness_new("videoscale");
   gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=720,height=480,framerate=30/1",
                            "video/x-raw,format=I420,width=360,height=240,framerate=30/1");
+  return h;
+}
+
+static GstBuffer *grey_frame_720x480(void) {
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 720, 480);
   GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
   gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
+  return in;
+}
+
+GST_START_TEST(test_videoscale_scales_every_box) {
+  GstHarness *h = videoscale_halving();
+  GstBuffer *in = grey_frame_720x480();
   fill_all_sections(gst_buffer_add_diver_meta(in));
   fail_unless_equals_int(gst_harness_push(h, in), GST_FLOW_OK);
 
@@ -163,13 +174,8 @@ GST_END_TEST;
 
 // A coasting track may reach past the frame's edge: its edges round like the others.
 GST_START_TEST(test_videoscale_rounds_edges_past_the_frame) {
-  GstHarness *h = gst_harness_new("videoscale");
-  gst_harness_set_caps_str(h, "video/x-raw,format=I420,width=720,height=480,framerate=30/1",
-                           "video/x-raw,format=I420,width=360,height=240,framerate=30/1");
-  GstVideoInfo info;
-  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_I420, 720, 480);
-  GstBuffer *in = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
-  gst_buffer_memset(in, 0, 0x80, GST_VIDEO_INFO_SIZE(&info));
+  GstHarness *h = videoscale_halving();
+  GstBuffer *in = grey_frame_720x480();
   GstDiverTrack track = {};
   track.state = GST_DIVER_TRACK_STATE_COASTING;
   track.box = {-4, -7, 10, 20};
