@@ -21,7 +21,9 @@ for size in 1x1 7x5 3x2 33x17 2x720 1921x1081 7680x4320; do
       failed=1
       continue
     fi
-    lines=$(wc -l <"$track")
+    # One line per buffer; failsafe lines (pts null: no buffer within divercontrolsink's
+    # timeout, as an 8K frame on a loaded machine can take) are not buffers.
+    lines=$(grep -vc '"pts": null' "$track" || true)
     if [ "$lines" -ne "$n" ]; then
       echo "FAIL $size $format: $lines JSON lines for $n buffers"
       failed=1
