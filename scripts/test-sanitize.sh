@@ -16,12 +16,10 @@ root="$(pwd)"
 build_for_tests "$build_dir" -Db_sanitize=address,undefined -Db_lundef=false \
   -Dbenchmarks=disabled
 
-# Uninstrumented programs load our instrumented plugin too (gst-plugin-scanner, gst-launch-1.0
-# in the pipeline tests): the runtimes must come first in every process.
-export LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stacktrace=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+# fast_unwind_on_malloc=0: full allocation stacks, which tests/sanitizer/lsan.supp needs.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
-export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 
 meson test -C "$build_dir" --print-errorlogs --num-processes "${JOBS:-$(nproc)}" \
   --no-suite eval --no-suite soak --timeout-multiplier 4 "$@"

@@ -39,10 +39,9 @@ test_divercontrolsink = executable('test_divercontrolsink', 'test_divercontrolsi
 test('divercontrolsink', test_divercontrolsink, suite : 'elements', env : control_env,
   timeout : 300, depends : gstdivertrack_plugin)
 
-gst_launch_prog = find_program('gst-launch-1.0', required : false)
-if gst_launch_prog.found()
+if test_gst_launch != ''
   test('divercontrolsink-jsonl-pipeline', python3_prog,
-    args : [check_jsonl, '--launch', gst_launch_prog.full_path(),
+    args : [check_jsonl, '--launch', test_gst_launch,
             meson.current_build_dir() / 'divercontrolsink-pipeline.jsonl'],
     suite : ['elements', 'interpreted'], timeout : 120, depends : gstdivertrack_plugin,
     env : environment(control_env_vars + {
