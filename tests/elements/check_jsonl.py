@@ -101,7 +101,8 @@ def main(argv):
         cmd = [launch, "-q", "videotestsrc", "num-buffers=30", "!",
                "video/x-raw,width=320,height=240,framerate=30/1", "!", "divercontrolsink",
                "location=" + path]
-        subprocess.run(cmd, check=True, timeout=60)
+        # No timeout of its own: meson's (scaled under the sanitizers and valgrind) applies.
+        subprocess.run(cmd, check=True)
     with open(path, encoding="utf-8") as f:
         text = f.read()
     if text and not text.endswith("\n"):
