@@ -2,6 +2,7 @@
 # Frames of awkward sizes (1x1, odd widths, one row of cells, 8K) in every main format through
 # the whole chain: no crash, no hang, one JSON line per buffer. Usage: run_sizes.sh OUT_DIR
 set -euo pipefail
+. "$(dirname "$0")/buffer_lines.sh"
 out="$1/sizes"
 mkdir -p "$out"
 failed=0
@@ -21,7 +22,7 @@ for size in 1x1 7x5 3x2 33x17 2x720 1921x1081 7680x4320; do
       failed=1
       continue
     fi
-    lines=$(wc -l <"$track")
+    lines=$(buffer_lines "$track")
     if [ "$lines" -ne "$n" ]; then
       echo "FAIL $size $format: $lines JSON lines for $n buffers"
       failed=1
