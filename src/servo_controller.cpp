@@ -43,6 +43,18 @@ double QuantizeCommand(double value) {
   return q == 0.0 ? 0.0 : q;  // no "-0" in the record
 }
 
+namespace {
+
+// Rounded to the nearest step, an output saturated at its limit could land up to half a step
+// beyond it: the limit, in whole steps (rounded down), caps the rounded command.
+double QuantizeWithin(double value, const PidGains &g) {
+  const double steps = std::floor(Clamp(g.max_output, 0.0, 1.0) / kCommandStep + 1e-9);
+  const double limit = steps * kCommandStep;
+  return Clamp(QuantizeCommand(value), -limit, limit);
+}
+
+}  // namespace
+
 void PidAxis::Reset() {
   integral_ = 0.0;
   previous_error_ = 0.0;
@@ -107,11 +119,11 @@ ServoCommand ServoController::Update(const ServoTarget &target, double time_seco
 
   errors_ = ComputeServoErrors(target, c.target_size);
   ServoCommand cmd;
-  cmd.yaw = QuantizeCommand(yaw_.Update(ApplyDeadBand(errors_.yaw, c.dead_band), dt, c.yaw));
-  cmd.pitch =
-      QuantizeCommand(pitch_.Update(ApplyDeadBand(errors_.pitch, c.dead_band), dt, c.pitch));
-  cmd.surge =
-      QuantizeCommand(surge_.Update(ApplyDeadBand(errors_.surge, c.dead_band), dt, c.surge));
+  cmd.yaw = QuantizeWithin(yaw_.Update(ApplyDeadBand(errors_.yaw, c.dead_band), dt, c.yaw), c.yaw);
+  cmd.pitch = QuantizeWithin(pitch_.Update(ApplyDeadBand(errors_.pitch, c.dead_band), dt, c.pitch),
+                             c.pitch);
+  cmd.surge = QuantizeWithin(surge_.Update(ApplyDeadBand(errors_.surge, c.dead_band), dt, c.surge),
+                             c.surge);
   cmd.valid = true;
   return cmd;
 }

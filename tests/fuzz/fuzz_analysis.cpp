@@ -207,10 +207,12 @@ void CheckTrack(const TrackOutput &o) {
     FUZZ_CHECK(o.id > 0);
 }
 
+// Commands are whole steps of kCommandStep (1e-4), which binary doubles hold only to ~1e-17.
 void CheckCommand(const ServoCommand &c, const ServoConfig &config) {
-  FUZZ_CHECK(std::fabs(c.yaw) <= config.yaw.max_output);
-  FUZZ_CHECK(std::fabs(c.pitch) <= config.pitch.max_output);
-  FUZZ_CHECK(std::fabs(c.surge) <= config.surge.max_output);
+  constexpr double kRounding = 1e-12;
+  FUZZ_CHECK(std::fabs(c.yaw) <= config.yaw.max_output + kRounding);
+  FUZZ_CHECK(std::fabs(c.pitch) <= config.pitch.max_output + kRounding);
+  FUZZ_CHECK(std::fabs(c.surge) <= config.surge.max_output + kRounding);
 }
 
 }  // namespace
