@@ -58,6 +58,8 @@ GaitDetector::GaitDetector(const CellGrid &grid, const GaitParams &params)
   power_.assign(bank_.bins(), 0.0);
   total_energy_.assign(cells_, 0.0);
   order_.reserve(cells_);
+  fit_residuals_.reserve(cells_);
+  fit_frequencies_.reserve(cells_);
 
   result_.score.assign(cells_, 0.0f);
   result_.energy.assign(cells_, 0.0f);
@@ -238,18 +240,29 @@ void GaitDetector::Analyse(const GaitSelection &selection) {
     result_.best_spectrum[k] = k == 0 ? 0.0 : 2.0 * std::sqrt(power_[k]) / sum_w;
   }
   SelectCandidates(selection);
-  for (GaitCandidate &cand : result_.candidates) {
-    cand.frequency = FitFrequency(grid_.index(cand.column, cand.row));
-    result_.frequency[grid_.index(cand.column, cand.row)] = static_cast<float>(cand.frequency);
-  }
+  FitCandidateFrequencies();
 }
 
-double GaitDetector::FitFrequency(int cell) {
+void GaitDetector::FitCandidateFrequencies() {
+  fit_residuals_.clear();
+  for (const GaitCandidate &cand : result_.candidates)
+    fit_residuals_.push_back(
+        &residuals_[static_cast<size_t>(grid_.index(cand.column, cand.row)) * window_]);
+  fit_frequencies_.resize(fit_residuals_.size());
+  FrequencySearch search;
+  search.sample_rate = result_.sample_rate;
+  search.min_hz = params_.min_frequency;
+  search.max_hz = params_.max_frequency;
   // A grid step of a fiftieth of the window's resolution, refined by a parabola.
-  const double step = 0.02 / params_.window_seconds;
-  return fit_.BestFrequency(&residuals_[static_cast<size_t>(cell) * window_], weights_.data(),
-                            basis_.data(), basis_count_, result_.sample_rate, params_.min_frequency,
-                            params_.max_frequency, step);
+  search.step_hz = 0.02 / params_.window_seconds;
+  fit_.BestFrequencies(fit_residuals_.data(), static_cast<int>(fit_residuals_.size()),
+                       weights_.data(), basis_.data(), basis_count_, search,
+                       fit_frequencies_.data());
+  for (size_t i = 0; i < result_.candidates.size(); ++i) {
+    GaitCandidate &cand = result_.candidates[i];
+    cand.frequency = fit_frequencies_[i];
+    result_.frequency[grid_.index(cand.column, cand.row)] = static_cast<float>(cand.frequency);
+  }
 }
 
 void GaitDetector::SelectCandidates(const GaitSelection &selection) {

@@ -77,7 +77,7 @@ class GaitDetector {
   double EffectiveSampleRate() const;
   void BuildBasis(const double *common);
   void SelectCandidates(const GaitSelection &selection);
-  double FitFrequency(int cell);
+  void FitCandidateFrequencies();
 
   CellGrid grid_;
   GaitParams params_;
@@ -99,6 +99,8 @@ class GaitDetector {
   std::vector<double> residuals_;  // per cell, the window after nuisance removal
   std::vector<double> power_, total_energy_;
   SinusoidFit fit_;
+  std::vector<const double *> fit_residuals_;  // the candidates' residuals, best first
+  std::vector<double> fit_frequencies_;
   GaitResult result_;
   std::vector<int> order_;
 };

@@ -3,6 +3,7 @@ core_tests = [
   'cell_grid',
   'cell_sampler',
   'spectral_peak',
+  'sinusoid_fit',
   'gait_detector',
   'kick_localizer',
   'frame_rate_estimator',
