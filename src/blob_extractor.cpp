@@ -18,28 +18,44 @@ const cv::Mat &BlobExtractor::Kernel(int size, cv::Mat *kernel, int *kernel_size
 void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const BlobParams &params,
                             std::vector<Blob> *blobs) {
   blobs->clear();
-  const cv::Mat *current = &mask;
+  cleaned_.create(mask.size(), CV_8UC1);
+  cleaned_.setTo(0);
+  // Only the box around the set pixels, widened by what the filters can reach, is cleaned up:
+  // beyond it the mask is empty and stays so (opening and closing neither create pixels far
+  // from set ones nor see past that margin), so the result equals a whole-frame pass.
+  const cv::Rect set = cv::boundingRect(mask);
+  if (set.empty())
+    return;
+  const int open = params.open_size > 1 ? params.open_size : 0;
+  const int close = params.close_size > 1 ? params.close_size : 0;
+  const int margin = 2 * (open + close) + 1;
+  const cv::Rect work =
+      cv::Rect(set.x - margin, set.y - margin, set.width + 2 * margin, set.height + 2 * margin) &
+      cv::Rect(0, 0, mask.cols, mask.rows);
+  // A copy of the region, so that the filters treat its edge as the frame's edge and never
+  // read the rest of the caller's mask.
+  mask(work).copyTo(region_);
   // Opening removes specks, closing fills pinholes; rectangles keep OpenCV on its fast
   // separable path.
-  if (params.open_size > 1) {
-    cv::morphologyEx(*current, cleaned_, cv::MORPH_OPEN,
-                     Kernel(params.open_size, &open_kernel_, &open_kernel_size_));
-    current = &cleaned_;
+  if (open) {
+    cv::morphologyEx(region_, scratch_, cv::MORPH_OPEN,
+                     Kernel(open, &open_kernel_, &open_kernel_size_));
+    std::swap(region_, scratch_);
   }
-  if (params.close_size > 1) {
-    cv::morphologyEx(*current, scratch_, cv::MORPH_CLOSE,
-                     Kernel(params.close_size, &close_kernel_, &close_kernel_size_));
-    std::swap(cleaned_, scratch_);
-    current = &cleaned_;
+  if (close) {
+    cv::morphologyEx(region_, scratch_, cv::MORPH_CLOSE,
+                     Kernel(close, &close_kernel_, &close_kernel_size_));
+    std::swap(region_, scratch_);
   }
-  if (current != &cleaned_)
-    mask.copyTo(cleaned_);
+  region_.copyTo(cleaned_(work));
 
   // OpenCV 4.6's labelling with stats costs ~7 ns per pixel whatever the content: label
-  // only the box around the set pixels (found with a fast SIMD scan), usually a small part.
-  const cv::Rect roi = cv::boundingRect(cleaned_);
+  // only the box around the set pixels, usually a small part.
+  cv::Rect roi = cv::boundingRect(region_);
   if (roi.empty())
     return;
+  roi.x += work.x;
+  roi.y += work.y;
   const int n =
       cv::connectedComponentsWithStats(cleaned_(roi), labels_, stats_, centroids_, 8, CV_32S);
   const double blocks = double(cleaned_.rows) * cleaned_.cols;

@@ -41,7 +41,7 @@ class BlobExtractor {
  private:
   const cv::Mat &Kernel(int size, cv::Mat *kernel, int *kernel_size);
 
-  cv::Mat cleaned_, scratch_, labels_, stats_, centroids_;
+  cv::Mat cleaned_, region_, scratch_, labels_, stats_, centroids_;
   cv::Mat open_kernel_, close_kernel_;
   int open_kernel_size_ = 0, close_kernel_size_ = 0;
   std::vector<int> order_;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "pixel_loops.h"
+
 namespace divertrack {
 
 namespace {
@@ -59,7 +61,7 @@ CellSampler::CellSampler(const CellGrid &grid, double sigma_fraction) : grid_(gr
   accumulators_.resize(grid_.size());
 }
 
-void CellSampler::Sample(const LumaSource &src, float *means) {
+DIVERTRACK_PIXEL_LOOP void CellSampler::Sample(const LumaSource &src, float *means) {
   if (grid_.empty())
     return;
   std::fill(accumulators_.begin(), accumulators_.end(), 0.0);

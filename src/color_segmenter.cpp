@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pixel_loops.h"
+
 namespace divertrack {
 
 namespace {
@@ -17,21 +19,26 @@ inline int TableIndex(int y, int cb, int cr) {
          ((cb >> kCShift) << ColorSegmenter::kCBits) | (cr >> kCShift);
 }
 
-// One row of blocks of a 4:2:0 frame. UV_STEP as a template argument lets the compiler
-// drop the multiply for I420 and NV12 alike.
+// One row of blocks of a 4:2:0 frame, in two passes: the table indices first (a loop without
+// memory dependences, which vectorises), then the look-ups (a gather the compiler cannot
+// vectorise, kept to one load and one store a block). UV_STEP as a template argument lets the
+// compiler drop the multiply for I420 and NV12 alike.
 template <int UV_STEP>
-void ClassifyYuvRow(const uint8_t *y0, const uint8_t *y1, const uint8_t *u, const uint8_t *v,
-                    int width, const uint8_t *table, uint8_t *out) {
+DIVERTRACK_PIXEL_LOOP void ClassifyYuvRow(const uint8_t *y0, const uint8_t *y1, const uint8_t *u,
+                                          const uint8_t *v, int width, const uint8_t *table,
+                                          uint32_t *indices, uint8_t *out) {
   const int full = width / 2;
   for (int bx = 0; bx < full; ++bx) {
     const int x = 2 * bx;
-    const int sum = y0[x] + y0[x + 1] + y1[x] + y1[x + 1];
+    const uint32_t sum = y0[x] + y0[x + 1] + y1[x] + y1[x + 1];
     // (sum + 2) >> 2 is the block's mean luma; the table wants its top kYBits.
-    const int yq = (sum + 2) >> (2 + kYShift);
-    out[bx] = table[(yq << (2 * ColorSegmenter::kCBits)) |
-                    ((u[bx * UV_STEP] >> kCShift) << ColorSegmenter::kCBits) |
-                    (v[bx * UV_STEP] >> kCShift)];
+    const uint32_t yq = (sum + 2) >> (2 + kYShift);
+    indices[bx] = (yq << (2 * ColorSegmenter::kCBits)) |
+                  ((uint32_t{u[bx * UV_STEP]} >> kCShift) << ColorSegmenter::kCBits) |
+                  (uint32_t{v[bx * UV_STEP]} >> kCShift);
   }
+  for (int bx = 0; bx < full; ++bx)
+    out[bx] = table[indices[bx]];
   if (width & 1) {
     const int x = width - 1;
     const int yy = (y0[x] + y1[x] + 1) >> 1;
@@ -77,6 +84,7 @@ void ColorSegmenter::Configure(int width, int height) {
   height_ = height;
   mask_.create(BlockRows(height), BlockColumns(width), CV_8UC1);
   mask_.setTo(0);
+  row_indices_.resize(BlockColumns(width));
 }
 
 void ColorSegmenter::Reset() {
@@ -141,6 +149,7 @@ void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box) {
   if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same)
     BuildTable(enc, box);
   const uint8_t *table = table_.data();
+  uint32_t *indices = row_indices_.data();
   const int rows = mask_.rows;
   for (int by = 0; by < rows; ++by) {
     const int y0 = 2 * by, y1 = std::min(y0 + 1, src.height - 1);
@@ -149,9 +158,9 @@ void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box) {
       const uint8_t *l0 = src.y + y0 * src.y_stride, *l1 = src.y + y1 * src.y_stride;
       const uint8_t *u = src.u + by * src.u_stride, *v = src.v + by * src.v_stride;
       if (src.uv_step == 1)
-        ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, out);
+        ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, indices, out);
       else if (src.uv_step == 2)
-        ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, out);
+        ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, indices, out);
       else {
         for (int bx = 0; bx < mask_.cols; ++bx) {
           int m[3];

@@ -53,6 +53,7 @@ class ColorSegmenter {
 
   int width_ = 0, height_ = 0;
   cv::Mat mask_;
+  std::vector<uint32_t> row_indices_;  // one row of blocks' table indices
   ChannelGains gains_;
   bool have_gains_ = false;
   std::vector<uint8_t> table_;

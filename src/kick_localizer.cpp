@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pixel_loops.h"
+
 namespace divertrack {
 
 KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height,
@@ -32,7 +34,7 @@ void KickLocalizer::Reset() {
   write_ = 0;
 }
 
-void KickLocalizer::Push(const LumaSource &frame) {
+DIVERTRACK_PIXEL_LOOP void KickLocalizer::Push(const LumaSource &frame) {
   if (empty() || frame.width != frame_width_ || frame.height != frame_height_)
     return;
   // The tiles cover columns_ * tile_width_ pixels, centred; the rest of the frame is a margin.

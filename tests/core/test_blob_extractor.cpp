@@ -1,6 +1,10 @@
 // Blobs from rendered underwater frames: boxes, areas, filtering, ranking, colours.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include <random>
+
 #include "blob_extractor.h"
 #include "color_segmenter.h"
 #include "scene_source.h"
@@ -161,4 +165,43 @@ TEST(BlobExtractor, StridedOddFrame) {
   ExpectBoxNear(blobs[0], s.boxes[0]);
   EXPECT_LE(blobs[0].x + blobs[0].width, 333);
   EXPECT_LE(blobs[0].y + blobs[0].height, 211);
+}
+
+TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
+  // Specks, pinholed blobs and blobs on the frame's edges, in one corner or spread out: the
+  // clean-up restricted to the set pixels' box must give the whole-frame result.
+  std::mt19937 rng(9);
+  const int w = 180, h = 120;
+  SceneFrame frame(RenderWaterScene(2 * w, 2 * h, {}), SceneFormat::kI420);
+  for (int trial = 0; trial < 40; ++trial) {
+    cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
+    const int spread = trial % 2 ? w : 30;
+    std::uniform_int_distribution<int> x(0, spread - 1), y(0, std::min(h, spread) - 1);
+    for (int k = 0; k < 4; ++k)
+      cv::ellipse(mask, cv::Point(x(rng), y(rng)), cv::Size(2 + x(rng) % 12, 2 + y(rng) % 8), 0, 0,
+                  360, 255, cv::FILLED);
+    for (int k = 0; k < 30; ++k)
+      mask.at<uint8_t>(y(rng), x(rng)) ^= 255;  // specks and pinholes
+    if (trial % 5 == 0)
+      mask.row(h - 1).colRange(w / 2, w).setTo(255);
+    for (int open : {0, 2, 3, 5})
+      for (int close : {0, 3, 4}) {
+        BlobParams params;
+        params.open_size = open;
+        params.close_size = close;
+        BlobExtractor ex;
+        std::vector<Blob> blobs;
+        ex.Extract(mask, frame.source(), params, &blobs);
+        cv::Mat expected = mask.clone();
+        if (open > 1)
+          cv::morphologyEx(expected, expected, cv::MORPH_OPEN,
+                           cv::getStructuringElement(cv::MORPH_RECT, cv::Size(open, open)));
+        if (close > 1)
+          cv::morphologyEx(expected, expected, cv::MORPH_CLOSE,
+                           cv::getStructuringElement(cv::MORPH_RECT, cv::Size(close, close)));
+        ASSERT_EQ(ex.cleaned().size(), expected.size());
+        EXPECT_EQ(cv::countNonZero(ex.cleaned() != expected), 0)
+            << "trial " << trial << " open " << open << " close " << close;
+      }
+  }
 }
