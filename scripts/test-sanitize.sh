@@ -5,7 +5,8 @@
 #
 # Left out: `eval` (17 runs of 1800 frames each, the slowest suite uninstrumented; ASan's
 # slowdown would take it past CI's budget, and it drives the same code as the pipeline, sizes
-# and fuzz tests, which run here), `soak` (its resident-memory check would measure ASan's
+# and fuzz tests, which run here), `realdata` (a sweep of settings over vtest.avi: 457 s
+# instrumented, over the same code paths as the fuzz tests' arbitrary frames), `soak` (its resident-memory check would measure ASan's
 # quarantine, not us; the plain run has it, and LeakSanitizer checks every other test at exit)
 # and `interpreted` (tests driven by Python or Node, the install and devenv checks: the
 # preloaded runtime would report the interpreters' and system tools' own allocations).
@@ -24,5 +25,6 @@ export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizer/lsan.supp:print_suppressions=0"
 
 meson test -C "$build_dir" --print-errorlogs --num-processes "${JOBS:-$(nproc)}" \
-  --no-suite eval --no-suite soak --no-suite interpreted --timeout-multiplier 4 "$@"
+  --no-suite eval --no-suite realdata --no-suite soak --no-suite interpreted \
+  --timeout-multiplier 4 "$@"
 finish_tests $? "$build_dir/meson-logs/testlog.json"
