@@ -54,7 +54,8 @@ else
 endif
 
 # Bad input through whole pipelines (caps, property values, timestamps, rate 0/1,
-# renegotiation, a flushing seek, properties changed from another thread while PLAYING).
+# renegotiation, a flushing seek, truncated and corrupt files, properties changed from another
+# thread while PLAYING).
 bad_input_exe = executable('test_bad_input', 'test_bad_input.cpp',
   dependencies : [gst_check_dep, gst_video_dep, gstdivertrack_dep])
 test('bad-input', bad_input_exe, suite : 'pipeline',

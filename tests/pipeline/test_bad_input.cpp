@@ -1,8 +1,9 @@
 // Bad input through whole pipelines: caps the elements cannot take, out-of-range property
 // values, buffers without timestamps or with timestamps going backwards or jumping, a
 // framerate of 0/1, resolution and format changes mid-stream, a flushing seek in the middle
-// of a file, and properties changed from another thread while PLAYING. Each asserts the
-// outcome: a clear error, a warning and the last valid value, or results that stay right.
+// of a file, truncated and corrupt files, and properties changed from another thread while PLAYING.
+// Each asserts the outcome: a clear error, a warning and the last valid value, or results that stay
+// right.
 #include <glib/gstdio.h>
 #include <gst/check/gstcheck.h>
 #include <gst/video/video.h>
@@ -253,6 +254,15 @@ std::vector<std::string> AssertJsonLines(const std::string &path, size_t buffers
   g_free(out);
   g_free(err);
   return lines;
+}
+
+// The "pts" of a JSON line (ns), or -1 when it is null or missing.
+gint64 LinePts(const std::string &line) {
+  const std::string key = "\"pts\": ";
+  const size_t at = line.find(key);
+  if (at == std::string::npos || line.compare(at + key.size(), 4, "null") == 0)
+    return -1;
+  return g_ascii_strtoll(line.c_str() + at + key.size(), nullptr, 10);
 }
 
 }  // namespace
@@ -528,6 +538,85 @@ GST_START_TEST(test_resolution_and_format_change_mid_stream) {
 }
 GST_END_TEST;
 
+// A WebM file cut short or with a stretch of garbage in the middle, through decodebin and the
+// whole chain into divercontrolsink: the pipeline ends by itself (at EOS or with an error
+// message, never a crash or a hang) and the JSON lines written up to then are whole: each
+// parses, and they are the buffers that reached the sink, in order.
+GST_START_TEST(test_truncated_and_corrupt_files_end_cleanly) {
+  const int frames = 150;
+  const std::string file = TempPath("bad-input-damaged.webm");
+  GstElement *writer = Launch(Scene(frames) +
+                              " ! vp8enc deadline=1 keyframe-max-dist=30 ! webmmux ! filesink "
+                              "location=" +
+                              file);
+  PlayToEos(writer);
+  gst_object_unref(writer);
+  gchar *contents = nullptr;
+  gsize size = 0;
+  fail_unless(g_file_get_contents(file.c_str(), &contents, &size, nullptr));
+  fail_unless(size > 20000, "the encoded file is only %" G_GSIZE_FORMAT " bytes", size);
+
+  struct Damage {
+    const char *name;
+    std::string bytes;
+    const char *before_chain;  // elements between the decoder and the chain
+    bool must_error;
+  };
+  std::string corrupt(contents, size);
+  // Deterministic garbage over a tenth of the file, from 40 % in: frame data and cluster
+  // headers alike.
+  guint32 x = 12345;
+  for (gsize i = size * 4 / 10; i < size / 2; ++i) {
+    x = x * 1664525u + 1013904223u;
+    corrupt[i] = char(x >> 24);
+  }
+  // GStreamer's demuxers end damaged files at EOS; an element failing upstream of the chain
+  // (identity error-after) is the error path.
+  const Damage damages[] = {
+      {"truncated", std::string(contents, size / 2), "", false},
+      {"corrupt", corrupt, "", false},
+      {"failing", std::string(contents, size), "identity error-after=50 ! ", true}};
+  g_free(contents);
+
+  for (const Damage &d : damages) {
+    const std::string damaged = TempPath((std::string("bad-input-") + d.name + ".webm").c_str());
+    const std::string track = TempPath((std::string("bad-input-") + d.name + ".jsonl").c_str());
+    fail_unless(g_file_set_contents(damaged.c_str(), d.bytes.data(), d.bytes.size(), nullptr));
+    GstElement *pipeline = Launch(
+        "filesrc location=" + damaged + " ! decodebin ! videoconvert ! video/x-raw,format=I420 ! " +
+        d.before_chain + kChain + " ! divercontrolsink sync=false location=" + track);
+    Tap tap;
+    AddTap(pipeline, "tap", &tap);
+    // Play() fails the test when neither EOS nor an error came within 120 s.
+    GstMessage *error = Play(pipeline);
+    fail_unless(!d.must_error || error != nullptr, "%s: no error message", d.name);
+    if (error)
+      g_printerr("%s file: %s\n", d.name, TakeErrorText(error).c_str());
+    gst_object_unref(pipeline);
+
+    // Frames before the damage were analysed.
+    fail_unless(tap.records.size() >= 30, "%s: only %zu buffers", d.name, tap.records.size());
+    fail_unless(tap.records.size() <= size_t(frames), "%s: %zu buffers", d.name,
+                tap.records.size());
+    std::vector<std::string> lines = ReadLines(track);
+    lines.erase(std::remove_if(lines.begin(), lines.end(), IsFailsafeTimeoutLine), lines.end());
+    // Every tapped buffer has its line, but the last one may have been on its way into the
+    // sink when the error stopped the pipeline (the tap and the sink are not one step).
+    fail_unless(lines.size() == tap.records.size() || lines.size() + 1 == tap.records.size(),
+                "%s: %zu lines for %zu buffers", d.name, lines.size(), tap.records.size());
+    for (size_t i = 0; i < lines.size(); ++i)
+      fail_unless(LinePts(lines[i]) == gint64(tap.records[i].pts),
+                  "%s: line %zu has pts %" G_GINT64_FORMAT ", buffer %zu had %" GST_TIME_FORMAT,
+                  d.name, i, LinePts(lines[i]), i, GST_TIME_ARGS(tap.records[i].pts));
+    AssertJsonLines(track, lines.size());
+    g_printerr("%s: %zu buffers, %zu lines\n", d.name, tap.records.size(), lines.size());
+    g_unlink(damaged.c_str());
+    g_unlink(track.c_str());
+  }
+  g_unlink(file.c_str());
+}
+GST_END_TEST;
+
 // A flushing seek in the middle of a file: the chain restarts from the new position as a
 // fresh one does (the same results as a run that seeks before any frame), and keeps
 // tracking the diver.
@@ -711,6 +800,7 @@ static Suite *bad_input_suite(void) {
   tcase_add_test(tc, test_framerate_zero_through_the_chain);
   tcase_add_test(tc, test_resolution_and_format_change_mid_stream);
   tcase_add_test(tc, test_flushing_seek_in_the_middle_of_a_file);
+  tcase_add_test(tc, test_truncated_and_corrupt_files_end_cleanly);
   tcase_add_test(tc, test_property_changes_from_another_thread_while_playing);
   return s;
 }
