@@ -16,8 +16,11 @@ cd "$(dirname "$0")/.."
 build_dir="${BUILD_DIR:-build-asan}"
 root="$(pwd)"
 
+# Without introspection: g-ir-scanner runs an instrumented dump program at build time, and
+# LeakSanitizer fails it on GLib's type-system allocations. The typelib's tests are in suite
+# `interpreted`, which this run leaves out anyway.
 build_for_tests "$build_dir" -Db_sanitize=address,undefined -Db_lundef=false \
-  -Dbenchmarks=disabled
+  -Dbenchmarks=disabled -Dintrospection=disabled
 
 # fast_unwind_on_malloc=0: full allocation stacks, which tests/sanitizer/lsan.supp needs.
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
