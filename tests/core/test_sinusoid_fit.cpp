@@ -15,6 +15,19 @@ struct Window {
   int basis_count = 0;
 };
 
+// The residual of x against the basis.
+std::vector<double> Residual(std::vector<double> x, const Window &win) {
+  const int n = static_cast<int>(x.size());
+  for (int j = 0; j < win.basis_count; ++j) {
+    double dot = 0.0;
+    for (int k = 0; k < n; ++k)
+      dot += win.weights[k] * x[k] * win.basis[j * n + k];
+    for (int k = 0; k < n; ++k)
+      x[k] -= dot * win.basis[j * n + k];
+  }
+  return x;
+}
+
 // Causal exponential weights and, by weighted Gram-Schmidt, the detector's nuisance
 // regressors: constant, linear drift and (when `shared`) an arbitrary shared signal.
 Window MakeWindow(int n, double tau, std::mt19937 &rng, bool shared = true) {
@@ -30,14 +43,8 @@ Window MakeWindow(int n, double tau, std::mt19937 &rng, bool shared = true) {
     if (shared)
       raw[2][k] = noise(rng);
   }
-  for (auto q : raw) {
-    for (int j = 0; j < win.basis_count; ++j) {
-      double dot = 0.0;
-      for (int k = 0; k < n; ++k)
-        dot += win.weights[k] * q[k] * win.basis[j * n + k];
-      for (int k = 0; k < n; ++k)
-        q[k] -= dot * win.basis[j * n + k];
-    }
+  for (const auto &regressor : raw) {
+    const std::vector<double> q = Residual(regressor, win);
     double norm = 0.0;
     for (int k = 0; k < n; ++k)
       norm += win.weights[k] * q[k] * q[k];
@@ -46,19 +53,6 @@ Window MakeWindow(int n, double tau, std::mt19937 &rng, bool shared = true) {
     ++win.basis_count;
   }
   return win;
-}
-
-// The residual of x against the basis.
-std::vector<double> Residual(std::vector<double> x, const Window &win) {
-  const int n = static_cast<int>(x.size());
-  for (int j = 0; j < win.basis_count; ++j) {
-    double dot = 0.0;
-    for (int k = 0; k < n; ++k)
-      dot += win.weights[k] * x[k] * win.basis[j * n + k];
-    for (int k = 0; k < n; ++k)
-      x[k] -= dot * win.basis[j * n + k];
-  }
-  return x;
 }
 
 // The textbook fit, written out independently: at each trial frequency, project the sampled
