@@ -18,7 +18,11 @@ const cv::Mat &BlobExtractor::Kernel(int size, cv::Mat *kernel, int *kernel_size
 void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const BlobParams &params,
                             std::vector<Blob> *blobs) {
   blobs->clear();
-  cleaned_.create(mask.size(), CV_8UC1);
+  // Frame-sized buffers, allocated when the frame size changes; each frame works in views of
+  // their top-left corner, so a box that changes size from frame to frame allocates nothing.
+  for (cv::Mat *m : {&cleaned_, &region_, &scratch_})
+    m->create(mask.size(), CV_8UC1);
+  labels_.create(mask.size(), CV_32S);
   cleaned_.setTo(0);
   // Only the box around the set pixels, widened by what the filters can reach, is cleaned up:
   // beyond it the mask is empty and stays so (opening and closing neither create pixels far
@@ -32,32 +36,37 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const B
   const cv::Rect work =
       cv::Rect(set.x - margin, set.y - margin, set.width + 2 * margin, set.height + 2 * margin) &
       cv::Rect(0, 0, mask.cols, mask.rows);
-  // A copy of the region, so that the filters treat its edge as the frame's edge and never
-  // read the rest of the caller's mask.
-  mask(work).copyTo(region_);
+  const cv::Rect corner(0, 0, work.width, work.height);
+  cv::Mat region = region_(corner), scratch = scratch_(corner);
+  mask(work).copyTo(region);
   // Opening removes specks, closing fills pinholes; rectangles keep OpenCV on its fast
-  // separable path.
+  // separable path. BORDER_ISOLATED: the filters treat the view's edge as the frame's edge
+  // and never read the buffer around it.
+  const int border = cv::BORDER_CONSTANT | cv::BORDER_ISOLATED;
   if (open) {
-    cv::morphologyEx(region_, scratch_, cv::MORPH_OPEN,
-                     Kernel(open, &open_kernel_, &open_kernel_size_));
-    std::swap(region_, scratch_);
+    cv::morphologyEx(region, scratch, cv::MORPH_OPEN,
+                     Kernel(open, &open_kernel_, &open_kernel_size_), cv::Point(-1, -1), 1, border,
+                     cv::morphologyDefaultBorderValue());
+    std::swap(region, scratch);
   }
   if (close) {
-    cv::morphologyEx(region_, scratch_, cv::MORPH_CLOSE,
-                     Kernel(close, &close_kernel_, &close_kernel_size_));
-    std::swap(region_, scratch_);
+    cv::morphologyEx(region, scratch, cv::MORPH_CLOSE,
+                     Kernel(close, &close_kernel_, &close_kernel_size_), cv::Point(-1, -1), 1,
+                     border, cv::morphologyDefaultBorderValue());
+    std::swap(region, scratch);
   }
-  region_.copyTo(cleaned_(work));
+  region.copyTo(cleaned_(work));
 
   // OpenCV 4.6's labelling with stats costs ~7 ns per pixel whatever the content: label
   // only the box around the set pixels, usually a small part.
-  cv::Rect roi = cv::boundingRect(region_);
+  cv::Rect roi = cv::boundingRect(region);
   if (roi.empty())
     return;
   roi.x += work.x;
   roi.y += work.y;
+  cv::Mat labels = labels_(cv::Rect(0, 0, roi.width, roi.height));
   const int n =
-      cv::connectedComponentsWithStats(cleaned_(roi), labels_, stats_, centroids_, 8, CV_32S);
+      cv::connectedComponentsWithStats(cleaned_(roi), labels, stats_, centroids_, 8, CV_32S);
   const double blocks = double(cleaned_.rows) * cleaned_.cols;
   order_.clear();
   for (int i = 1; i < n; ++i) {
@@ -96,7 +105,7 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const B
     // affine), visiting only the blob's box.
     int64_t sum[3] = {0, 0, 0};
     for (int y = by; y < by + bh; ++y) {
-      const int *lab = labels_.ptr<int>(y - roi.y);  // labels are relative to the roi
+      const int *lab = labels.ptr<int>(y - roi.y);  // labels are relative to the roi
       for (int x = bx; x < bx + bw; ++x) {
         if (lab[x - roi.x] != i)
           continue;

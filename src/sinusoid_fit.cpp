@@ -7,8 +7,6 @@ namespace divertrack {
 
 namespace {
 
-constexpr int kMaxBasis = 8;
-
 double Dot(const double *a, const double *b, int n) {
   double sum = 0.0;
   for (int k = 0; k < n; ++k)
@@ -77,7 +75,7 @@ void SinusoidFit::FitPass(const double *const *residuals, int count, const doubl
   const double fs = search.sample_rate;
   const double min_hz = search.min_hz;
   const double max_hz = std::min(search.max_hz, 0.5 * fs * 0.98);
-  basis_count = std::clamp(basis_count, 0, kMaxBasis);
+  basis_count = std::max(basis_count, 0);
   if (window_ == 0 || count <= 0 || !(fs > 0.0) || !(max_hz > min_hz) || !(search.step_hz > 0.0))
     return;
   const int n = window_;

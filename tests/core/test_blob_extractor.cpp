@@ -3,6 +3,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <array>
 #include <random>
 
 #include "blob_extractor.h"
@@ -169,10 +171,13 @@ TEST(BlobExtractor, StridedOddFrame) {
 
 TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
   // Specks, pinholed blobs and blobs on the frame's edges, in one corner or spread out: the
-  // clean-up restricted to the set pixels' box must give the whole-frame result.
+  // clean-up restricted to the set pixels' box must give the whole-frame result, and so must
+  // the blobs labelled in it. One extractor for every mask, as an element uses it: its
+  // buffers hold the previous frames' pixels around the box.
   std::mt19937 rng(9);
   const int w = 180, h = 120;
   SceneFrame frame(RenderWaterScene(2 * w, 2 * h, {}), SceneFormat::kI420);
+  BlobExtractor ex;
   for (int trial = 0; trial < 40; ++trial) {
     cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
     const int spread = trial % 2 ? w : 30;
@@ -189,7 +194,6 @@ TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
         BlobParams params;
         params.open_size = open;
         params.close_size = close;
-        BlobExtractor ex;
         std::vector<Blob> blobs;
         ex.Extract(mask, frame.source(), params, &blobs);
         cv::Mat expected = mask.clone();
@@ -202,6 +206,25 @@ TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
         ASSERT_EQ(ex.cleaned().size(), expected.size());
         EXPECT_EQ(cv::countNonZero(ex.cleaned() != expected), 0)
             << "trial " << trial << " open " << open << " close " << close;
+        // The blobs' boxes: the whole frame's components that pass the size and fill tests.
+        cv::Mat labels, stats, centroids;
+        const int n = cv::connectedComponentsWithStats(expected, labels, stats, centroids, 8);
+        std::vector<std::array<int, 4>> want, got;
+        for (int i = 1; i < n; ++i) {
+          const int *st = stats.ptr<int>(i);
+          const double area = st[cv::CC_STAT_AREA];
+          if (area >= params.min_area * w * h && area <= params.max_area * w * h &&
+              area >= params.min_fill * st[cv::CC_STAT_WIDTH] * st[cv::CC_STAT_HEIGHT])
+            want.push_back({2 * st[cv::CC_STAT_LEFT], 2 * st[cv::CC_STAT_TOP],
+                            2 * st[cv::CC_STAT_WIDTH], 2 * st[cv::CC_STAT_HEIGHT]});
+        }
+        for (const Blob &b : blobs)
+          got.push_back({b.x, b.y, b.width, b.height});
+        std::sort(want.begin(), want.end());
+        std::sort(got.begin(), got.end());
+        if (want.size() <= size_t(params.max_blobs)) {
+          EXPECT_EQ(got, want) << "trial " << trial << " open " << open << " close " << close;
+        }
       }
   }
 }
