@@ -14,8 +14,9 @@ eval_out = meson.current_build_dir() / 'results'
 # measured and reported; a miss does not fail the suite, meeting the target does, so an entry
 # must go as soon as the shortfall is fixed. Measured on seed 1 (docs/accuracy.md):
 #   lateral: colour never sees side-on fins at 5 m (yellow is washed to a pale green), so fused
-#            never starts (no outputs); for gait alone the faint side-on kick of thin fins loses
-#            to the diver's own body sweeping across the cells and to passing fish.
+#            never starts (no outputs); for gait alone the side-on kick hardly changes a cell's
+#            mean and the diver leaves fine fixed tiles within a kick (docs/lateral.md, with
+#            the kick_probe measurements of moving tiles).
 eval_known_misses = {
   'lateral' : ['fused', 'gait-only'],
 }
@@ -23,6 +24,9 @@ eval_known_misses = {
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],
   include_directories : test_common_inc)
+
+# A research probe for the side-on diver (docs/lateral.md): built, not run by the suite.
+kick_probe = executable('kick_probe', 'kick_probe.cpp', dependencies : [divertrack_core_dep])
 
 eval_env = gst_test_env_vars + {
   'GST_DEBUG' : '*:1,divertestsrc:2,fouriergait:2,colorblob:2,diverfuse:2'}

@@ -1,0 +1,306 @@
+// kick_probe: a research probe for the side-on (lateral) diver, docs/lateral.md. Not a test and
+// not a tracker: it asks how well *any* detector built on moving fine tiles could do, so that
+// the next detector is designed from measurements rather than guesses.
+//
+//   kick_probe [--scenario S] [--seed K] [--frames N] [--window-seconds W] [--tile WxH]
+//              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
+//              [--step N]
+//
+// Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
+// seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
+// half a tile apart) along every horizontal speed hypothesis (N speeds evenly spaced in
+// [-V, V] px/s): the tile's mean over the window, sampled along the path it would take if it
+// moved with the diver, detrended, fitted with a sinusoid at each probe frequency (0.1 Hz apart
+// up to 2.8 Hz). With --normalise cfar each fitted power is divided by the median power of all
+// tiles and speeds at that frequency (a constant-false-alarm normalisation: most of the frame
+// is water). The best (tile, speed, frequency) is the probe's detection; it prints how often
+// its centre lies in the truth diver box and in the truth fins box on visible, kicking frames.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "dive_scene.h"
+#include "pixel_output.h"
+#include "scene_config.h"
+
+namespace {
+
+using divertrack::DiveScene;
+using divertrack::ImageOut;
+using divertrack::PixelFormat;
+using divertrack::Scenario;
+using divertrack::SceneBox;
+using divertrack::SceneConfig;
+using divertrack::SceneTruth;
+
+constexpr int kWidth = 720, kHeight = 480, kFpsN = 30000, kFpsD = 1001;
+constexpr int kBlock = 4;  // pixels per block side
+constexpr double kMaxProbeFrequency = 2.8, kProbeStep = 0.1;
+
+struct Options {
+  std::string scenario = "lateral";
+  uint32_t seed = 1;
+  int frames = 900;
+  double window_seconds = 2.0;
+  int tile_width = 32, tile_height = 24;
+  double max_speed = 100.0;
+  int speeds = 5;
+  bool cfar = true;
+  double min_frequency = 0.8;
+  int step = 3;
+};
+
+bool Inside(const SceneBox &b, double x, double y) {
+  return x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height;
+}
+
+bool ParseScenario(const std::string &name, Scenario *out) {
+  for (int s = 0; s <= static_cast<int>(Scenario::kEmpty); ++s)
+    if (name == divertrack::ScenarioName(static_cast<Scenario>(s))) {
+      *out = static_cast<Scenario>(s);
+      return true;
+    }
+  return false;
+}
+
+// Integral images of the block means of the last `window` frames, oldest overwritten.
+class BlockHistory {
+ public:
+  BlockHistory(int columns, int rows, int window)
+      : columns_(columns),
+        rows_(rows),
+        window_(window),
+        sums_(static_cast<size_t>(window) * (columns + 1) * (rows + 1), 0.0),
+        means_(static_cast<size_t>(columns) * rows) {}
+
+  void Push(const uint8_t *gray, int stride, int64_t frame) {
+    std::fill(means_.begin(), means_.end(), 0.0);
+    for (int y = 0; y < rows_ * kBlock; ++y) {
+      const uint8_t *row = gray + static_cast<size_t>(y) * stride;
+      double *out = &means_[static_cast<size_t>(y / kBlock) * columns_];
+      for (int x = 0; x < columns_ * kBlock; ++x)
+        out[x / kBlock] += row[x];
+    }
+    double *integral = Slot(frame);
+    const int pitch = columns_ + 1;
+    for (int x = 0; x <= columns_; ++x)
+      integral[x] = 0.0;
+    for (int y = 1; y <= rows_; ++y) {
+      double run = 0.0;
+      integral[y * pitch] = 0.0;
+      for (int x = 1; x <= columns_; ++x) {
+        run += means_[static_cast<size_t>(y - 1) * columns_ + x - 1] / (kBlock * kBlock);
+        integral[y * pitch + x] = integral[(y - 1) * pitch + x] + run;
+      }
+    }
+  }
+  // Mean of blocks [x, x + w) x [y, y + h) of frame `frame` (still in the window).
+  double Mean(int64_t frame, int x, int y, int w, int h) const {
+    const double *s = Slot(frame);
+    const int pitch = columns_ + 1;
+    return (s[(y + h) * pitch + x + w] - s[y * pitch + x + w] - s[(y + h) * pitch + x] +
+            s[y * pitch + x]) /
+           (w * h);
+  }
+
+ private:
+  double *Slot(int64_t frame) {
+    return &sums_[static_cast<size_t>(frame % window_) * (columns_ + 1) * (rows_ + 1)];
+  }
+  const double *Slot(int64_t frame) const {
+    return &sums_[static_cast<size_t>(frame % window_) * (columns_ + 1) * (rows_ + 1)];
+  }
+  int columns_, rows_, window_;
+  std::vector<double> sums_, means_;
+};
+
+int Run(const Options &o, Scenario scenario) {
+  SceneConfig config;
+  config.seed = o.seed;
+  divertrack::ApplyScenario(scenario, &config);
+  DiveScene scene;
+  scene.Configure(config, kWidth, kHeight, kFpsN, kFpsD);
+  const double fps = static_cast<double>(kFpsN) / kFpsD;
+  const int window = std::max(8, static_cast<int>(std::lround(o.window_seconds * fps)));
+  const int columns = kWidth / kBlock, rows = kHeight / kBlock;
+  const int tw = std::max(2, o.tile_width / kBlock), th = std::max(2, o.tile_height / kBlock);
+  const int sx = std::max(1, tw / 2), sy = std::max(1, th / 2);
+  const int tile_columns = (columns - tw) / sx + 1, tile_rows = (rows - th) / sy + 1;
+
+  std::vector<double> frequencies;
+  for (double f = o.min_frequency; f <= kMaxProbeFrequency + 1e-9; f += kProbeStep)
+    frequencies.push_back(f);
+  const int nf = static_cast<int>(frequencies.size());
+  // Per frequency, the window's cosine and sine and their squared norms.
+  std::vector<double> cosines(static_cast<size_t>(nf) * window),
+      sines(static_cast<size_t>(nf) * window), norms(2 * nf, 0.0);
+  for (int k = 0; k < nf; ++k)
+    for (int i = 0; i < window; ++i) {
+      const double phase = 2.0 * M_PI * frequencies[k] * i / fps;
+      cosines[k * window + i] = std::cos(phase);
+      sines[k * window + i] = std::sin(phase);
+      norms[2 * k] += std::cos(phase) * std::cos(phase);
+      norms[2 * k + 1] += std::sin(phase) * std::sin(phase);
+    }
+  std::vector<double> speeds;
+  for (int v = 0; v < o.speeds; ++v)
+    speeds.push_back(o.speeds > 1 ? -o.max_speed + 2.0 * o.max_speed * v / (o.speeds - 1) : 0.0);
+
+  BlockHistory history(columns, rows, window);
+  std::vector<uint8_t> gray(static_cast<size_t>(kWidth) * kHeight);
+  ImageOut out;
+  out.format = PixelFormat::kGray8;
+  out.width = kWidth;
+  out.height = kHeight;
+  out.data[0] = gray.data();
+  out.stride[0] = kWidth;
+
+  struct Hypothesis {
+    int speed, column, row;
+  };
+  std::vector<Hypothesis> hypotheses;
+  std::vector<double> power, median(nf), scratch, signal(window);
+  int kicking = 0, hits = 0, fin_hits = 0, speed_hits = 0;
+  double previous_cx = NAN;
+  for (int64_t f = 0; f < o.frames; ++f) {
+    const SceneTruth truth = scene.Render(f, out);
+    history.Push(gray.data(), kWidth, f);
+    // The truth diver's horizontal speed, for the "right speed" rate (box centre, 1 frame).
+    const double truth_cx = truth.diver.x + truth.diver.width / 2.0;
+    const double truth_speed = (truth_cx - previous_cx) * fps;
+    previous_cx = truth.visible ? truth_cx : NAN;
+    if (f < window - 1 || f % o.step != 0 || !truth.visible || !truth.kicking)
+      continue;
+
+    hypotheses.clear();
+    power.clear();
+    for (int v = 0; v < o.speeds; ++v)
+      for (int r = 0; r < tile_rows; ++r)
+        for (int c = 0; c < tile_columns; ++c) {
+          bool inside = true;
+          for (int age = 0; age < window && inside; ++age) {
+            const int x = c * sx - static_cast<int>(std::lround(speeds[v] * age / fps / kBlock));
+            inside = x >= 0 && x + tw <= columns;
+            if (inside)
+              signal[window - 1 - age] = history.Mean(f - age, x, r * sy, tw, th);
+          }
+          if (!inside)
+            continue;
+          // Remove the mean and the linear drift (a body edge or a slow light change).
+          const double mid = (window - 1) / 2.0;
+          double sum = 0.0, slope_num = 0.0, slope_den = 0.0;
+          for (int i = 0; i < window; ++i) {
+            sum += signal[i];
+            slope_num += (i - mid) * signal[i];
+            slope_den += (i - mid) * (i - mid);
+          }
+          const double mean = sum / window, slope = slope_num / slope_den;
+          for (int i = 0; i < window; ++i)
+            signal[i] -= mean + slope * (i - mid);
+          hypotheses.push_back({v, c, r});
+          for (int k = 0; k < nf; ++k) {
+            double a = 0.0, b = 0.0;
+            for (int i = 0; i < window; ++i) {
+              a += cosines[k * window + i] * signal[i];
+              b += sines[k * window + i] * signal[i];
+            }
+            power.push_back((a * a / norms[2 * k] + b * b / norms[2 * k + 1]) / window);
+          }
+        }
+    const size_t count = hypotheses.size();
+    if (count == 0)
+      continue;
+    for (int k = 0; k < nf; ++k) {
+      median[k] = 1.0;
+      if (!o.cfar)
+        continue;
+      scratch.resize(count);
+      for (size_t h = 0; h < count; ++h)
+        scratch[h] = power[h * nf + k];
+      std::nth_element(scratch.begin(), scratch.begin() + count / 2, scratch.end());
+      median[k] = scratch[count / 2] + 1e-6;
+    }
+    size_t best = 0;
+    double best_score = -1.0;
+    for (size_t h = 0; h < count; ++h)
+      for (int k = 0; k < nf; ++k) {
+        const double score = power[h * nf + k] / median[k];
+        if (score > best_score) {
+          best_score = score;
+          best = h;
+        }
+      }
+    const Hypothesis &b = hypotheses[best];
+    const double cx = (b.column * sx + tw / 2.0) * kBlock, cy = (b.row * sy + th / 2.0) * kBlock;
+    kicking++;
+    hits += Inside(truth.diver, cx, cy);
+    fin_hits += Inside(truth.fins, cx, cy);
+    speed_hits += std::isfinite(truth_speed) && std::fabs(speeds[b.speed] - truth_speed) <=
+                                                    o.max_speed / std::max(1, o.speeds - 1);
+  }
+  auto percent = [&](int n) { return kicking ? 100.0 * n / kicking : 0.0; };
+  std::printf(
+      "%s seed %u: %d analysed kicking frames; window %.2f s, tile %dx%d px, %d speeds up to "
+      "%.0f px/s, %s; best detection in diver box %.1f%%, in fins box %.1f%%, at the diver's "
+      "speed %.1f%%\n",
+      o.scenario.c_str(), o.seed, kicking, window / fps, tw * kBlock, th * kBlock, o.speeds,
+      o.max_speed, o.cfar ? "cfar" : "raw power", percent(hits), percent(fin_hits),
+      percent(speed_hits));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char *value = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (!value) {
+      std::fprintf(stderr, "kick_probe: %s needs a value\n", a.c_str());
+      return 2;
+    }
+    ++i;
+    if (a == "--scenario")
+      o.scenario = value;
+    else if (a == "--seed")
+      o.seed = static_cast<uint32_t>(std::strtoul(value, nullptr, 10));
+    else if (a == "--frames")
+      o.frames = std::atoi(value);
+    else if (a == "--window-seconds")
+      o.window_seconds = std::atof(value);
+    else if (a == "--tile") {
+      if (std::sscanf(value, "%dx%d", &o.tile_width, &o.tile_height) != 2) {
+        std::fprintf(stderr, "kick_probe: --tile wants WxH, got %s\n", value);
+        return 2;
+      }
+    } else if (a == "--max-speed")
+      o.max_speed = std::atof(value);
+    else if (a == "--speeds")
+      o.speeds = std::max(1, std::atoi(value));
+    else if (a == "--normalise")
+      o.cfar = std::strcmp(value, "none") != 0;
+    else if (a == "--min-frequency")
+      o.min_frequency = std::atof(value);
+    else if (a == "--step")
+      o.step = std::max(1, std::atoi(value));
+    else {
+      std::fprintf(stderr, "kick_probe: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  Scenario scenario;
+  if (!ParseScenario(o.scenario, &scenario)) {
+    std::fprintf(stderr, "kick_probe: unknown scenario %s\n", o.scenario.c_str());
+    return 2;
+  }
+  if (o.frames <= 0 || o.window_seconds <= 0.0 || o.min_frequency <= 0.0) {
+    std::fprintf(stderr, "kick_probe: frames, window and minimum frequency must be positive\n");
+    return 2;
+  }
+  return Run(o, scenario);
+}
