@@ -4,17 +4,21 @@
 //
 //   kick_probe [--scenario S] [--seed K] [--frames N] [--window-seconds W] [--tile WxH]
 //              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
-//              [--step N]
+//              [--max-frequency F] [--step N] [--link K] [--misses]
 //
 // Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
 // seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
 // half a tile apart) along every horizontal speed hypothesis (N speeds evenly spaced in
 // [-V, V] px/s): the tile's mean over the window, sampled along the path it would take if it
 // moved with the diver, detrended, fitted with a sinusoid at each probe frequency (0.1 Hz apart
-// up to 2.8 Hz). With --normalise cfar each fitted power is divided by the median power of all
-// tiles and speeds at that frequency (a constant-false-alarm normalisation: most of the frame
-// is water). The best (tile, speed, frequency) is the probe's detection; it prints how often
-// its centre lies in the truth diver box and in the truth fins box on visible, kicking frames.
+// from --min-frequency to --max-frequency). With --normalise cfar each fitted power is divided by
+// the median power of all tiles and speeds at that frequency (a constant-false-alarm normalisation:
+// most of the frame is water). The best (tile, speed, frequency) is the probe's detection; it
+// prints how often its centre lies in the truth diver box and in the truth fins box on visible,
+// kicking frames.
+// --link K instead follows the best path through each analysis's K best (a path extends one
+// of the previous analysis's whose position, moved at its speed, lands within a tile);
+// --misses prints where each miss was.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -39,7 +43,8 @@ using divertrack::SceneTruth;
 
 constexpr int kWidth = 720, kHeight = 480, kFpsN = 30000, kFpsD = 1001;
 constexpr int kBlock = 4;  // pixels per block side
-constexpr double kMaxProbeFrequency = 2.8, kProbeStep = 0.1;
+constexpr double kProbeStep = 0.1;
+constexpr double kPathMemory = 0.8;  // per analysis: a path's past counts less and less
 
 struct Options {
   std::string scenario = "lateral";
@@ -50,8 +55,10 @@ struct Options {
   double max_speed = 100.0;
   int speeds = 5;
   bool cfar = true;
-  double min_frequency = 0.8;
+  double min_frequency = 0.8, max_frequency = 2.8;
   int step = 3;
+  bool misses = false;  // print every miss
+  int link = 0;         // 0: one frame's best; K: the best path through each frame's K best
 };
 
 bool Inside(const SceneBox &b, double x, double y) {
@@ -132,7 +139,7 @@ int Run(const Options &o, Scenario scenario) {
   const int tile_columns = (columns - tw) / sx + 1, tile_rows = (rows - th) / sy + 1;
 
   std::vector<double> frequencies;
-  for (double f = o.min_frequency; f <= kMaxProbeFrequency + 1e-9; f += kProbeStep)
+  for (double f = o.min_frequency; f <= o.max_frequency + 1e-9; f += kProbeStep)
     frequencies.push_back(f);
   const int nf = static_cast<int>(frequencies.size());
   // Per frequency, the window's cosine and sine and their squared norms.
@@ -163,7 +170,15 @@ int Run(const Options &o, Scenario scenario) {
     int speed, column, row;
   };
   std::vector<Hypothesis> hypotheses;
-  std::vector<double> power, median(nf), scratch, signal(window);
+  struct Path {
+    double x, y;
+    int speed;
+    double total;  // log cfar score plus the discounted total of the path it extends
+  };
+  std::vector<Path> paths, current;
+  std::vector<size_t> order;
+  int64_t last_analysis = 0;
+  std::vector<double> power, median(nf), scratch, signal(window), scores;
   int kicking = 0, hits = 0, fin_hits = 0, speed_hits = 0;
   double previous_cx = NAN;
   for (int64_t f = 0; f < o.frames; ++f) {
@@ -224,32 +239,67 @@ int Run(const Options &o, Scenario scenario) {
       std::nth_element(scratch.begin(), scratch.begin() + count / 2, scratch.end());
       median[k] = scratch[count / 2] + 1e-6;
     }
-    size_t best = 0;
-    double best_score = -1.0;
+    scores.assign(count, 0.0);
     for (size_t h = 0; h < count; ++h)
-      for (int k = 0; k < nf; ++k) {
-        const double score = power[h * nf + k] / median[k];
-        if (score > best_score) {
-          best_score = score;
-          best = h;
-        }
+      for (int k = 0; k < nf; ++k)
+        scores[h] = std::max(scores[h], power[h * nf + k] / median[k]);
+    size_t best = 0;
+    for (size_t h = 1; h < count; ++h)
+      if (scores[h] > scores[best])
+        best = h;
+    double cx = (hypotheses[best].column * sx + tw / 2.0) * kBlock;
+    double cy = (hypotheses[best].row * sy + th / 2.0) * kBlock;
+    int best_speed = hypotheses[best].speed;
+    if (o.link > 0) {
+      // Each of this frame's K best extends the best-scoring previous path whose position,
+      // moved at its speed, lands within a tile of it at the same speed (+-1 step).
+      order.resize(count);
+      for (size_t h = 0; h < count; ++h)
+        order[h] = h;
+      const size_t k_best = std::min<size_t>(o.link, count);
+      std::partial_sort(order.begin(), order.begin() + k_best, order.end(),
+                        [&](size_t a, size_t b) { return scores[a] > scores[b]; });
+      const double dt = (f - last_analysis) / fps;
+      current.clear();
+      for (size_t i = 0; i < k_best; ++i) {
+        const Hypothesis &h = hypotheses[order[i]];
+        Path p{(h.column * sx + tw / 2.0) * kBlock, (h.row * sy + th / 2.0) * kBlock, h.speed,
+               std::log(scores[order[i]])};
+        double carried = 0.0;
+        for (const Path &q : paths)
+          if (std::abs(q.speed - p.speed) <= 1 &&
+              std::fabs(q.x + speeds[q.speed] * dt - p.x) <= tw * kBlock &&
+              std::fabs(q.y - p.y) <= th * kBlock)
+            carried = std::max(carried, q.total);
+        p.total += kPathMemory * carried;
+        current.push_back(p);
       }
-    const Hypothesis &b = hypotheses[best];
-    const double cx = (b.column * sx + tw / 2.0) * kBlock, cy = (b.row * sy + th / 2.0) * kBlock;
+      paths.swap(current);
+      last_analysis = f;
+      const Path &top =
+          *std::max_element(paths.begin(), paths.end(),
+                            [](const Path &a, const Path &b) { return a.total < b.total; });
+      cx = top.x;
+      cy = top.y;
+      best_speed = top.speed;
+    }
     kicking++;
+    if (o.misses && !Inside(truth.diver, cx, cy))
+      std::printf("miss: frame %lld at %.0f,%.0f, %.0f px/s\n", static_cast<long long>(f), cx, cy,
+                  speeds[best_speed]);
     hits += Inside(truth.diver, cx, cy);
     fin_hits += Inside(truth.fins, cx, cy);
-    speed_hits += std::isfinite(truth_speed) && std::fabs(speeds[b.speed] - truth_speed) <=
+    speed_hits += std::isfinite(truth_speed) && std::fabs(speeds[best_speed] - truth_speed) <=
                                                     o.max_speed / std::max(1, o.speeds - 1);
   }
   auto percent = [&](int n) { return kicking ? 100.0 * n / kicking : 0.0; };
   std::printf(
       "%s seed %u: %d analysed kicking frames; window %.2f s, tile %dx%d px, %d speeds up to "
-      "%.0f px/s, %s; best detection in diver box %.1f%%, in fins box %.1f%%, at the diver's "
+      "%.0f px/s, %s, %s; best detection in diver box %.1f%%, in fins box %.1f%%, at the diver's "
       "speed %.1f%%\n",
       o.scenario.c_str(), o.seed, kicking, window / fps, tw * kBlock, th * kBlock, o.speeds,
-      o.max_speed, o.cfar ? "cfar" : "raw power", percent(hits), percent(fin_hits),
-      percent(speed_hits));
+      o.max_speed, o.cfar ? "cfar" : "raw power", o.link ? "linked paths" : "one frame",
+      percent(hits), percent(fin_hits), percent(speed_hits));
   return 0;
 }
 
@@ -259,6 +309,10 @@ int main(int argc, char **argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--misses") {
+      o.misses = true;
+      continue;
+    }
     const char *value = i + 1 < argc ? argv[i + 1] : nullptr;
     if (!value) {
       std::fprintf(stderr, "kick_probe: %s needs a value\n", a.c_str());
@@ -286,6 +340,10 @@ int main(int argc, char **argv) {
       o.cfar = std::strcmp(value, "none") != 0;
     else if (a == "--min-frequency")
       o.min_frequency = std::atof(value);
+    else if (a == "--max-frequency")
+      o.max_frequency = std::atof(value);
+    else if (a == "--link")
+      o.link = std::max(0, std::atoi(value));
     else if (a == "--step")
       o.step = std::max(1, std::atoi(value));
     else {
@@ -298,8 +356,9 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "kick_probe: unknown scenario %s\n", o.scenario.c_str());
     return 2;
   }
-  if (o.frames <= 0 || o.window_seconds <= 0.0 || o.min_frequency <= 0.0) {
-    std::fprintf(stderr, "kick_probe: frames, window and minimum frequency must be positive\n");
+  if (o.frames <= 0 || o.window_seconds <= 0.0 || o.min_frequency <= 0.0 ||
+      o.max_frequency < o.min_frequency) {
+    std::fprintf(stderr, "kick_probe: frames, window and band must be positive (min <= max)\n");
     return 2;
   }
   return Run(o, scenario);
