@@ -184,7 +184,8 @@ int Run(const Options &o, Scenario scenario) {
   for (int64_t f = 0; f < o.frames; ++f) {
     const SceneTruth truth = scene.Render(f, out);
     history.Push(gray.data(), kWidth, f);
-    // The truth diver's horizontal speed, for the "right speed" rate (box centre, 1 frame).
+    // The truth diver's horizontal speed, for the "right speed" rate: the box centre's change
+    // over one frame, noisy because the box's extent changes with the kick.
     const double truth_cx = truth.diver.x + truth.diver.width / 2.0;
     const double truth_speed = (truth_cx - previous_cx) * fps;
     previous_cx = truth.visible ? truth_cx : NAN;
