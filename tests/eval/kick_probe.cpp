@@ -4,7 +4,7 @@
 //
 //   kick_probe [--scenario S] [--seed K] [--frames N] [--window-seconds W] [--tile WxH]
 //              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
-//              [--max-frequency F] [--step N] [--link K] [--misses]
+//              [--max-frequency F] [--step N] [--pool P] [--link K] [--contrast] [--misses]
 //
 // Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
 // seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
@@ -16,6 +16,8 @@
 // most of the frame is water). The best (tile, speed, frequency) is the probe's detection; it
 // prints how often its centre lies in the truth diver box and in the truth fins box on visible,
 // kicking frames.
+// --pool P sums each frequency's normalised power over the tiles within P steps (same speed);
+// --contrast analyses each pixel's distance from the frame's median colour instead of luma;
 // --link K instead follows the best path through each analysis's K best (a path extends one
 // of the previous analysis's whose position, moved at its speed, lands within a tile);
 // --misses prints where each miss was.
@@ -26,6 +28,8 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "dive_scene.h"
 #include "pixel_output.h"
@@ -57,8 +61,10 @@ struct Options {
   bool cfar = true;
   double min_frequency = 0.8, max_frequency = 2.8;
   int step = 3;
-  bool misses = false;  // print every miss
-  int link = 0;         // 0: one frame's best; K: the best path through each frame's K best
+  bool misses = false;    // print every miss
+  bool contrast = false;  // analyse the distance from the water colour instead of luma
+  int pool = 0;           // tiles each side whose power adds to a tile's score
+  int link = 0;           // 0: one frame's best; K: the best path through each frame's K best
 };
 
 bool Inside(const SceneBox &b, double x, double y) {
@@ -177,12 +183,38 @@ int Run(const Options &o, Scenario scenario) {
   };
   std::vector<Path> paths, current;
   std::vector<size_t> order;
+  std::vector<int> index;  // (speed, row, column) -> hypothesis, -1 for paths leaving the frame
   int64_t last_analysis = 0;
   std::vector<double> power, median(nf), scratch, signal(window), scores;
-  int kicking = 0, hits = 0, fin_hits = 0, speed_hits = 0;
+  int kicking = 0, hits = 0, near_hits = 0, fin_hits = 0, speed_hits = 0;
   double previous_cx = NAN;
   for (int64_t f = 0; f < o.frames; ++f) {
-    const SceneTruth truth = scene.Render(f, out);
+    SceneTruth truth;
+    if (o.contrast) {
+      // Distance from the water: |RGB - the frame's median RGB| (L1, halved), so the bright
+      // fins and the dark legs both stand out with one sign.
+      const cv::Mat &rgb = scene.RenderRgb(f, &truth);
+      int median[3];
+      for (int ch = 0; ch < 3; ++ch) {
+        int histogram[256] = {0}, seen = 0, total = 0;
+        for (int y = 0; y < kHeight; y += 4)
+          for (int x = 0; x < kWidth; x += 4, ++total)
+            histogram[rgb.ptr<uint8_t>(y)[3 * x + ch]]++;
+        median[ch] = 0;
+        while (median[ch] < 255 && (seen += histogram[median[ch]]) < total / 2)
+          median[ch]++;
+      }
+      for (int y = 0; y < kHeight; ++y) {
+        const uint8_t *in = rgb.ptr<uint8_t>(y);
+        for (int x = 0; x < kWidth; ++x) {
+          const int d = std::abs(in[3 * x] - median[0]) + std::abs(in[3 * x + 1] - median[1]) +
+                        std::abs(in[3 * x + 2] - median[2]);
+          gray[static_cast<size_t>(y) * kWidth + x] = static_cast<uint8_t>(std::min(255, d / 2));
+        }
+      }
+    } else {
+      truth = scene.Render(f, out);
+    }
     history.Push(gray.data(), kWidth, f);
     // The truth diver's horizontal speed, for the "right speed" rate: the box centre's change
     // over one frame, noisy because the box's extent changes with the kick.
@@ -240,10 +272,31 @@ int Run(const Options &o, Scenario scenario) {
       std::nth_element(scratch.begin(), scratch.begin() + count / 2, scratch.end());
       median[k] = scratch[count / 2] + 1e-6;
     }
+    // A tile's score: its best frequency's normalised power, summed (at that frequency) over
+    // the tiles within `pool` steps at the same speed, so an extended oscillator (a pair of
+    // legs) outweighs a compact one (a fish's tail).
+    index.assign(static_cast<size_t>(o.speeds) * tile_rows * tile_columns, -1);
+    for (size_t h = 0; h < count; ++h)
+      index[(static_cast<size_t>(hypotheses[h].speed) * tile_rows + hypotheses[h].row) *
+                tile_columns +
+            hypotheses[h].column] = static_cast<int>(h);
     scores.assign(count, 0.0);
     for (size_t h = 0; h < count; ++h)
-      for (int k = 0; k < nf; ++k)
-        scores[h] = std::max(scores[h], power[h * nf + k] / median[k]);
+      for (int k = 0; k < nf; ++k) {
+        double pooled = 0.0;
+        for (int dr = -o.pool; dr <= o.pool; ++dr)
+          for (int dc = -o.pool; dc <= o.pool; ++dc) {
+            const int r = hypotheses[h].row + dr, c = hypotheses[h].column + dc;
+            if (r < 0 || c < 0 || r >= tile_rows || c >= tile_columns)
+              continue;
+            const int n =
+                index[(static_cast<size_t>(hypotheses[h].speed) * tile_rows + r) * tile_columns +
+                      c];
+            if (n >= 0)
+              pooled += power[static_cast<size_t>(n) * nf + k] / median[k];
+          }
+        scores[h] = std::max(scores[h], pooled);
+      }
     size_t best = 0;
     for (size_t h = 1; h < count; ++h)
       if (scores[h] > scores[best])
@@ -289,6 +342,10 @@ int Run(const Options &o, Scenario scenario) {
       std::printf("miss: frame %lld at %.0f,%.0f, %.0f px/s\n", static_cast<long long>(f), cx, cy,
                   speeds[best_speed]);
     hits += Inside(truth.diver, cx, cy);
+    // Within half a tile of the box: the tile overlaps the diver (a fin tip at the box's edge).
+    const SceneBox near{truth.diver.x - tw * kBlock / 2, truth.diver.y - th * kBlock / 2,
+                        truth.diver.width + tw * kBlock, truth.diver.height + th * kBlock};
+    near_hits += Inside(near, cx, cy);
     fin_hits += Inside(truth.fins, cx, cy);
     speed_hits += std::isfinite(truth_speed) && std::fabs(speeds[best_speed] - truth_speed) <=
                                                     o.max_speed / std::max(1, o.speeds - 1);
@@ -296,11 +353,11 @@ int Run(const Options &o, Scenario scenario) {
   auto percent = [&](int n) { return kicking ? 100.0 * n / kicking : 0.0; };
   std::printf(
       "%s seed %u: %d analysed kicking frames; window %.2f s, tile %dx%d px, %d speeds up to "
-      "%.0f px/s, %s, %s; best detection in diver box %.1f%%, in fins box %.1f%%, at the diver's "
-      "speed %.1f%%\n",
+      "%.0f px/s, %s, %s; best detection in diver box %.1f%%, within half a tile of it %.1f%%, "
+      "in fins box %.1f%%, at the diver's speed %.1f%%\n",
       o.scenario.c_str(), o.seed, kicking, window / fps, tw * kBlock, th * kBlock, o.speeds,
       o.max_speed, o.cfar ? "cfar" : "raw power", o.link ? "linked paths" : "one frame",
-      percent(hits), percent(fin_hits), percent(speed_hits));
+      percent(hits), percent(near_hits), percent(fin_hits), percent(speed_hits));
   return 0;
 }
 
@@ -310,8 +367,8 @@ int main(int argc, char **argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--misses") {
-      o.misses = true;
+    if (a == "--misses" || a == "--contrast") {
+      (a == "--misses" ? o.misses : o.contrast) = true;
       continue;
     }
     const char *value = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -343,6 +400,8 @@ int main(int argc, char **argv) {
       o.min_frequency = std::atof(value);
     else if (a == "--max-frequency")
       o.max_frequency = std::atof(value);
+    else if (a == "--pool")
+      o.pool = std::max(0, std::atoi(value));
     else if (a == "--link")
       o.link = std::max(0, std::atoi(value));
     else if (a == "--step")
