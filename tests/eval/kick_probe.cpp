@@ -14,8 +14,8 @@
 // from --min-frequency to --max-frequency). With --normalise cfar each fitted power is divided by
 // the median power of all tiles and speeds at that frequency (a constant-false-alarm normalisation:
 // most of the frame is water). The best (tile, speed, frequency) is the probe's detection; it
-// prints how often its centre lies in the truth diver box and in the truth fins box on visible,
-// kicking frames.
+// prints how often its centre lies in the truth diver box (and within half a tile of it) and in
+// the truth fins box on visible, kicking frames.
 // --pool P sums each frequency's normalised power over the tiles within P steps (same speed);
 // --contrast analyses each pixel's distance from the frame's median colour instead of luma;
 // --link K instead follows the best path through each analysis's K best (a path extends one
