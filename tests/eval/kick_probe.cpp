@@ -4,7 +4,8 @@
 //
 //   kick_probe [--scenario S] [--seed K] [--frames N] [--window-seconds W] [--tile WxH]
 //              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
-//              [--max-frequency F] [--step N] [--pool P] [--link K] [--contrast] [--misses]
+//              [--max-frequency F] [--step N] [--pool P] [--link K]
+//              [--channel luma|contrast|both] [--misses]
 //
 // Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
 // seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
@@ -17,7 +18,8 @@
 // prints how often its centre lies in the truth diver box (and within half a tile of it) and in
 // the truth fins box on visible, kicking frames.
 // --pool P sums each frequency's normalised power over the tiles within P steps (same speed);
-// --contrast analyses each pixel's distance from the frame's median colour instead of luma;
+// --channel contrast analyses each pixel's distance from the frame's median colour instead of
+// luma, --channel both adds the two signals' normalised powers (each over its own medians);
 // --link K instead follows the best path through each analysis's K best (a path extends one
 // of the previous analysis's whose position, moved at its speed, lands within a tile);
 // --misses prints where each miss was.
@@ -61,10 +63,10 @@ struct Options {
   bool cfar = true;
   double min_frequency = 0.8, max_frequency = 2.8;
   int step = 3;
-  bool misses = false;    // print every miss
-  bool contrast = false;  // analyse the distance from the water colour instead of luma
-  int pool = 0;           // tiles each side whose power adds to a tile's score
-  int link = 0;           // 0: one frame's best; K: the best path through each frame's K best
+  bool misses = false;                 // print every miss
+  bool luma = true, contrast = false;  // the signals analysed (each normalised on its own)
+  int pool = 0;                        // tiles each side whose power adds to a tile's score
+  int link = 0;  // 0: one frame's best; K: the best path through each frame's K best
 };
 
 bool Inside(const SceneBox &b, double x, double y) {
@@ -163,8 +165,12 @@ int Run(const Options &o, Scenario scenario) {
   for (int v = 0; v < o.speeds; ++v)
     speeds.push_back(o.speeds > 1 ? -o.max_speed + 2.0 * o.max_speed * v / (o.speeds - 1) : 0.0);
 
-  BlockHistory history(columns, rows, window);
-  std::vector<uint8_t> gray(static_cast<size_t>(kWidth) * kHeight);
+  // Channel 0 is luma, 1 the distance from the water colour; hypotheses of a channel that is
+  // not analysed are never made.
+  BlockHistory history[2] = {BlockHistory(columns, rows, window),
+                             BlockHistory(columns, rows, window)};
+  const bool analysed[2] = {o.luma, o.contrast};
+  std::vector<uint8_t> gray(static_cast<size_t>(kWidth) * kHeight), distance(gray.size());
   ImageOut out;
   out.format = PixelFormat::kGray8;
   out.width = kWidth;
@@ -173,7 +179,7 @@ int Run(const Options &o, Scenario scenario) {
   out.stride[0] = kWidth;
 
   struct Hypothesis {
-    int speed, column, row;
+    int channel, speed, column, row;
   };
   std::vector<Hypothesis> hypotheses;
   struct Path {
@@ -183,39 +189,40 @@ int Run(const Options &o, Scenario scenario) {
   };
   std::vector<Path> paths, current;
   std::vector<size_t> order;
-  std::vector<int> index;  // (speed, row, column) -> hypothesis, -1 for paths leaving the frame
+  std::vector<int> index;  // (channel, speed, row, column) -> hypothesis, -1 if not made
   int64_t last_analysis = 0;
-  std::vector<double> power, median(nf), scratch, signal(window), scores;
+  std::vector<double> power, median(2 * nf), scratch, signal(window), scores;
   int kicking = 0, hits = 0, near_hits = 0, fin_hits = 0, speed_hits = 0;
   double previous_cx = NAN;
   for (int64_t f = 0; f < o.frames; ++f) {
     SceneTruth truth;
+    const cv::Mat &rgb = scene.RenderRgb(f, &truth);
+    divertrack::WriteImage(rgb, out);
     if (o.contrast) {
       // Distance from the water: |RGB - the frame's median RGB| (L1, halved), so the bright
       // fins and the dark legs both stand out with one sign.
-      const cv::Mat &rgb = scene.RenderRgb(f, &truth);
-      int median[3];
+      int water[3];
       for (int ch = 0; ch < 3; ++ch) {
         int histogram[256] = {0}, seen = 0, total = 0;
         for (int y = 0; y < kHeight; y += 4)
           for (int x = 0; x < kWidth; x += 4, ++total)
             histogram[rgb.ptr<uint8_t>(y)[3 * x + ch]]++;
-        median[ch] = 0;
-        while (median[ch] < 255 && (seen += histogram[median[ch]]) < total / 2)
-          median[ch]++;
+        water[ch] = 0;
+        while (water[ch] < 255 && (seen += histogram[water[ch]]) < total / 2)
+          water[ch]++;
       }
       for (int y = 0; y < kHeight; ++y) {
         const uint8_t *in = rgb.ptr<uint8_t>(y);
         for (int x = 0; x < kWidth; ++x) {
-          const int d = std::abs(in[3 * x] - median[0]) + std::abs(in[3 * x + 1] - median[1]) +
-                        std::abs(in[3 * x + 2] - median[2]);
-          gray[static_cast<size_t>(y) * kWidth + x] = static_cast<uint8_t>(std::min(255, d / 2));
+          const int d = std::abs(in[3 * x] - water[0]) + std::abs(in[3 * x + 1] - water[1]) +
+                        std::abs(in[3 * x + 2] - water[2]);
+          distance[static_cast<size_t>(y) * kWidth + x] =
+              static_cast<uint8_t>(std::min(255, d / 2));
         }
       }
-    } else {
-      truth = scene.Render(f, out);
     }
-    history.Push(gray.data(), kWidth, f);
+    history[0].Push(gray.data(), kWidth, f);
+    history[1].Push(distance.data(), kWidth, f);
     // The truth diver's horizontal speed, for the "right speed" rate: the box centre's change
     // over one frame, noisy because the box's extent changes with the kick.
     const double truth_cx = truth.diver.x + truth.diver.width / 2.0;
@@ -226,75 +233,85 @@ int Run(const Options &o, Scenario scenario) {
 
     hypotheses.clear();
     power.clear();
-    for (int v = 0; v < o.speeds; ++v)
-      for (int r = 0; r < tile_rows; ++r)
-        for (int c = 0; c < tile_columns; ++c) {
-          bool inside = true;
-          for (int age = 0; age < window && inside; ++age) {
-            const int x = c * sx - static_cast<int>(std::lround(speeds[v] * age / fps / kBlock));
-            inside = x >= 0 && x + tw <= columns;
-            if (inside)
-              signal[window - 1 - age] = history.Mean(f - age, x, r * sy, tw, th);
-          }
-          if (!inside)
-            continue;
-          // Remove the mean and the linear drift (a body edge or a slow light change).
-          const double mid = (window - 1) / 2.0;
-          double sum = 0.0, slope_num = 0.0, slope_den = 0.0;
-          for (int i = 0; i < window; ++i) {
-            sum += signal[i];
-            slope_num += (i - mid) * signal[i];
-            slope_den += (i - mid) * (i - mid);
-          }
-          const double mean = sum / window, slope = slope_num / slope_den;
-          for (int i = 0; i < window; ++i)
-            signal[i] -= mean + slope * (i - mid);
-          hypotheses.push_back({v, c, r});
-          for (int k = 0; k < nf; ++k) {
-            double a = 0.0, b = 0.0;
-            for (int i = 0; i < window; ++i) {
-              a += cosines[k * window + i] * signal[i];
-              b += sines[k * window + i] * signal[i];
+    for (int ch = 0; ch < 2; ++ch)
+      for (int v = 0; v < o.speeds && analysed[ch]; ++v)
+        for (int r = 0; r < tile_rows; ++r)
+          for (int c = 0; c < tile_columns; ++c) {
+            bool inside = true;
+            for (int age = 0; age < window && inside; ++age) {
+              const int x = c * sx - static_cast<int>(std::lround(speeds[v] * age / fps / kBlock));
+              inside = x >= 0 && x + tw <= columns;
+              if (inside)
+                signal[window - 1 - age] = history[ch].Mean(f - age, x, r * sy, tw, th);
             }
-            power.push_back((a * a / norms[2 * k] + b * b / norms[2 * k + 1]) / window);
+            if (!inside)
+              continue;
+            // Remove the mean and the linear drift (a body edge or a slow light change).
+            const double mid = (window - 1) / 2.0;
+            double sum = 0.0, slope_num = 0.0, slope_den = 0.0;
+            for (int i = 0; i < window; ++i) {
+              sum += signal[i];
+              slope_num += (i - mid) * signal[i];
+              slope_den += (i - mid) * (i - mid);
+            }
+            const double mean = sum / window, slope = slope_num / slope_den;
+            for (int i = 0; i < window; ++i)
+              signal[i] -= mean + slope * (i - mid);
+            hypotheses.push_back({ch, v, c, r});
+            for (int k = 0; k < nf; ++k) {
+              double a = 0.0, b = 0.0;
+              for (int i = 0; i < window; ++i) {
+                a += cosines[k * window + i] * signal[i];
+                b += sines[k * window + i] * signal[i];
+              }
+              power.push_back((a * a / norms[2 * k] + b * b / norms[2 * k + 1]) / window);
+            }
           }
-        }
     const size_t count = hypotheses.size();
     if (count == 0)
       continue;
-    for (int k = 0; k < nf; ++k) {
-      median[k] = 1.0;
-      if (!o.cfar)
-        continue;
-      scratch.resize(count);
-      for (size_t h = 0; h < count; ++h)
-        scratch[h] = power[h * nf + k];
-      std::nth_element(scratch.begin(), scratch.begin() + count / 2, scratch.end());
-      median[k] = scratch[count / 2] + 1e-6;
-    }
+    for (int ch = 0; ch < 2; ++ch)
+      for (int k = 0; k < nf; ++k) {
+        median[ch * nf + k] = 1.0;
+        if (!o.cfar)
+          continue;
+        scratch.clear();
+        for (size_t h = 0; h < count; ++h)
+          if (hypotheses[h].channel == ch)
+            scratch.push_back(power[h * nf + k]);
+        if (scratch.empty())
+          continue;
+        std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
+        median[ch * nf + k] = scratch[scratch.size() / 2] + 1e-6;
+      }
     // A tile's score: its best frequency's normalised power, summed (at that frequency) over
     // the tiles within `pool` steps at the same speed, so an extended oscillator (a pair of
     // legs) outweighs a compact one (a fish's tail).
-    index.assign(static_cast<size_t>(o.speeds) * tile_rows * tile_columns, -1);
-    for (size_t h = 0; h < count; ++h)
-      index[(static_cast<size_t>(hypotheses[h].speed) * tile_rows + hypotheses[h].row) *
-                tile_columns +
-            hypotheses[h].column] = static_cast<int>(h);
+    // With both channels, a tile's pooled power adds the other channel's at the same place,
+    // speed and frequency (each over its own median): evidence from either signal counts.
+    auto slot = [&](int channel, int speed, int row, int column) {
+      return ((static_cast<size_t>(channel) * o.speeds + speed) * tile_rows + row) * tile_columns +
+             column;
+    };
+    index.assign(2 * static_cast<size_t>(o.speeds) * tile_rows * tile_columns, -1);
+    for (size_t h = 0; h < count; ++h) {
+      const Hypothesis &q = hypotheses[h];
+      index[slot(q.channel, q.speed, q.row, q.column)] = static_cast<int>(h);
+    }
     scores.assign(count, 0.0);
     for (size_t h = 0; h < count; ++h)
       for (int k = 0; k < nf; ++k) {
         double pooled = 0.0;
-        for (int dr = -o.pool; dr <= o.pool; ++dr)
-          for (int dc = -o.pool; dc <= o.pool; ++dc) {
-            const int r = hypotheses[h].row + dr, c = hypotheses[h].column + dc;
-            if (r < 0 || c < 0 || r >= tile_rows || c >= tile_columns)
-              continue;
-            const int n =
-                index[(static_cast<size_t>(hypotheses[h].speed) * tile_rows + r) * tile_columns +
-                      c];
-            if (n >= 0)
-              pooled += power[static_cast<size_t>(n) * nf + k] / median[k];
-          }
+        for (int ch = 0; ch < 2; ++ch)
+          for (int dr = -o.pool; dr <= o.pool; ++dr)
+            for (int dc = -o.pool; dc <= o.pool; ++dc) {
+              const int r = hypotheses[h].row + dr, c = hypotheses[h].column + dc;
+              if (r < 0 || c < 0 || r >= tile_rows || c >= tile_columns)
+                continue;
+              const int n = index[slot(ch, hypotheses[h].speed, r, c)];
+              if (n >= 0)
+                pooled += power[static_cast<size_t>(n) * nf + k] / median[ch * nf + k];
+            }
         scores[h] = std::max(scores[h], pooled);
       }
     size_t best = 0;
@@ -353,11 +370,13 @@ int Run(const Options &o, Scenario scenario) {
   auto percent = [&](int n) { return kicking ? 100.0 * n / kicking : 0.0; };
   std::printf(
       "%s seed %u: %d analysed kicking frames; window %.2f s, tile %dx%d px, %d speeds up to "
-      "%.0f px/s, %s, %s; best detection in diver box %.1f%%, within half a tile of it %.1f%%, "
+      "%.0f px/s, %s, %s, %s; best detection in diver box %.1f%%, within half a tile of it %.1f%%, "
       "in fins box %.1f%%, at the diver's speed %.1f%%\n",
       o.scenario.c_str(), o.seed, kicking, window / fps, tw * kBlock, th * kBlock, o.speeds,
-      o.max_speed, o.cfar ? "cfar" : "raw power", o.link ? "linked paths" : "one frame",
-      percent(hits), percent(near_hits), percent(fin_hits), percent(speed_hits));
+      o.max_speed,
+      o.luma && o.contrast ? "luma and colour distance" : (o.luma ? "luma" : "colour distance"),
+      o.cfar ? "cfar" : "raw power", o.link ? "linked paths" : "one frame", percent(hits),
+      percent(near_hits), percent(fin_hits), percent(speed_hits));
   return 0;
 }
 
@@ -367,8 +386,8 @@ int main(int argc, char **argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--misses" || a == "--contrast") {
-      (a == "--misses" ? o.misses : o.contrast) = true;
+    if (a == "--misses") {
+      o.misses = true;
       continue;
     }
     const char *value = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -400,7 +419,15 @@ int main(int argc, char **argv) {
       o.min_frequency = std::atof(value);
     else if (a == "--max-frequency")
       o.max_frequency = std::atof(value);
-    else if (a == "--pool")
+    else if (a == "--channel") {
+      const std::string c = value;
+      o.luma = c == "luma" || c == "both";
+      o.contrast = c == "contrast" || c == "both";
+      if (!o.luma && !o.contrast) {
+        std::fprintf(stderr, "kick_probe: --channel wants luma, contrast or both\n");
+        return 2;
+      }
+    } else if (a == "--pool")
       o.pool = std::max(0, std::atoi(value));
     else if (a == "--link")
       o.link = std::max(0, std::atoi(value));
