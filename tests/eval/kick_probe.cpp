@@ -5,7 +5,7 @@
 //   kick_probe [--scenario S] [--seed K] [--frames N] [--window-seconds W] [--tile WxH]
 //              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
 //              [--max-frequency F] [--step N] [--pool P] [--link K]
-//              [--channel luma|contrast|both] [--misses]
+//              [--channel luma|contrast|both] [--quantile Q] [--misses]
 //
 // Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
 // seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
@@ -13,7 +13,8 @@
 // [-V, V] px/s): the tile's mean over the window, sampled along the path it would take if it
 // moved with the diver, detrended, fitted with a sinusoid at each probe frequency (0.1 Hz apart
 // from --min-frequency to --max-frequency). With --normalise cfar each fitted power is divided by
-// the median power of all tiles and speeds at that frequency (a constant-false-alarm normalisation:
+// the median (or --quantile Q) power of all tiles and speeds at that frequency (a
+// constant-false-alarm normalisation:
 // most of the frame is water). The best (tile, speed, frequency) is the probe's detection; it
 // prints how often its centre lies in the truth diver box (and within half a tile of it) and in
 // the truth fins box on visible, kicking frames.
@@ -65,8 +66,9 @@ struct Options {
   int step = 3;
   bool misses = false;                 // print every miss
   bool luma = true, contrast = false;  // the signals analysed (each normalised on its own)
-  int pool = 0;                        // tiles each side whose power adds to a tile's score
-  int link = 0;  // 0: one frame's best; K: the best path through each frame's K best
+  double quantile = 0.5;  // the cfar reference: this quantile of the powers per frequency
+  int pool = 0;           // tiles each side whose power adds to a tile's score
+  int link = 0;           // 0: one frame's best; K: the best path through each frame's K best
 };
 
 bool Inside(const SceneBox &b, double x, double y) {
@@ -281,8 +283,10 @@ int Run(const Options &o, Scenario scenario) {
             scratch.push_back(power[h * nf + k]);
         if (scratch.empty())
           continue;
-        std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
-        median[ch * nf + k] = scratch[scratch.size() / 2] + 1e-6;
+        const size_t q = std::min(scratch.size() - 1,
+                                  static_cast<size_t>(o.quantile * (scratch.size() - 1) + 0.5));
+        std::nth_element(scratch.begin(), scratch.begin() + q, scratch.end());
+        median[ch * nf + k] = scratch[q] + 1e-6;
       }
     // A tile's score: its best frequency's normalised power, summed (at that frequency) over
     // the tiles within `pool` steps at the same speed, so an extended oscillator (a pair of
@@ -427,7 +431,9 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "kick_probe: --channel wants luma, contrast or both\n");
         return 2;
       }
-    } else if (a == "--pool")
+    } else if (a == "--quantile")
+      o.quantile = std::atof(value);
+    else if (a == "--pool")
       o.pool = std::max(0, std::atoi(value));
     else if (a == "--link")
       o.link = std::max(0, std::atoi(value));
@@ -444,8 +450,10 @@ int main(int argc, char **argv) {
     return 2;
   }
   if (o.frames <= 0 || o.window_seconds <= 0.0 || o.min_frequency <= 0.0 ||
-      o.max_frequency < o.min_frequency) {
-    std::fprintf(stderr, "kick_probe: frames, window and band must be positive (min <= max)\n");
+      o.max_frequency < o.min_frequency || !(o.quantile >= 0.0 && o.quantile <= 1.0)) {
+    std::fprintf(stderr,
+                 "kick_probe: frames, window and band must be positive (min <= max), the "
+                 "quantile in 0..1\n");
     return 2;
   }
   return Run(o, scenario);
