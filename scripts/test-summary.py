@@ -16,7 +16,14 @@ for path in sys.argv[1:]:
                 line = line.strip()
                 if not line:
                     continue
-                r = json.loads(line).get("result", "")
+                try:
+                    r = json.loads(line).get("result", "")
+                except (ValueError, AttributeError):
+                    # Two meson test runs writing one build directory's log interleave
+                    # their lines; an unreadable record is counted, not a crash.
+                    print(f"test-summary: unreadable record in {path}: {line[:80]}",
+                          file=sys.stderr)
+                    r = ""
                 if r in ("OK", "EXPECTEDFAIL"):
                     passed += 1
                 elif r == "SKIP":

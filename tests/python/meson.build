@@ -8,3 +8,7 @@ if python_gi_found
 else
   test('gir', find_program('python3'), args : python_gi_skip, suite : 'python')
 endif
+
+# scripts/test-summary.py, which every test script's last line comes from.
+test('test-summary', find_program('python3'), args : [files('test_test_summary.py')],
+  suite : ['python', 'interpreted'], timeout : 60)
