@@ -15,6 +15,11 @@ if ! BUILD_DIR="$build_dir" scripts/build.sh; then
   exit 1
 fi
 
+# Modified tracked files other than the report's own outputs, counted before they are written.
+rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+dirty=$(GIT_OPTIONAL_LOCKS=0 git status --porcelain --untracked-files=no 2>/dev/null |
+  grep -v -e ' docs/accuracy.md$' -e ' docs/figures/accuracy.png$' | wc -l)
+
 start=$(date +%s)
 meson test -C "$build_dir" --suite eval --print-errorlogs --num-processes "${JOBS:-$(nproc)}" "$@"
 status=$?
@@ -31,8 +36,6 @@ GST_REGISTRY="$build_dir/tests/eval/eval-report.registry" \
   "$build_dir/tests/eval/diver_eval" --report "$results" \
   --markdown docs/accuracy.md --png docs/figures/accuracy.png ||
   status=1
-rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-dirty=$(GIT_OPTIONAL_LOCKS=0 git status --porcelain --untracked-files=no 2>/dev/null | wc -l)
 {
   echo
   echo "---"
