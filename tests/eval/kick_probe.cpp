@@ -6,6 +6,7 @@
 //              [--max-speed V] [--speeds N] [--normalise none|cfar] [--min-frequency F]
 //              [--max-frequency F] [--step N] [--pool P] [--link K]
 //              [--channel luma|contrast|both] [--quantile Q] [--misses]
+//   kick_probe --diver-contrast [--scenario S] [--seed K] [--frames N]
 //
 // Renders the scenario with divertestsrc's renderer (GRAY8, 720x480), keeps the last W
 // seconds of 4x4-pixel block means, and every `step` frames scores every tile (WxH pixels,
@@ -23,7 +24,8 @@
 // luma, --channel both adds the two signals' normalised powers (each over its own medians);
 // --link K instead follows the best path through each analysis's K best (a path extends one
 // of the previous analysis's whose position, moved at its speed, lands within a tile);
-// --misses prints where each miss was.
+// --misses prints where each miss was. --diver-contrast instead renders the scene with and
+// without the diver and prints the luma difference the diver makes, in and outside the fins box.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +67,7 @@ struct Options {
   double min_frequency = 0.8, max_frequency = 2.8;
   int step = 3;
   bool misses = false;                 // print every miss
+  bool diver_contrast = false;         // only measure the diver's luma contrast
   bool luma = true, contrast = false;  // the signals analysed (each normalised on its own)
   double quantile = 0.5;  // the cfar reference: this quantile of the powers per frequency
   int pool = 0;           // tiles each side whose power adds to a tile's score
@@ -134,6 +137,64 @@ class BlockHistory {
   int columns_, rows_, window_;
   std::vector<double> sums_, means_;
 };
+
+// The diver's own luma contrast: the scene rendered with and without the diver (the same seed
+// draws the same water, snow and fish), compared pixel by pixel every second.
+int PrintDiverContrast(const Options &o, Scenario scenario) {
+  SceneConfig with;
+  with.seed = o.seed;
+  divertrack::ApplyScenario(scenario, &with);
+  if (!with.diver) {
+    std::fprintf(stderr, "kick_probe: %s has no diver\n", o.scenario.c_str());
+    return 2;
+  }
+  SceneConfig without = with;
+  without.diver = false;
+  DiveScene scene_with, scene_without;
+  scene_with.Configure(with, kWidth, kHeight, kFpsN, kFpsD);
+  scene_without.Configure(without, kWidth, kHeight, kFpsN, kFpsD);
+  std::vector<uint8_t> luma_with(static_cast<size_t>(kWidth) * kHeight), luma_without(luma_with);
+  ImageOut out;
+  out.format = PixelFormat::kGray8;
+  out.width = kWidth;
+  out.height = kHeight;
+  out.stride[0] = kWidth;
+  std::vector<int> fins, body;  // luma with minus without, per changed pixel
+  int64_t background_changed = 0;
+  const int step = static_cast<int>(std::lround(static_cast<double>(kFpsN) / kFpsD));
+  for (int64_t f = 0; f < o.frames; f += step) {
+    out.data[0] = luma_with.data();
+    const SceneTruth truth = scene_with.Render(f, out);
+    out.data[0] = luma_without.data();
+    scene_without.Render(f, out);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        const size_t i = static_cast<size_t>(y) * kWidth + x;
+        const int d = int(luma_with[i]) - int(luma_without[i]);
+        if (!truth.visible || !Inside(truth.diver, x, y)) {
+          background_changed += d != 0;
+          continue;
+        }
+        if (d != 0)
+          (Inside(truth.fins, x, y) ? fins : body).push_back(d);
+      }
+  }
+  auto quantile = [](std::vector<int> &v, double q) {
+    if (v.empty())
+      return 0;
+    const size_t k = static_cast<size_t>(q * (v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k];
+  };
+  std::printf(
+      "%s seed %u, one frame a second of %d: luma with minus without the diver, per changed "
+      "pixel: in the fins box %zu px, p10 %+d p50 %+d p90 %+d; elsewhere on the diver %zu px, "
+      "p10 %+d p50 %+d p90 %+d; changed pixels outside the diver box %lld\n",
+      o.scenario.c_str(), o.seed, o.frames, fins.size(), quantile(fins, 0.1), quantile(fins, 0.5),
+      quantile(fins, 0.9), body.size(), quantile(body, 0.1), quantile(body, 0.5),
+      quantile(body, 0.9), static_cast<long long>(background_changed));
+  return 0;
+}
 
 int Run(const Options &o, Scenario scenario) {
   SceneConfig config;
@@ -390,8 +451,8 @@ int main(int argc, char **argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--misses") {
-      o.misses = true;
+    if (a == "--misses" || a == "--diver-contrast") {
+      (a == "--misses" ? o.misses : o.diver_contrast) = true;
       continue;
     }
     const char *value = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -456,5 +517,5 @@ int main(int argc, char **argv) {
                  "quantile in 0..1\n");
     return 2;
   }
-  return Run(o, scenario);
+  return o.diver_contrast ? PrintDiverContrast(o, scenario) : Run(o, scenario);
 }
