@@ -138,6 +138,17 @@ class BlockHistory {
   std::vector<double> sums_, means_;
 };
 
+// A GRAY8 frame of the probe's size at `pixels`.
+ImageOut GrayOut(uint8_t *pixels) {
+  ImageOut out;
+  out.format = PixelFormat::kGray8;
+  out.width = kWidth;
+  out.height = kHeight;
+  out.data[0] = pixels;
+  out.stride[0] = kWidth;
+  return out;
+}
+
 // The diver's own luma contrast: the scene rendered with and without the diver (the same seed
 // draws the same water, snow and fish), compared pixel by pixel every second.
 int PrintDiverContrast(const Options &o, Scenario scenario) {
@@ -154,11 +165,7 @@ int PrintDiverContrast(const Options &o, Scenario scenario) {
   scene_with.Configure(with, kWidth, kHeight, kFpsN, kFpsD);
   scene_without.Configure(without, kWidth, kHeight, kFpsN, kFpsD);
   std::vector<uint8_t> luma_with(static_cast<size_t>(kWidth) * kHeight), luma_without(luma_with);
-  ImageOut out;
-  out.format = PixelFormat::kGray8;
-  out.width = kWidth;
-  out.height = kHeight;
-  out.stride[0] = kWidth;
+  ImageOut out = GrayOut(luma_with.data());
   std::vector<int> fins, body;  // luma with minus without, per changed pixel
   int64_t background_changed = 0;
   const int step = static_cast<int>(std::lround(static_cast<double>(kFpsN) / kFpsD));
@@ -234,12 +241,7 @@ int Run(const Options &o, Scenario scenario) {
                              BlockHistory(columns, rows, window)};
   const bool analysed[2] = {o.luma, o.contrast};
   std::vector<uint8_t> gray(static_cast<size_t>(kWidth) * kHeight), distance(gray.size());
-  ImageOut out;
-  out.format = PixelFormat::kGray8;
-  out.width = kWidth;
-  out.height = kHeight;
-  out.data[0] = gray.data();
-  out.stride[0] = kWidth;
+  const ImageOut out = GrayOut(gray.data());
 
   struct Hypothesis {
     int channel, speed, column, row;
