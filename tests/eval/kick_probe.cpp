@@ -203,6 +203,29 @@ int PrintDiverContrast(const Options &o, Scenario scenario) {
   return 0;
 }
 
+// Each pixel's distance from the water: |RGB - the frame's median RGB| (L1, halved), so the
+// bright fins and the dark legs both stand out with one sign. `out` is kWidth x kHeight.
+void WaterDistance(const cv::Mat &rgb, uint8_t *out) {
+  int water[3];
+  for (int ch = 0; ch < 3; ++ch) {
+    int histogram[256] = {0}, seen = 0, total = 0;
+    for (int y = 0; y < kHeight; y += 4)
+      for (int x = 0; x < kWidth; x += 4, ++total)
+        histogram[rgb.ptr<uint8_t>(y)[3 * x + ch]]++;
+    water[ch] = 0;
+    while (water[ch] < 255 && (seen += histogram[water[ch]]) < total / 2)
+      water[ch]++;
+  }
+  for (int y = 0; y < kHeight; ++y) {
+    const uint8_t *in = rgb.ptr<uint8_t>(y);
+    for (int x = 0; x < kWidth; ++x) {
+      const int d = std::abs(in[3 * x] - water[0]) + std::abs(in[3 * x + 1] - water[1]) +
+                    std::abs(in[3 * x + 2] - water[2]);
+      out[static_cast<size_t>(y) * kWidth + x] = static_cast<uint8_t>(std::min(255, d / 2));
+    }
+  }
+}
+
 int Run(const Options &o, Scenario scenario) {
   SceneConfig config;
   config.seed = o.seed;
@@ -263,31 +286,12 @@ int Run(const Options &o, Scenario scenario) {
     SceneTruth truth;
     const cv::Mat &rgb = scene.RenderRgb(f, &truth);
     divertrack::WriteImage(rgb, out);
+    if (o.luma)
+      history[0].Push(gray.data(), kWidth, f);
     if (o.contrast) {
-      // Distance from the water: |RGB - the frame's median RGB| (L1, halved), so the bright
-      // fins and the dark legs both stand out with one sign.
-      int water[3];
-      for (int ch = 0; ch < 3; ++ch) {
-        int histogram[256] = {0}, seen = 0, total = 0;
-        for (int y = 0; y < kHeight; y += 4)
-          for (int x = 0; x < kWidth; x += 4, ++total)
-            histogram[rgb.ptr<uint8_t>(y)[3 * x + ch]]++;
-        water[ch] = 0;
-        while (water[ch] < 255 && (seen += histogram[water[ch]]) < total / 2)
-          water[ch]++;
-      }
-      for (int y = 0; y < kHeight; ++y) {
-        const uint8_t *in = rgb.ptr<uint8_t>(y);
-        for (int x = 0; x < kWidth; ++x) {
-          const int d = std::abs(in[3 * x] - water[0]) + std::abs(in[3 * x + 1] - water[1]) +
-                        std::abs(in[3 * x + 2] - water[2]);
-          distance[static_cast<size_t>(y) * kWidth + x] =
-              static_cast<uint8_t>(std::min(255, d / 2));
-        }
-      }
+      WaterDistance(rgb, distance.data());
+      history[1].Push(distance.data(), kWidth, f);
     }
-    history[0].Push(gray.data(), kWidth, f);
-    history[1].Push(distance.data(), kWidth, f);
     // The truth diver's horizontal speed, for the "right speed" rate: the box centre's change
     // over one frame, noisy because the box's extent changes with the kick.
     const double truth_cx = truth.diver.x + truth.diver.width / 2.0;
@@ -480,9 +484,13 @@ int main(int argc, char **argv) {
       o.max_speed = std::atof(value);
     else if (a == "--speeds")
       o.speeds = std::max(1, std::atoi(value));
-    else if (a == "--normalise")
-      o.cfar = std::strcmp(value, "none") != 0;
-    else if (a == "--min-frequency")
+    else if (a == "--normalise") {
+      if (std::strcmp(value, "cfar") != 0 && std::strcmp(value, "none") != 0) {
+        std::fprintf(stderr, "kick_probe: --normalise wants cfar or none, got %s\n", value);
+        return 2;
+      }
+      o.cfar = std::strcmp(value, "cfar") == 0;
+    } else if (a == "--min-frequency")
       o.min_frequency = std::atof(value);
     else if (a == "--max-frequency")
       o.max_frequency = std::atof(value);
