@@ -11,10 +11,10 @@ int CellExtent(int frame_extent, int pixels, double fraction) {
 }
 
 bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayout &layout,
-                               const GaitParams &params) {
+                               const GaitParams &params, const CrossingParams &crossing) {
   const bool geometry_same =
       sampler_ && frame_width == frame_width_ && frame_height == frame_height_ && layout == layout_;
-  if (geometry_same && detector_ && detector_->params() == params)
+  if (geometry_same && detector_ && detector_->params() == params && crossing == crossing_params_)
     return true;
 
   if (!geometry_same) {
@@ -34,6 +34,10 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
     localizer_ = KickLocalizer(frame_width, frame_height, grid_.cell_width() / kTilesPerCell,
                                grid_.cell_height() / kTilesPerCell, detector_->window_frames(),
                                params.decay_seconds);
+  crossing_params_ = crossing;
+  crossing_ = detector_ ? CrossingDetector(frame_width, frame_height, params.sample_rate,
+                                           params.min_frequency, params.max_frequency, crossing)
+                        : CrossingDetector();
   return detector_ != nullptr;
 }
 
@@ -41,6 +45,7 @@ void FourierTracker::Reset() {
   if (detector_)
     detector_->Reset();
   localizer_.Reset();
+  crossing_.Reset();
 }
 
 bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
@@ -49,10 +54,29 @@ bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
     return false;
   sampler_->Sample(frame, means_.data());
   localizer_.Push(frame);
+  crossing_.Push(frame);
   if (!detector_->Push(means_.data(), time_seconds, selection))
     return false;
   Localize();
+  AddCrossings(selection);
   return true;
+}
+
+void FourierTracker::AddCrossings(const GaitSelection &selection) {
+  std::vector<GaitCandidate> &candidates = detector_->mutable_result().candidates;
+  const size_t cells = candidates.size();
+  crossing_.Detect(grid_, &candidates);
+  if (candidates.size() == cells)
+    return;
+  candidates.erase(
+      std::remove_if(candidates.begin() + cells, candidates.end(),
+                     [&](const GaitCandidate &c) { return c.score < selection.threshold; }),
+      candidates.end());
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const GaitCandidate &a, const GaitCandidate &b) { return a.score > b.score; });
+  if (candidates.size() > static_cast<size_t>(std::max(selection.max_candidates, 0)))
+    candidates.resize(std::max(selection.max_candidates, 0));
 }
 
 void FourierTracker::Localize() {

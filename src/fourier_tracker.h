@@ -6,6 +6,7 @@
 
 #include "cell_grid.h"
 #include "cell_sampler.h"
+#include "crossing_detector.h"
 #include "gait_detector.h"
 #include "kick_localizer.h"
 #include "luma_source.h"
@@ -37,7 +38,7 @@ class FourierTracker {
   // Rebuilds what the frame size, layout or params change; keeps the history otherwise.
   // Returns false when no cell fits in the frame (the tracker then produces nothing).
   bool Configure(int frame_width, int frame_height, const CellLayout &layout,
-                 const GaitParams &params);
+                 const GaitParams &params, const CrossingParams &crossing = CrossingParams());
 
   void Reset();
   // Samples one frame and advances the analysis; true when result() is new for this frame.
@@ -51,6 +52,8 @@ class FourierTracker {
   // Fine tiles per cell side for locating the kick inside a candidate.
   static constexpr int kTilesPerCell = 6;
   void Localize();
+  // Adds the crossing swimmers to the cells' candidates, best first.
+  void AddCrossings(const GaitSelection &selection);
 
   int frame_width_ = 0, frame_height_ = 0;
   CellLayout layout_;
@@ -59,6 +62,8 @@ class FourierTracker {
   std::unique_ptr<GaitDetector> detector_;
   std::vector<float> means_;
   KickLocalizer localizer_;
+  CrossingParams crossing_params_;
+  CrossingDetector crossing_;
 };
 
 }  // namespace divertrack

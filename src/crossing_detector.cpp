@@ -1,0 +1,151 @@
+#include "crossing_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace divertrack {
+
+namespace {
+
+// Frames a silhouette may go unseen (merged with snow, lost in a turn) before it is dropped.
+constexpr double kMaxMissSeconds = 0.2;
+// Grid step of the frequency search, Hz: a 3 s window resolves about 0.3 Hz.
+constexpr double kSearchStep = 0.05;
+// The score is the beat's power against the rest of the outline's changes, as a presence:
+// a beat this strong relative to the rest scores one half.
+constexpr double kHalfScoreRatio = 0.25;
+
+}  // namespace
+
+CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sample_rate,
+                                   double min_frequency, double max_frequency,
+                                   const CrossingParams &params)
+    : frame_width_(frame_width), sample_rate_(sample_rate), params_(params) {
+  if (!params.enabled || !(sample_rate > 0.0) || !(params.window_seconds > 0.0))
+    return;
+  const int window = static_cast<int>(std::lround(params.window_seconds * sample_rate));
+  extractor_ = SilhouetteExtractor(frame_width, frame_height);
+  if (window < 8 || extractor_.empty())
+    return;
+  window_ = window;
+  search_.sample_rate = sample_rate;
+  // Seen side-on, both legs reach out twice per kick: the outline beats at twice the kick.
+  search_.min_hz = 2.0 * min_frequency;
+  search_.max_hz = max_frequency;
+  search_.step_hz = kSearchStep;
+  const int misses = std::max(1, static_cast<int>(std::lround(kMaxMissSeconds * sample_rate)));
+  tracks_ = SilhouetteTracks(window_, misses, 2 * extractor_.block());
+  fit_ = SinusoidFit(window_);
+  weights_.assign(window_, 1.0);
+  // Orthonormal constant and centred ramp: the outline's mean and its drift as the diver
+  // nears or recedes.
+  basis_.assign(2 * static_cast<size_t>(window_), 0.0);
+  const double mid = 0.5 * (window_ - 1);
+  double ramp_norm = 0.0;
+  for (int k = 0; k < window_; ++k)
+    ramp_norm += (k - mid) * (k - mid);
+  for (int k = 0; k < window_; ++k) {
+    basis_[k] = 1.0 / std::sqrt(static_cast<double>(window_));
+    basis_[window_ + k] = (k - mid) / std::sqrt(ramp_norm);
+  }
+  residual_.assign(window_, 0.0);
+}
+
+void CrossingDetector::Reset() {
+  tracks_.Reset();
+}
+
+void CrossingDetector::Push(const LumaSource &frame) {
+  if (empty())
+    return;
+  tracks_.Update(extractor_.Extract(frame));
+}
+
+CrossingDetector::Line CrossingDetector::FitLine(const double *x) const {
+  // basis_ is orthonormal: the coefficients are dot products.
+  const double *q0 = basis_.data(), *q1 = basis_.data() + window_;
+  double c0 = 0.0, c1 = 0.0;
+  for (int k = 0; k < window_; ++k) {
+    c0 += x[k] * q0[k];
+    c1 += x[k] * q1[k];
+  }
+  Line line;
+  for (int k = 0; k < window_; ++k) {
+    const double d = x[k] - c0 * q0[k] - c1 * q1[k];
+    line.rms += d * d;
+  }
+  line.rms = std::sqrt(line.rms / window_);
+  line.slope = c1 * (q1[1] - q1[0]) * sample_rate_;
+  return line;
+}
+
+bool CrossingDetector::Travels(const SilhouetteTrack &t) const {
+  // Both edges must move the same way: a rock that a passing fish merges with, or a
+  // silhouette cut by the frame border, moves by one edge. The leading edge (a head) must
+  // move steadily; the trailing one carries the fins and may swing by up to the outline's
+  // height. A plant splitting from its neighbours, or caustics, jump.
+  const Line left = FitLine(t.History(t.left)), right = FitLine(t.History(t.right));
+  const double min_speed = params_.min_speed * frame_width_;
+  if (left.slope * right.slope <= 0.0 || std::fabs(left.slope) < min_speed ||
+      std::fabs(right.slope) < min_speed)
+    return false;
+  const Line &leading = left.slope < 0.0 ? left : right;
+  const double height = std::max(1, t.box.height);
+  return leading.rms <= params_.max_wobble * height && left.rms <= height && right.rms <= height;
+}
+
+void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates) {
+  if (empty())
+    return;
+  for (SilhouetteTrack &t : tracks_.mutable_tracks()) {
+    if (!t.active || t.misses > 0 || t.samples < window_)
+      continue;
+    // A swimmer seen side-on is longer along its travel than it is tall (caustics and rocks
+    // need not be) and, to be worth following, not a speck (a fish). Once seen crossing, a
+    // silhouette stays a swimmer while its outline beats, so that it is not dropped while it turns
+    // (a plant never crossed).
+    const bool crossing =
+        t.box.width > t.box.height && t.box.width >= params_.min_width * frame_width_ && Travels(t);
+    if (!crossing && !t.swimmer)
+      continue;
+    const double *h = t.History(t.spread);
+    const double *q0 = basis_.data(), *q1 = basis_.data() + window_;
+    double c0 = 0.0, c1 = 0.0;
+    for (int k = 0; k < window_; ++k) {
+      c0 += h[k] * q0[k];
+      c1 += h[k] * q1[k];
+    }
+    double total = 0.0;
+    for (int k = 0; k < window_; ++k) {
+      residual_[k] = h[k] - c0 * q0[k] - c1 * q1[k];
+      total += residual_[k] * residual_[k];
+    }
+    if (!(total > 1e-9))
+      continue;
+    double explained = 0.0;
+    const double frequency = fit_.BestFrequency(residual_.data(), weights_.data(), basis_.data(), 2,
+                                                search_, &explained);
+    const double share = std::min(explained / total, 1.0 - 1e-9);
+    if (share < params_.min_share)
+      continue;
+    t.swimmer = true;
+    const double ratio = share / (1.0 - share);
+    const double score = ratio / (ratio + kHalfScoreRatio);
+    GaitCandidate c;
+    c.box = t.box;
+    c.score = score;
+    c.frequency = frequency;
+    c.energy = explained / window_;
+    if (!grid.empty()) {
+      const double cx = t.box.cx() - grid.origin_x() - 0.5 * grid.cell_width();
+      const double cy = t.box.cy() - grid.origin_y() - 0.5 * grid.cell_height();
+      c.column = std::clamp(static_cast<int>(std::lround(cx / std::max(1, grid.step_x()))), 0,
+                            grid.columns() - 1);
+      c.row = std::clamp(static_cast<int>(std::lround(cy / std::max(1, grid.step_y()))), 0,
+                         grid.rows() - 1);
+    }
+    candidates->push_back(c);
+  }
+}
+
+}  // namespace divertrack
