@@ -74,10 +74,14 @@ typedef enum {
 
 /**
  * GstDiverGaitCandidate:
- * @box: the candidate region (a cell-sized box centred on the peak)
- * @score: 0..1, kick-band purity x presence x salience
- * @frequency: dominant frequency in the kick band, Hz
- * @energy: band power, grey levels squared (A^2/2 for a sinusoid of amplitude A)
+ * @box: the candidate region: a cell-sized box centred on the peak, or the silhouette of a
+ *   swimmer crossing the view (fouriergait's crossing property)
+ * @score: 0..1, kick-band purity x presence x salience (for a crossing swimmer: the outline
+ *   beat's power against the rest of its changes, as a presence)
+ * @frequency: dominant frequency in the kick band, Hz (for a crossing swimmer the outline's
+ *   beat, twice the kick rate of a scissor kick seen side-on)
+ * @energy: band power, grey levels squared (A^2/2 for a sinusoid of amplitude A); pixels
+ *   squared of outline height for a crossing swimmer
  * @column: grid column of the peak cell
  * @row: grid row of the peak cell
  */

@@ -40,6 +40,8 @@ constexpr gboolean kDefaultExportGrid = FALSE;
 constexpr gboolean kDefaultPostMessages = TRUE;
 constexpr gboolean kDefaultPostSpectrum = FALSE;
 constexpr gboolean kDefaultExportSpectrum = FALSE;
+constexpr gboolean kDefaultCrossing = TRUE;
+constexpr double kDefaultCrossingWindow = 3.0;
 // Used only when neither the caps nor the timestamps give a rate.
 constexpr double kFallbackFrameRate = 30.0;
 // A variable-rate stream is re-planned when its measured rate moves by more than this.
@@ -65,6 +67,8 @@ struct Settings {
   gboolean post_messages = kDefaultPostMessages;
   gboolean post_spectrum = kDefaultPostSpectrum;
   gboolean export_spectrum = kDefaultExportSpectrum;
+  gboolean crossing = kDefaultCrossing;
+  gdouble crossing_window = kDefaultCrossingWindow;
 };
 
 // What the caps and the stream create. Rebuilt on caps, reset on flush, gap and discont.
@@ -111,6 +115,8 @@ enum {
   PROP_POST_MESSAGES,
   PROP_POST_SPECTRUM,
   PROP_EXPORT_SPECTRUM,
+  PROP_CROSSING,
+  PROP_CROSSING_WINDOW,
 };
 
 #define gst_fourier_gait_parent_class parent_class
@@ -190,6 +196,12 @@ static void gst_fourier_gait_set_property(GObject *object, guint prop_id, const 
     case PROP_EXPORT_SPECTRUM:
       s.export_spectrum = g_value_get_boolean(value);
       break;
+    case PROP_CROSSING:
+      s.crossing = g_value_get_boolean(value);
+      break;
+    case PROP_CROSSING_WINDOW:
+      s.crossing_window = g_value_get_double(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -256,6 +268,12 @@ static void gst_fourier_gait_get_property(GObject *object, guint prop_id, GValue
       break;
     case PROP_EXPORT_SPECTRUM:
       g_value_set_boolean(value, s.export_spectrum);
+      break;
+    case PROP_CROSSING:
+      g_value_set_boolean(value, s.crossing);
+      break;
+    case PROP_CROSSING_WINDOW:
+      g_value_set_double(value, s.crossing_window);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -450,6 +468,9 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   params.max_frequency = state->band_max;
   params.common_mode_rejection = s.common_mode_rejection;
   params.detrend = s.detrend;
+  divertrack::CrossingParams crossing;
+  crossing.enabled = s.crossing;
+  crossing.window_seconds = s.crossing_window;
   // A measured rate is kept while it stays within tolerance, so jitter does not re-plan.
   if (state->caps_rate == 0.0 && state->tracker.detector()) {
     const double current = state->tracker.detector()->params().sample_rate;
@@ -459,7 +480,7 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
 
   const int width = GST_VIDEO_INFO_WIDTH(&state->info),
             height = GST_VIDEO_INFO_HEIGHT(&state->info);
-  if (!state->tracker.Configure(width, height, layout, params)) {
+  if (!state->tracker.Configure(width, height, layout, params, crossing)) {
     if (!state->warned_no_cells) {
       state->warned_no_cells = true;
       GST_ELEMENT_WARNING(
@@ -613,6 +634,24 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
                            "Attach the best cell's amplitude spectrum to the meta (for the "
                            "overlay's spectrum inset)",
                            kDefaultExportSpectrum, flags));
+
+  g_object_class_install_property(
+      gobject_class, PROP_CROSSING,
+      g_param_spec_boolean(
+          "crossing", "Crossing swimmers",
+          "Also find swimmers crossing the view side-on, whom the cells miss: silhouettes "
+          "(against each row's water level) that travel steadily, longer than tall and at "
+          "least a tenth of the frame wide, while their outline's height beats in the band "
+          "(at twice the kick rate for a scissor kick seen side-on, which is the frequency "
+          "reported). Their candidates carry the silhouette's box, and an energy in pixels "
+          "squared of outline height",
+          kDefaultCrossing, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CROSSING_WINDOW,
+      g_param_spec_double("crossing-window", "Crossing window",
+                          "Seconds a crossing silhouette is followed before its beat is "
+                          "judged (several kicks: one beat of a fish's tail is no rhythm)",
+                          0.5, 30.0, kDefaultCrossingWindow, flags));
 
   gst_element_class_set_static_metadata(
       element_class, "Fourier gait tracker", "Filter/Analyzer/Video",

@@ -11,6 +11,8 @@ namespace {
 constexpr double kMaxMissSeconds = 0.2;
 // Grid step of the frequency search, Hz: a 3 s window resolves about 0.3 Hz.
 constexpr double kSearchStep = 0.05;
+// Window lengths in frames: fewer cannot hold a beat, more only cost memory.
+constexpr double kMinWindow = 8, kMaxWindow = 4096;
 // The score is the beat's power against the rest of the outline's changes, as a presence:
 // a beat this strong relative to the rest scores one half.
 constexpr double kHalfScoreRatio = 0.25;
@@ -23,10 +25,14 @@ CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sam
     : frame_width_(frame_width), sample_rate_(sample_rate), params_(params) {
   if (!params.enabled || !(sample_rate > 0.0) || !(params.window_seconds > 0.0))
     return;
-  const int window = static_cast<int>(std::lround(params.window_seconds * sample_rate));
-  extractor_ = SilhouetteExtractor(frame_width, frame_height);
-  if (window < 8 || extractor_.empty())
+  // As long as GaitDetector's longest window at most: longer only costs memory.
+  const double frames = params.window_seconds * sample_rate;
+  if (!(frames >= kMinWindow && frames <= kMaxWindow))
     return;
+  extractor_ = SilhouetteExtractor(frame_width, frame_height);
+  if (extractor_.empty())
+    return;
+  const int window = static_cast<int>(std::lround(frames));
   window_ = window;
   search_.sample_rate = sample_rate;
   // Seen side-on, both legs reach out twice per kick: the outline beats at twice the kick.

@@ -6,6 +6,7 @@ core_tests = [
   'sinusoid_fit',
   'gait_detector',
   'kick_localizer',
+  'crossing_detector',
   'frame_rate_estimator',
   'diver_tracker',
   'hsv_box',

@@ -49,6 +49,7 @@ int CellPixels(FuzzInput &in, int frame_extent) {
 struct Settings {
   CellLayout layout;
   GaitParams gait;
+  CrossingParams crossing;
   GaitSelection selection;
   HsvBox box;
   WhiteBalance white_balance = WhiteBalance::kGrayWorld;
@@ -136,6 +137,12 @@ Settings ReadSettings(FuzzInput &in) {
   s.layers = {bool(layers & 1),  bool(layers & 2),  bool(layers & 4),  bool(layers & 8),
               bool(layers & 16), bool(layers & 32), bool(layers & 64), bool(layers & 128)};
   s.line_width = in.IntIn(0, 20);
+  // fouriergait's crossing stage (read last: older corpus entries keep their meaning)
+  s.crossing.enabled = in.Bool();
+  s.crossing.window_seconds = in.DoubleIn(0.5, 30.0);
+  if (in.Bool())
+    s.crossing.window_seconds =
+        std::min(s.crossing.window_seconds, kMaxWindowFrames / s.gait.sample_rate);
   return s;
 }
 
@@ -232,7 +239,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   const int w = frame.width(), h = frame.height();
 
   FourierTracker gait;
-  const bool gait_configured = gait.Configure(w, h, s.layout, s.gait);
+  const bool gait_configured = gait.Configure(w, h, s.layout, s.gait, s.crossing);
   FrameRateEstimator rate;
   ColorSegmenter segmenter;
   segmenter.Configure(w, h);
