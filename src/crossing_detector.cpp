@@ -11,6 +11,9 @@ namespace {
 constexpr double kMaxMissSeconds = 0.2;
 // Grid step of the frequency search, Hz: a 3 s window resolves about 0.3 Hz.
 constexpr double kSearchStep = 0.05;
+// Degree of the polynomial trend removed from the outline's height over the window: a 3 s
+// window then keeps what changes faster than about 0.5 Hz.
+constexpr int kTrendDegree = 3;
 // Window lengths in frames: fewer cannot hold a beat, more only cost memory.
 constexpr double kMinWindow = 8, kMaxWindow = 4096;
 // The score is the beat's power against the rest of the outline's changes, as a presence:
@@ -43,16 +46,29 @@ CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sam
   tracks_ = SilhouetteTracks(window_, misses, 2 * extractor_.block());
   fit_ = SinusoidFit(window_);
   weights_.assign(window_, 1.0);
-  // Orthonormal constant and centred ramp: the outline's mean and its drift as the diver
-  // nears or recedes.
-  basis_.assign(2 * static_cast<size_t>(window_), 0.0);
+  // Orthonormal polynomials up to kTrendDegree (Gram-Schmidt on powers of the centred time):
+  // the first two are the line an edge travels along; all of them are the outline's slow
+  // changes (a diver nearing, turning), removed before its beat is fitted.
+  basis_.assign(static_cast<size_t>(kTrendDegree + 1) * window_, 0.0);
   const double mid = 0.5 * (window_ - 1);
-  double ramp_norm = 0.0;
-  for (int k = 0; k < window_; ++k)
-    ramp_norm += (k - mid) * (k - mid);
-  for (int k = 0; k < window_; ++k) {
-    basis_[k] = 1.0 / std::sqrt(static_cast<double>(window_));
-    basis_[window_ + k] = (k - mid) / std::sqrt(ramp_norm);
+  for (int d = 0; d <= kTrendDegree; ++d) {
+    double *q = &basis_[static_cast<size_t>(d) * window_];
+    for (int k = 0; k < window_; ++k)
+      q[k] = std::pow((k - mid) / std::max(mid, 1.0), d);
+    for (int e = 0; e < d; ++e) {
+      const double *p = &basis_[static_cast<size_t>(e) * window_];
+      double dot = 0.0;
+      for (int k = 0; k < window_; ++k)
+        dot += q[k] * p[k];
+      for (int k = 0; k < window_; ++k)
+        q[k] -= dot * p[k];
+    }
+    double norm = 0.0;
+    for (int k = 0; k < window_; ++k)
+      norm += q[k] * q[k];
+    norm = std::sqrt(norm);
+    for (int k = 0; k < window_; ++k)
+      q[k] /= norm;
   }
   residual_.assign(window_, 0.0);
 }
@@ -115,22 +131,23 @@ void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *
     if (!crossing && !t.swimmer)
       continue;
     const double *h = t.History(t.spread);
-    const double *q0 = basis_.data(), *q1 = basis_.data() + window_;
-    double c0 = 0.0, c1 = 0.0;
-    for (int k = 0; k < window_; ++k) {
-      c0 += h[k] * q0[k];
-      c1 += h[k] * q1[k];
+    std::copy(h, h + window_, residual_.begin());
+    for (int d = 0; d <= kTrendDegree; ++d) {
+      const double *q = &basis_[static_cast<size_t>(d) * window_];
+      double c = 0.0;
+      for (int k = 0; k < window_; ++k)
+        c += residual_[k] * q[k];
+      for (int k = 0; k < window_; ++k)
+        residual_[k] -= c * q[k];
     }
     double total = 0.0;
-    for (int k = 0; k < window_; ++k) {
-      residual_[k] = h[k] - c0 * q0[k] - c1 * q1[k];
+    for (int k = 0; k < window_; ++k)
       total += residual_[k] * residual_[k];
-    }
     if (!(total > 1e-9))
       continue;
     double explained = 0.0;
-    const double frequency = fit_.BestFrequency(residual_.data(), weights_.data(), basis_.data(), 2,
-                                                search_, &explained);
+    const double frequency = fit_.BestFrequency(residual_.data(), weights_.data(), basis_.data(),
+                                                kTrendDegree + 1, search_, &explained);
     const double share = std::min(explained / total, 1.0 - 1e-9);
     if (share < params_.min_share)
       continue;
