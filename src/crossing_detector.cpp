@@ -9,11 +9,15 @@ namespace {
 
 // Frames a silhouette may go unseen (merged with snow, lost in a turn) before it is dropped.
 constexpr double kMaxMissSeconds = 0.2;
-// Grid step of the frequency search, Hz: a 3 s window resolves about 0.3 Hz.
-constexpr double kSearchStep = 0.05;
+// Grid step of the frequency search, Hz: a 3 s window resolves about 0.3 Hz, and the best
+// grid point is refined by a parabola.
+constexpr double kSearchStep = 0.1;
 // Degree of the polynomial trend removed from the outline's height over the window: a 3 s
 // window then keeps what changes faster than about 0.5 Hz.
 constexpr int kTrendDegree = 3;
+// Outline samples per second at least: at 15 Hz the beat's harmonics fold back and the
+// side-on diver was found on half as many frames (divertestsrc lateral, seed 2).
+constexpr double kMinOutlineRate = 24.0;
 // Window lengths in frames: fewer cannot hold a beat, more only cost memory.
 constexpr double kMinWindow = 8, kMaxWindow = 4096;
 // The score is the beat's power against the rest of the outline's changes, as a presence:
@@ -25,9 +29,14 @@ constexpr double kHalfScoreRatio = 0.25;
 CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sample_rate,
                                    double min_frequency, double max_frequency,
                                    const CrossingParams &params)
-    : frame_width_(frame_width), sample_rate_(sample_rate), params_(params) {
+    : frame_width_(frame_width), params_(params) {
   if (!params.enabled || !(sample_rate > 0.0) || !(params.window_seconds > 0.0))
     return;
+  // The outline is sampled at kMinOutlineRate or more: every frame of 30 fps video, every
+  // second or more of faster video (the stage reads every pixel; the beat is a few Hz).
+  stride_ = static_cast<int>(std::clamp(sample_rate / kMinOutlineRate, 1.0, 1e6));
+  sample_rate /= stride_;
+  sample_rate_ = sample_rate;
   // As long as GaitDetector's longest window at most: longer only costs memory.
   const double frames = params.window_seconds * sample_rate;
   if (!(frames >= kMinWindow && frames <= kMaxWindow))
@@ -75,10 +84,11 @@ CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sam
 
 void CrossingDetector::Reset() {
   tracks_.Reset();
+  frames_ = 0;
 }
 
 void CrossingDetector::Push(const LumaSource &frame) {
-  if (empty())
+  if (empty() || frames_++ % stride_ != 0)
     return;
   tracks_.Update(extractor_.Extract(frame));
 }

@@ -6,6 +6,7 @@
 // plant, caustics, the diver seen from behind) is left to the cells.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "gait_detector.h"
@@ -39,9 +40,11 @@ class CrossingDetector {
                    double max_frequency, const CrossingParams &params);
 
   bool empty() const { return window_ == 0; }
-  int window_frames() const { return window_; }
+  int window_samples() const { return window_; }
   void Reset();
-  // Follows one frame's silhouettes. Allocates nothing once the first frames have been seen.
+  // Follows one frame's silhouettes (every frame while the rate is low, every Nth so that
+  // the outline is sampled at 24 Hz or more otherwise). Allocates nothing once the first
+  // frames have been seen.
   void Push(const LumaSource &frame);
   // Appends a candidate for every followed silhouette that travels steadily and beats in the
   // band, box = the silhouette's, energy = the beat's power in pixels squared of outline
@@ -59,8 +62,10 @@ class CrossingDetector {
   bool Travels(const SilhouetteTrack &t) const;
 
   int frame_width_ = 0;
-  double sample_rate_ = 0.0;
-  int window_ = 0;
+  double sample_rate_ = 0.0;  // outline samples per second
+  int stride_ = 1;            // frames per outline sample
+  int64_t frames_ = 0;        // frames pushed since the last reset
+  int window_ = 0;            // outline samples
   CrossingParams params_;
   FrequencySearch search_;
   SilhouetteExtractor extractor_;

@@ -57,9 +57,11 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
         ExtractLumaRow(frame, y, luma_row_.data());
         line = luma_row_.data();
       }
-      uint32_t *acc = column_sums_.data();
+      // Restrict: a byte pointer may alias anything, which would keep the loop scalar.
+      uint32_t *__restrict acc = column_sums_.data();
+      const uint8_t *__restrict in = line;
       for (int i = 0; i < span; ++i)
-        acc[i] += line[i];
+        acc[i] += in[i];
     }
     float *out = coarse_.ptr<float>(r);
     for (int c = 0; c < columns_; ++c) {

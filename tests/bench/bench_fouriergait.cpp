@@ -1,5 +1,6 @@
 // fouriergait's core (libdivertrack, no GStreamer) on raw GRAY8 frames: ns per frame with
-// the sliding window full, i.e. sampling + detrending + FFTs + scoring on every frame.
+// the sliding window full, i.e. sampling + detrending + FFTs + scoring on every frame; the
+// third argument turns the crossing-swimmer stage on (1, the default) or off (0).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -23,14 +24,16 @@ void BM_FourierTrackerGray8(benchmark::State &state) {
       p = uint8_t(rng());
 
   divertrack::FourierTracker tracker;
-  tracker.Configure(w, h, divertrack::CellLayout(), divertrack::GaitParams());
+  divertrack::CrossingParams crossing;
+  crossing.enabled = state.range(2) != 0;
+  tracker.Configure(w, h, divertrack::CellLayout(), divertrack::GaitParams(), crossing);
   divertrack::GaitSelection selection;
   divertrack::LumaSource src;
   src.width = w;
   src.height = h;
   src.stride = stride;
   double t = 0.0;
-  for (int i = 0; i < 60; ++i, t += 1.0 / 30) {  // fill the window first
+  for (int i = 0; i < 120; ++i, t += 1.0 / 30) {  // fill the windows first (crossing: 3 s)
     src.data = frames[i % kFrames].data();
     tracker.Process(src, t, selection);
   }
@@ -68,8 +71,10 @@ void BM_CellSamplerGray8(benchmark::State &state) {
 }  // namespace
 
 BENCHMARK(BM_FourierTrackerGray8)
-    ->Args({720, 480})
-    ->Args({1920, 1080})
+    ->Args({720, 480, 1})
+    ->Args({720, 480, 0})
+    ->Args({1920, 1080, 1})
+    ->Args({1920, 1080, 0})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CellSamplerGray8)->Args({720, 480})->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
 

@@ -13,12 +13,11 @@ eval_out = meson.current_build_dir() / 'results'
 # Targets the trackers do not meet yet (issue 5 stays open until this is empty). They are
 # measured and reported; a miss does not fail the suite, meeting the target does, so an entry
 # must go as soon as the shortfall is fixed. Measured on seed 1 (docs/accuracy.md):
-#   lateral: colour never sees side-on fins at 5 m (yellow is washed to a pale green), so fused
-#            never starts (no outputs); for gait alone the side-on kick hardly changes a cell's
-#            mean and the diver leaves fine fixed tiles within a kick (docs/lateral.md, with
-#            the kick_probe measurements of moving tiles).
+#   lateral fused: colour never sees side-on fins at 5 m (yellow is washed to a pale green),
+#            so fused never starts (no outputs); gait alone finds the crossing diver by its
+#            outline (fouriergait's crossing stage, docs/lateral.md).
 eval_known_misses = {
-  'lateral' : ['fused', 'gait-only'],
+  'lateral' : ['fused'],
 }
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
