@@ -472,26 +472,92 @@ GST_START_TEST(test_grid_export) {
 }
 GST_END_TEST;
 
+// A diver crossing side-on (divertestsrc scenario=lateral): the cells miss it, the crossing
+// stage finds it by its outline; with crossing=false no candidate has a silhouette's box.
+struct CrossingCount {
+  int frames = 0, crossing = 0, crossing_on_diver = 0;
+};
+
+static void count_crossings(GstElement *, GstBuffer *buf, GstPad *, gpointer data) {
+  auto *c = static_cast<CrossingCount *>(data);
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
+  if (!meta || !gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT))
+    return;
+  c->frames++;
+  const GstDiverTruth *truth = gst_diver_meta_get_truth(meta);
+  for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
+    const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
+    if (g->box.w == 180 && g->box.h == 120)
+      continue;  // a cell (a quarter of 720x480)
+    c->crossing++;
+    if (truth && truth->visible &&
+        Contains(truth->diver, g->box.x + g->box.w / 2, g->box.y + g->box.h / 2))
+      c->crossing_on_diver++;
+  }
+}
+
+static CrossingCount RunLateral(gboolean crossing) {
+  const std::string desc = std::string(
+                               "divertestsrc scenario=lateral seed=1 num-buffers=300 ! "
+                               "fouriergait post-messages=false crossing=") +
+                           (crossing ? "true" : "false") +
+                           " ! fakesink name=sink sync=false signal-handoffs=true";
+  GError *error = NULL;
+  GstElement *pipeline = gst_parse_launch(desc.c_str(), &error);
+  fail_unless(pipeline != NULL && error == NULL);
+  CrossingCount count;
+  GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
+  g_signal_connect(sink, "handoff", G_CALLBACK(count_crossings), &count);
+  gst_object_unref(sink);
+  fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  GstBus *bus = gst_element_get_bus(pipeline);
+  GstMessage *msg = gst_bus_timed_pop_filtered(bus, 120 * GST_SECOND,
+                                               GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+  fail_unless(msg != NULL && GST_MESSAGE_TYPE(msg) == GST_MESSAGE_EOS);
+  gst_message_unref(msg);
+  gst_object_unref(bus);
+  gst_element_set_state(pipeline, GST_STATE_NULL);
+  gst_object_unref(pipeline);
+  return count;
+}
+
+GST_START_TEST(test_crossing_swimmer) {
+  const CrossingCount on = RunLateral(TRUE), off = RunLateral(FALSE);
+  fail_unless_equals_int(on.frames, off.frames);
+  fail_unless_equals_int(off.crossing, 0);
+  // 10 s of the side-on diver; the stage needs 3 s of outline first.
+  fail_unless(on.crossing_on_diver >= 60, "crossing candidates on the diver: %d of %d frames",
+              on.crossing_on_diver, on.frames);
+  fail_unless(on.crossing_on_diver * 10 >= on.crossing * 9,
+              "%d of %d crossing candidates off the diver", on.crossing - on.crossing_on_diver,
+              on.crossing);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_properties_round_trip) {
   GstElement *e = gst_element_factory_make("fouriergait", NULL);
   g_object_set(e, "cell-width", 96, "cell-height", 64, "cell-fraction", 0.2, "overlap", 0.25,
                "window", 2.0, "decay", 0.5, "min-frequency", 0.8, "max-frequency", 2.5,
                "common-mode-rejection", FALSE, "detrend", FALSE, "interval", 7u, "threshold", 0.4,
                "min-amplitude", 1.5, "max-candidates", 3u, "export-grid", TRUE, "post-messages",
-               FALSE, "post-spectrum", TRUE, "export-spectrum", TRUE, NULL);
+               FALSE, "post-spectrum", TRUE, "export-spectrum", TRUE, "crossing", FALSE,
+               "crossing-window", 4.5, NULL);
   gint cw, ch;
   gdouble cf, ov, win, dec, fmin, fmax, thr, amp;
-  gboolean cmr, det, grid, msgs, spec, xspec;
+  gboolean cmr, det, grid, msgs, spec, xspec, crossing;
+  gdouble crossing_window;
   guint interval, maxc;
   g_object_get(e, "cell-width", &cw, "cell-height", &ch, "cell-fraction", &cf, "overlap", &ov,
                "window", &win, "decay", &dec, "min-frequency", &fmin, "max-frequency", &fmax,
                "common-mode-rejection", &cmr, "detrend", &det, "interval", &interval, "threshold",
                &thr, "min-amplitude", &amp, "max-candidates", &maxc, "export-grid", &grid,
-               "post-messages", &msgs, "post-spectrum", &spec, "export-spectrum", &xspec, NULL);
+               "post-messages", &msgs, "post-spectrum", &spec, "export-spectrum", &xspec,
+               "crossing", &crossing, "crossing-window", &crossing_window, NULL);
   fail_unless(cw == 96 && ch == 64 && interval == 7 && maxc == 3);
   fail_unless(cf == 0.2 && ov == 0.25 && win == 2.0 && dec == 0.5 && fmin == 0.8 && fmax == 2.5);
   fail_unless(thr == 0.4 && amp == 1.5);
   fail_unless(!cmr && !det && grid && !msgs && spec && xspec);
+  fail_unless(!crossing && crossing_window == 4.5);
   gst_object_unref(e);
 }
 GST_END_TEST;
@@ -517,6 +583,7 @@ static Suite *fouriergait_suite(void) {
   tcase_add_test(tc, test_pixels_pass_through_without_a_copy);
   tcase_add_test(tc, test_message_and_spectrum);
   tcase_add_test(tc, test_grid_export);
+  tcase_add_test(tc, test_crossing_swimmer);
   tcase_add_test(tc, test_properties_round_trip);
   return s;
 }
