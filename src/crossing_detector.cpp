@@ -24,6 +24,15 @@ constexpr double kMinWindow = 8, kMaxWindow = 4096;
 // a beat this strong relative to the rest scores one half.
 constexpr double kHalfScoreRatio = 0.25;
 
+// x -= <x, q> q: removes x's component along the unit vector q.
+void ProjectOut(double *x, const double *q, int n) {
+  double dot = 0.0;
+  for (int k = 0; k < n; ++k)
+    dot += x[k] * q[k];
+  for (int k = 0; k < n; ++k)
+    x[k] -= dot * q[k];
+}
+
 }  // namespace
 
 CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sample_rate,
@@ -64,14 +73,8 @@ CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sam
     double *q = &basis_[static_cast<size_t>(d) * window_];
     for (int k = 0; k < window_; ++k)
       q[k] = std::pow((k - mid) / std::max(mid, 1.0), d);
-    for (int e = 0; e < d; ++e) {
-      const double *p = &basis_[static_cast<size_t>(e) * window_];
-      double dot = 0.0;
-      for (int k = 0; k < window_; ++k)
-        dot += q[k] * p[k];
-      for (int k = 0; k < window_; ++k)
-        q[k] -= dot * p[k];
-    }
+    for (int e = 0; e < d; ++e)
+      ProjectOut(q, &basis_[static_cast<size_t>(e) * window_], window_);
     double norm = 0.0;
     for (int k = 0; k < window_; ++k)
       norm += q[k] * q[k];
@@ -142,14 +145,8 @@ void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *
       continue;
     const double *h = t.History(t.spread);
     std::copy(h, h + window_, residual_.begin());
-    for (int d = 0; d <= kTrendDegree; ++d) {
-      const double *q = &basis_[static_cast<size_t>(d) * window_];
-      double c = 0.0;
-      for (int k = 0; k < window_; ++k)
-        c += residual_[k] * q[k];
-      for (int k = 0; k < window_; ++k)
-        residual_[k] -= c * q[k];
-    }
+    for (int d = 0; d <= kTrendDegree; ++d)
+      ProjectOut(residual_.data(), &basis_[static_cast<size_t>(d) * window_], window_);
     double total = 0.0;
     for (int k = 0; k < window_; ++k)
       total += residual_[k] * residual_[k];
