@@ -18,9 +18,26 @@ constexpr double kContrastSigmas = 4.0;
 constexpr double kMinContrast = 3.0;
 constexpr double kMadToSigma = 1.4826;
 
-float Median(float *values, int n) {
-  std::nth_element(values, values + n / 2, values + n);
-  return values[n / 2];
+// The median (the element of rank n / 2) of n values in [0, 256), exactly: counted into
+// one-grey-level bins first, then selected among the few values of the bin that holds it.
+// A selection over all of them costs several times more (most of the stage, at 180 x 120
+// blocks).
+float Median(const float *values, int n, std::vector<int> *counts, std::vector<float> *bucket) {
+  int *h = counts->data();
+  std::fill(h, h + 256, 0);
+  auto bin = [](float v) { return std::clamp(static_cast<int>(v), 0, 255); };
+  for (int i = 0; i < n; ++i)
+    ++h[bin(values[i])];
+  int b = 0, below = 0;
+  while (below + h[b] <= n / 2)
+    below += h[b++];
+  bucket->clear();
+  for (int i = 0; i < n; ++i)
+    if (bin(values[i]) == b)
+      bucket->push_back(values[i]);
+  const auto nth = bucket->begin() + (n / 2 - below);
+  std::nth_element(bucket->begin(), nth, bucket->end());
+  return *nth;
 }
 
 }  // namespace
@@ -42,6 +59,8 @@ SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
   column_sums_.resize(static_cast<size_t>(columns_) * block_);
   luma_row_.resize(frame_width);
   scratch_.resize(static_cast<size_t>(columns_) * rows_);
+  counts_.resize(256);
+  bucket_.reserve(scratch_.size());
 }
 
 DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &frame) {
@@ -78,8 +97,7 @@ void SilhouetteExtractor::Threshold() {
   // Each block's contrast against its row's median (the water at that depth), in place.
   for (int r = 0; r < rows_; ++r) {
     float *row = coarse_.ptr<float>(r);
-    std::copy(row, row + columns_, scratch_.begin());
-    const float level = Median(scratch_.data(), columns_);
+    const float level = Median(row, columns_, &counts_, &bucket_);
     for (int c = 0; c < columns_; ++c)
       row[c] -= level;
   }
@@ -89,7 +107,7 @@ void SilhouetteExtractor::Threshold() {
     for (int c = 0; c < columns_; ++c)
       scratch_[static_cast<size_t>(r) * columns_ + c] = std::fabs(row[c]);
   }
-  const double sigma = kMadToSigma * Median(scratch_.data(), n);
+  const double sigma = kMadToSigma * Median(scratch_.data(), n, &counts_, &bucket_);
   const float limit = static_cast<float>(std::max(kMinContrast, kContrastSigmas * sigma));
   for (int r = 0; r < rows_; ++r) {
     const float *row = coarse_.ptr<float>(r);

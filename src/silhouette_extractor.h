@@ -48,7 +48,9 @@ class SilhouetteExtractor {
   cv::Mat labels_, stats_, centroids_;
   std::vector<uint32_t> column_sums_;
   std::vector<uint8_t> luma_row_;
-  std::vector<float> scratch_;
+  std::vector<float> scratch_;                // the frame's absolute contrasts
+  std::vector<int> counts_;                   // Median's histogram
+  std::vector<float> bucket_;                 // Median's values of one bin
   std::vector<double> row_sum_, row_square_;  // per label: sums of the row index
   std::vector<Silhouette> silhouettes_;
 };
