@@ -142,9 +142,6 @@ void SilhouetteExtractor::Describe() {
     Silhouette sil;
     sil.box = {s[cv::CC_STAT_LEFT] * block_, s[cv::CC_STAT_TOP] * block_,
                s[cv::CC_STAT_WIDTH] * block_, s[cv::CC_STAT_HEIGHT] * block_};
-    const double *centre = centroids_.ptr<double>(i);
-    sil.cx = (centre[0] + 0.5) * block_;
-    sil.cy = (centre[1] + 0.5) * block_;
     sil.area = area / frame_blocks;
     const double mean = row_sum_[i] / area;
     sil.spread = std::sqrt(std::max(0.0, row_square_[i] / area - mean * mean)) * block_;

@@ -14,10 +14,9 @@
 namespace divertrack {
 
 struct Silhouette {
-  Box box;                    // frame pixels
-  double cx = 0.0, cy = 0.0;  // centroid, frame pixels
-  double area = 0.0;          // fraction of the frame
-  double spread = 0.0;        // standard deviation of its rows, frame pixels: the outline's height
+  Box box;              // frame pixels
+  double area = 0.0;    // fraction of the frame
+  double spread = 0.0;  // standard deviation of its rows, frame pixels: the outline's height
 };
 
 class SilhouetteExtractor {
@@ -43,9 +42,9 @@ class SilhouetteExtractor {
 
   int frame_width_ = 0, frame_height_ = 0;
   int block_ = 0, columns_ = 0, rows_ = 0;
-  cv::Mat coarse_;  // CV_32F block means
-  cv::Mat mask_;    // CV_8U: 1 where a block stands out of its row's water
-  cv::Mat labels_, stats_, centroids_;
+  cv::Mat coarse_;                      // CV_32F block means
+  cv::Mat mask_;                        // CV_8U: 1 where a block stands out of its row's water
+  cv::Mat labels_, stats_, centroids_;  // centroids_: asked for by OpenCV, not used
   std::vector<uint32_t> column_sums_;
   std::vector<uint8_t> luma_row_;
   std::vector<float> scratch_;                // the frame's absolute contrasts

@@ -64,7 +64,6 @@ void SilhouetteTracks::Update(const std::vector<Silhouette> &silhouettes) {
     claimed_[best] = 1;
     const Silhouette &s = silhouettes[best];
     t.box = s.box;
-    t.area = s.area;
     t.misses = 0;
     Append(t, s.box.x, s.box.x + s.box.width, s.spread);
   }
@@ -80,7 +79,6 @@ void SilhouetteTracks::Update(const std::vector<Silhouette> &silhouettes) {
     slot->active = true;
     slot->swimmer = false;
     slot->box = s.box;
-    slot->area = s.area;
     slot->misses = 0;
     slot->samples = 0;
     slot->write = 0;

@@ -14,7 +14,6 @@ struct SilhouetteTrack {
   bool active = false;
   bool swimmer = false;  // set by its reader (CrossingDetector); cleared when the slot restarts
   Box box;               // the latest silhouette's
-  double area = 0.0;     // fraction of the frame, the latest
   int misses = 0;        // frames since it was last seen
   int64_t samples = 0;   // frames in its history (held ones included)
   int write = 0;

@@ -93,7 +93,7 @@ TEST(SilhouetteExtractor, FindsTheSwimmerNotTheDepthGradientNorASpeck) {
   EXPECT_NEAR(sil.box.x + sil.box.width, 105, 3);
   EXPECT_NEAR(sil.box.y, 103, 3);
   EXPECT_NEAR(sil.box.height, 14, 3);
-  EXPECT_NEAR(sil.cy, 110.0, 1.5);
+  EXPECT_NEAR(sil.spread, 14.0 / std::sqrt(12.0), 1.5) << "the rows of a 14-row bar";
 }
 
 TEST(SilhouetteExtractor, RejectsFramesOfAnotherSize) {
