@@ -14,8 +14,12 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
                                const GaitParams &params, const CrossingParams &crossing) {
   const bool geometry_same =
       sampler_ && frame_width == frame_width_ && frame_height == frame_height_ && layout == layout_;
-  if (geometry_same && detector_ && detector_->params() == params && crossing == crossing_params_)
+  if (geometry_same && detector_ && detector_->params() == params) {
+    // Only the crossing stage's settings changed (or nothing): the cells keep their history.
+    if (crossing != crossing_params_)
+      ConfigureCrossing(params, crossing);
     return true;
+  }
 
   if (!geometry_same) {
     frame_width_ = frame_width;
@@ -34,11 +38,15 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
     localizer_ = KickLocalizer(frame_width, frame_height, grid_.cell_width() / kTilesPerCell,
                                grid_.cell_height() / kTilesPerCell, detector_->window_frames(),
                                params.decay_seconds);
+  ConfigureCrossing(params, crossing);
+  return detector_ != nullptr;
+}
+
+void FourierTracker::ConfigureCrossing(const GaitParams &params, const CrossingParams &crossing) {
   crossing_params_ = crossing;
-  crossing_ = detector_ ? CrossingDetector(frame_width, frame_height, params.sample_rate,
+  crossing_ = detector_ ? CrossingDetector(frame_width_, frame_height_, params.sample_rate,
                                            params.min_frequency, params.max_frequency, crossing)
                         : CrossingDetector();
-  return detector_ != nullptr;
 }
 
 void FourierTracker::Reset() {

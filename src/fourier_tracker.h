@@ -52,6 +52,8 @@ class FourierTracker {
   // Fine tiles per cell side for locating the kick inside a candidate.
   static constexpr int kTilesPerCell = 6;
   void Localize();
+  // Rebuilds the crossing stage (its history restarts; the cells' does not).
+  void ConfigureCrossing(const GaitParams &params, const CrossingParams &crossing);
   // Adds the crossing swimmers to the cells' candidates, best first.
   void AddCrossings(const GaitSelection &selection);
 

@@ -9,6 +9,7 @@
 
 #include "cell_grid.h"
 #include "crossing_detector.h"
+#include "fourier_tracker.h"
 #include "silhouette_extractor.h"
 #include "silhouette_tracks.h"
 
@@ -215,6 +216,31 @@ TEST(CrossingDetector, DisabledFindsNothing) {
   CrossingDetector detector(kWidth, kHeight, kRate, 0.5, 3.0, off);
   EXPECT_TRUE(detector.empty());
   EXPECT_TRUE(Detections(Swimmer(), 3.5, off).empty());
+}
+
+TEST(FourierTracker, TogglingCrossingKeepsTheCellsHistory) {
+  divertrack::FourierTracker tracker;
+  divertrack::GaitParams params;
+  params.sample_rate = kRate;
+  ASSERT_TRUE(tracker.Configure(kWidth, kHeight, divertrack::CellLayout(), params));
+  Frame f;
+  std::mt19937 rng(3);
+  const divertrack::GaitSelection selection;
+  int i = 0;
+  for (; i < 40; ++i) {
+    f.Paint(Swimmer(), i / kRate, &rng);
+    tracker.Process(f.source(), i / kRate, selection);
+  }
+  CrossingParams off;
+  off.enabled = false;
+  ASSERT_TRUE(tracker.Configure(kWidth, kHeight, divertrack::CellLayout(), params, off));
+  f.Paint(Swimmer(), i / kRate, &rng);
+  EXPECT_TRUE(tracker.Process(f.source(), i / kRate, selection)) << "the 1 s window restarted";
+  params.window_seconds = 2.0;
+  ASSERT_TRUE(tracker.Configure(kWidth, kHeight, divertrack::CellLayout(), params, off));
+  ++i;
+  f.Paint(Swimmer(), i / kRate, &rng);
+  EXPECT_FALSE(tracker.Process(f.source(), i / kRate, selection)) << "a new window must refill";
 }
 
 }  // namespace
