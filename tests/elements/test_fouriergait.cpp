@@ -474,6 +474,8 @@ GST_END_TEST;
 
 // A diver crossing side-on (divertestsrc scenario=lateral): the cells miss it, the crossing
 // stage finds it by its outline; with crossing=false no candidate has a silhouette's box.
+constexpr int kLateralWidth = 360, kLateralHeight = 240, kLateralFrames = 180;
+
 struct CrossingCount {
   int frames = 0, crossing = 0, crossing_on_diver = 0;
 };
@@ -487,8 +489,8 @@ static void count_crossings(GstElement *, GstBuffer *buf, GstPad *, gpointer dat
   const GstDiverTruth *truth = gst_diver_meta_get_truth(meta);
   for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
     const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
-    if (g->box.w == 180 && g->box.h == 120)
-      continue;  // a cell (a quarter of 720x480)
+    if (g->box.w == kLateralWidth / 4 && g->box.h == kLateralHeight / 4)
+      continue;  // a cell (a quarter of the frame)
     c->crossing++;
     if (truth && truth->visible &&
         Contains(truth->diver, g->box.x + g->box.w / 2, g->box.y + g->box.h / 2))
@@ -497,11 +499,13 @@ static void count_crossings(GstElement *, GstBuffer *buf, GstPad *, gpointer dat
 }
 
 static CrossingCount RunLateral(gboolean crossing) {
-  const std::string desc = std::string(
-                               "divertestsrc scenario=lateral seed=1 num-buffers=300 ! "
-                               "fouriergait post-messages=false crossing=") +
-                           (crossing ? "true" : "false") +
-                           " ! fakesink name=sink sync=false signal-handoffs=true";
+  // Small frames and 6 s: the test also runs under valgrind.
+  const std::string desc =
+      "divertestsrc scenario=lateral seed=1 num-buffers=" + std::to_string(kLateralFrames) +
+      " ! video/x-raw,width=" + std::to_string(kLateralWidth) +
+      ",height=" + std::to_string(kLateralHeight) +
+      " ! fouriergait post-messages=false crossing=" + (crossing ? "true" : "false") +
+      " ! fakesink name=sink sync=false signal-handoffs=true";
   GError *error = NULL;
   GstElement *pipeline = gst_parse_launch(desc.c_str(), &error);
   fail_unless(pipeline != NULL && error == NULL);
@@ -511,7 +515,8 @@ static CrossingCount RunLateral(gboolean crossing) {
   gst_object_unref(sink);
   fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
   GstBus *bus = gst_element_get_bus(pipeline);
-  GstMessage *msg = gst_bus_timed_pop_filtered(bus, 120 * GST_SECOND,
+  // No deadline of its own (valgrind is slow); meson's timeout catches a hang.
+  GstMessage *msg = gst_bus_timed_pop_filtered(bus, GST_CLOCK_TIME_NONE,
                                                GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
   fail_unless(msg != NULL && GST_MESSAGE_TYPE(msg) == GST_MESSAGE_EOS);
   gst_message_unref(msg);
@@ -525,8 +530,8 @@ GST_START_TEST(test_crossing_swimmer) {
   const CrossingCount on = RunLateral(TRUE), off = RunLateral(FALSE);
   fail_unless_equals_int(on.frames, off.frames);
   fail_unless_equals_int(off.crossing, 0);
-  // 10 s of the side-on diver; the stage needs 3 s of outline first.
-  fail_unless(on.crossing_on_diver >= 60, "crossing candidates on the diver: %d of %d frames",
+  // 6 s of the side-on diver; the stage needs 3 s of outline first.
+  fail_unless(on.crossing_on_diver >= 30, "crossing candidates on the diver: %d of %d frames",
               on.crossing_on_diver, on.frames);
   fail_unless(on.crossing_on_diver * 10 >= on.crossing * 9,
               "%d of %d crossing candidates off the diver", on.crossing - on.crossing_on_diver,
