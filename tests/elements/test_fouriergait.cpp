@@ -302,6 +302,7 @@ GST_START_TEST(test_flush_and_discont_restart_the_window) {
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, kWidth, kHeight);
   GstBuffer *buf = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+  gst_buffer_memset(buf, 0, 128, GST_VIDEO_INFO_SIZE(&info));  // analysed: no garbage pixels
   GST_BUFFER_PTS(buf) = 31 * GST_SECOND / 30;
   GST_BUFFER_FLAG_SET(buf, GST_BUFFER_FLAG_DISCONT);
   gst_harness_push(h, buf);
