@@ -6,6 +6,7 @@
 #include <gst/video/video.h>
 
 #include <atomic>
+#include <cmath>
 #include <vector>
 
 #include "diver_tracker.h"
@@ -225,6 +226,16 @@ static divertrack::Box to_box(const GstVideoRectangle &r) {
   return {r.x, r.y, r.w, r.h};
 }
 
+// A gait candidate is a cell-sized box or a crossing swimmer's silhouette (the meta's
+// documentation); a scaled meta rounds boxes to whole pixels, hence the tolerance.
+static bool is_crossing_candidate(const GstDiverGaitCandidate *c, const GstDiverGaitGrid *grid) {
+  constexpr double kTolerance = 1.5;
+  if (!grid || grid->cell_width <= 0.0 || grid->cell_height <= 0.0)
+    return false;
+  return std::fabs(c->box.w - grid->cell_width) > kTolerance ||
+         std::fabs(c->box.h - grid->cell_height) > kTolerance;
+}
+
 // The evidence on this buffer, in the core's terms.
 static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *meta, double t) {
   divertrack::FrameEvidence f;
@@ -235,9 +246,10 @@ static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *met
   state->blobs.clear();
   if (meta && gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT)) {
     f.gait_analysed = true;
+    const GstDiverGaitGrid *grid = gst_diver_meta_get_gait_grid(meta);
     for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
       const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-      state->gait.push_back({to_box(c->box), c->score});
+      state->gait.push_back({to_box(c->box), c->score, is_crossing_candidate(c, grid)});
     }
   }
   if (meta && gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_BLOBS)) {

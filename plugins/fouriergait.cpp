@@ -368,7 +368,9 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
     if (!gst_diver_meta_add_gait_candidate(meta, &gc))
       break;
   }
-  if (s.export_grid) {
+  {
+    // The geometry always (it tells a cell's box from a crossing swimmer's), the scores on
+    // request.
     const divertrack::CellGrid &g = tracker.grid();
     GstDiverGaitGrid grid = {};
     grid.columns = g.columns();
@@ -379,7 +381,7 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
     grid.step_y = g.step_y();
     grid.cell_width = g.cell_width();
     grid.cell_height = g.cell_height();
-    gst_diver_meta_set_gait_grid(meta, &grid, result.score.data());
+    gst_diver_meta_set_gait_grid(meta, &grid, s.export_grid ? result.score.data() : nullptr);
   }
   if (s.export_spectrum && result.best_cell >= 0 && result.spectrum_frequency.size() > 1) {
     state->spectrum.assign(result.best_spectrum.begin(), result.best_spectrum.end());
@@ -613,9 +615,11 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
                         GST_DIVER_META_MAX_GAIT_CANDIDATES, kDefaultMaxCandidates, flags));
   g_object_class_install_property(
       gobject_class, PROP_EXPORT_GRID,
-      g_param_spec_boolean("export-grid", "Export grid",
-                           "Attach the whole score grid to the meta (for heat maps)",
-                           kDefaultExportGrid, flags));
+      g_param_spec_boolean(
+          "export-grid", "Export grid",
+          "Attach every cell's score to the meta (for heat maps); the cells' geometry is "
+          "attached either way",
+          kDefaultExportGrid, flags));
   g_object_class_install_property(
       gobject_class, PROP_POST_MESSAGES,
       g_param_spec_boolean("post-messages", "Post messages",

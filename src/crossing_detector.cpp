@@ -114,19 +114,27 @@ CrossingDetector::Line CrossingDetector::FitLine(const double *x) const {
   return line;
 }
 
-bool CrossingDetector::Travels(const SilhouetteTrack &t) const {
+CrossingDetector::Edges CrossingDetector::FitEdges(const SilhouetteTrack &t) const {
+  return {FitLine(t.History(t.left)), FitLine(t.History(t.right)),
+          static_cast<double>(std::max(1, t.box.height))};
+}
+
+bool CrossingDetector::Coherent(const Edges &e) {
+  // A plant splitting from its neighbours, or caustics, jump by more than their height; a
+  // diver's trailing edge carries the fins and swings by up to the outline's height.
+  return e.left.rms <= e.height && e.right.rms <= e.height;
+}
+
+bool CrossingDetector::Travels(const Edges &e) const {
   // Both edges must move the same way: a rock that a passing fish merges with, or a
   // silhouette cut by the frame border, moves by one edge. The leading edge (a head) must
-  // move steadily; the trailing one carries the fins and may swing by up to the outline's
-  // height. A plant splitting from its neighbours, or caustics, jump.
-  const Line left = FitLine(t.History(t.left)), right = FitLine(t.History(t.right));
+  // move steadily.
   const double min_speed = params_.min_speed * frame_width_;
-  if (left.slope * right.slope <= 0.0 || std::fabs(left.slope) < min_speed ||
-      std::fabs(right.slope) < min_speed)
+  if (e.left.slope * e.right.slope <= 0.0 || std::fabs(e.left.slope) < min_speed ||
+      std::fabs(e.right.slope) < min_speed)
     return false;
-  const Line &leading = left.slope < 0.0 ? left : right;
-  const double height = std::max(1, t.box.height);
-  return leading.rms <= params_.max_wobble * height && left.rms <= height && right.rms <= height;
+  const Line &leading = e.left.slope < 0.0 ? e.left : e.right;
+  return leading.rms <= params_.max_wobble * e.height && Coherent(e);
 }
 
 void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates) {
@@ -137,11 +145,13 @@ void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *
       continue;
     // A swimmer seen side-on is longer along its travel than it is tall (caustics and rocks
     // need not be) and, to be worth following, not a speck (a fish). Once seen crossing, a
-    // silhouette stays a swimmer while its outline beats, so that it is not dropped while it turns
-    // (a plant never crossed).
-    const bool crossing =
-        t.box.width > t.box.height && t.box.width >= params_.min_width * frame_width_ && Travels(t);
-    if (!crossing && !t.swimmer)
+    // silhouette stays a swimmer while its outline beats and its edges stay coherent, so that
+    // it is not dropped while it turns (a plant never crossed; a rock the camera carried past
+    // for a moment turns into a plant's flickering outline, which is not coherent).
+    const Edges edges = FitEdges(t);
+    const bool crossing = t.box.width > t.box.height &&
+                          t.box.width >= params_.min_width * frame_width_ && Travels(edges);
+    if (!crossing && !(t.swimmer && Coherent(edges)))
       continue;
     const double *h = t.History(t.spread);
     std::copy(h, h + window_, residual_.begin());

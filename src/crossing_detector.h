@@ -56,10 +56,17 @@ class CrossingDetector {
     double slope = 0.0;  // pixels per second
     double rms = 0.0;    // pixels off the line
   };
+  struct Edges {
+    Line left, right;
+    double height = 1.0;  // the latest outline's, pixels
+  };
   // Least-squares line through one window of samples.
   Line FitLine(const double *x) const;
+  Edges FitEdges(const SilhouetteTrack &t) const;
+  // Whether each edge kept within the outline's height of a straight path over the window.
+  static bool Coherent(const Edges &e);
   // Whether the track travelled steadily over the window.
-  bool Travels(const SilhouetteTrack &t) const;
+  bool Travels(const Edges &e) const;
 
   int frame_width_ = 0;
   double sample_rate_ = 0.0;  // outline samples per second

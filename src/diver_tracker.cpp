@@ -24,6 +24,10 @@ constexpr double kMinFusedStartStrength = 0.4;
 // track's own recent support (both for twice confirm-hits frames).
 constexpr double kHandOverTime = 1.0;
 constexpr double kHandOverMargin = 1.3;
+// In fused mode a crossing swimmer starts a track without colour only once it has been seen
+// for this long, seconds: a diver's crossing lasts seconds, while the outline of a rock the
+// camera carries along, or of a fish merging with a plant, holds for moments.
+constexpr double kCrossingStartTime = 1.0;
 // Confidence follows the evidence with this time constant, seconds.
 constexpr double kConfidenceTime = 0.5;
 // A tentative track must be hit again within this many seconds, and within this fraction
@@ -44,6 +48,13 @@ double BlobQuality(double area, double frame_area, double min_fraction) {
 }
 
 }  // namespace
+
+bool DiverTracker::SeesColour(const FrameEvidence &f, const Box &region) const {
+  for (int b = 0; b < (f.blobs_analysed ? f.blob_count : 0); ++b)
+    if (quality_[b] > 0.0 && region.Contains(f.blobs[b].cx, f.blobs[b].cy))
+      return true;
+  return false;
+}
 
 DiverTracker::DiverTracker() {
   memory_.reserve(32);
@@ -143,14 +154,22 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   }
 
   // Gait alone: only where no colour tracker ran (or in gait-only mode). Where colour was
-  // looked for and did not agree, a kick is as likely a swaying plant or a caustic.
-  if (use_gait && !fusing) {
+  // looked for and did not agree, a kick is as likely a swaying plant or a caustic. A
+  // crossing swimmer is more than a kick (a body-sized silhouette travelling steadily while
+  // its outline beats), and colour often misses a side-on diver's fins, washed to the
+  // water's colour at a distance (docs/lateral.md): where colour sees nothing at all, it is
+  // taken alone, once it has persisted. Where colour does see something, it must agree
+  // (the fused measurements above): a sponge beside a rock carried past by the camera is
+  // not a diver.
+  if (use_gait) {
     for (const RememberedGait &g : memory_) {
-      if (g.time != f.time)
+      if (g.time != f.time || (fusing && !g.gait.crossing))
         continue;  // fresh detections only
+      if (fusing && SeesColour(f, g.gait.box.Grown(0.25)))
+        continue;  // colour sees something there: it has to agree
       measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
                                double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
-                               EvidenceSource::kGait, true});
+                               EvidenceSource::kGait, true, fusing ? kCrossingStartTime : 0.0});
     }
   }
   if (use_color) {
@@ -176,6 +195,7 @@ bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, dou
     t = Tentative();
     t.active = true;
     t.hits = 0;
+    t.first_time = time;
   }
   t.hits++;
   t.cx = m.cx;
@@ -185,7 +205,7 @@ bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, dou
   t.strength = near ? 0.5 * (t.strength + m.strength) : m.strength;
   t.source = m.source;
   t.last_time = time;
-  return t.hits >= hits_needed;
+  return t.hits >= hits_needed && time - t.first_time >= m.min_span;
 }
 
 void DiverTracker::StartTrack(const Tentative &t, const FrameEvidence &f) {

@@ -1,7 +1,8 @@
 // Fuses gait and colour evidence into one diver track over time (paper, Sec. III-B and V):
 // regions both trackers agree on win; gait evidence weights the colour blobs; colour keeps
-// the diver while the kicking pauses; a constant-velocity filter with gating keeps one
-// stray candidate from moving the track.
+// the diver while the kicking pauses; a swimmer crossing the view starts a track alone where
+// colour sees nothing; a constant-velocity filter with gating keeps one stray candidate
+// from moving the track.
 #pragma once
 
 #include <vector>
@@ -50,7 +51,9 @@ class DiverTracker {
     double cx, cy, w, h;
     double strength;  // 0..1: how much this measurement says "diver here"
     EvidenceSource source;
-    bool can_start;  // may start a track (one cue alone never does in fused mode)
+    bool can_start;         // may start a track (in fused mode one cue alone does not, but for a
+                            // crossing swimmer where colour sees nothing)
+    double min_span = 0.0;  // seconds it must have been seen for before it starts one
   };
   struct RememberedGait {
     GaitEvidence gait;
@@ -58,14 +61,17 @@ class DiverTracker {
   };
   struct Tentative {
     bool active = false;
-    double cx = 0, cy = 0, w = 0, h = 0, last_time = 0, strength = 0;
+    double cx = 0, cy = 0, w = 0, h = 0, first_time = 0, last_time = 0, strength = 0;
     int hits = 0;
     EvidenceSource source = EvidenceSource::kFused;
   };
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
   void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
-  // Feeds the tentative (a not yet confirmed track): true when it is confirmed.
+  // Whether a colour blob that counts lies in the region.
+  bool SeesColour(const FrameEvidence &f, const Box &region) const;
+  // Feeds the tentative (a not yet confirmed track): true when it is confirmed, after
+  // hits_needed hits and the measurement's min_span.
   bool Nominate(Tentative &t, const Measurement &m, double time, double reach, int hits_needed);
   void StartTrack(const Tentative &t, const FrameEvidence &f);
   void Publish(const FrameEvidence &f);

@@ -7,7 +7,8 @@ namespace divertrack {
 
 struct GaitEvidence {
   Box box;
-  double score = 0.0;  // 0..1
+  double score = 0.0;     // 0..1
+  bool crossing = false;  // a swimmer crossing the view (its silhouette), not a cell's kick
 };
 
 struct BlobEvidence {

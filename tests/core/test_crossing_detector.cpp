@@ -210,6 +210,43 @@ TEST(CrossingDetector, IgnoresSpecks) {
   EXPECT_TRUE(Detections(s, 3.5).empty());
 }
 
+TEST(CrossingDetector, HoldsASwimmerThatStopsWhileItsEdgesStayCoherent) {
+  // A swimmer crosses for 3.5 s, then stops (a turn) still kicking: it stays a swimmer. Then
+  // its outline starts jumping sideways by more than its height (90 px against about 34, as
+  // a plant's outline does once a rock the camera carried past merged with it): it is
+  // dropped within a window.
+  CrossingDetector detector(kWidth, kHeight, kRate, 0.5, 3.0, CrossingParams());
+  const CellGrid grid(kWidth, kHeight, 90, 60, 0.5);
+  Frame f;
+  std::mt19937 rng(7);
+  Swimmer s;
+  const double crossed = 3.5, stopped = 7.0, jumping = 10.5;
+  const double stop_x = s.x0 + s.speed * crossed;
+  std::vector<GaitCandidate> c;
+  auto run = [&](double from, double to, double jump) {
+    int found = 0;
+    for (int i = static_cast<int>(from * kRate); i < static_cast<int>(to * kRate); ++i) {
+      const double t = i / kRate;
+      Swimmer now = s;
+      if (t >= crossed) {
+        now.speed = 0.0;  // legs still trailing on the left
+        now.x0 = stop_x + ((i / 3) % 2 ? jump : 0.0);
+      }
+      f.Paint(now, t, &rng);
+      detector.Push(f.source());
+      c.clear();
+      detector.Detect(grid, &c);
+      found += !c.empty();
+    }
+    return found;
+  };
+  EXPECT_GT(run(0.0, crossed, 0.0), 0) << "it crossed";
+  const int frames = static_cast<int>((stopped - crossed) * kRate);
+  EXPECT_EQ(run(crossed, stopped, 0.0), frames) << "held while it stops, kicking";
+  run(stopped, jumping, 90.0);
+  EXPECT_TRUE(c.empty()) << "not held once its edges jump";
+}
+
 TEST(CrossingDetector, DisabledFindsNothing) {
   CrossingParams off;
   off.enabled = false;

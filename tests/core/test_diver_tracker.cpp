@@ -242,3 +242,92 @@ TEST(DiverTracker, NothingToTrackKeepsSearching) {
   EXPECT_EQ(t.output().state, TrackState::kSearching);
   EXPECT_EQ(t.output().id, 0u);
 }
+
+namespace {
+
+// A side-on diver's silhouette crossing the view from (150, 200) at 50 px/s.
+GaitEvidence Crossing(int frame, double score) {
+  const int cx = 150 + int(std::lround(50.0 * frame / kFps));
+  return {{cx - 130, 170, 260, 60}, score, true};
+}
+
+}  // namespace
+
+TEST(DiverTracker, ACrossingSwimmerStartsAFusedTrackWhereColourSeesNothing) {
+  // The colour tracker ran and saw nothing (side-on fins washed to the water's colour): the
+  // crossing swimmer starts the fused track on its own, once it has been seen for a second.
+  DiverTrackerParams p;
+  Scene s;
+  DiverTracker t;
+  int started = -1;
+  for (int i = 0; i < 90; ++i) {
+    s.gait = {Crossing(i, 0.9), Gait(600, 380, 0.8)};  // and a swaying plant's cell
+    t.Update(s.At(i), p);
+    if (started < 0 && t.output().valid())
+      started = i;
+  }
+  ASSERT_GE(started, 0);
+  EXPECT_GE(started / kFps, 1.0 - 1e-9);
+  EXPECT_LT(started / kFps, 1.5);
+  const TrackOutput &o = t.output();
+  EXPECT_EQ(o.state, TrackState::kTracking);
+  EXPECT_EQ(o.source, EvidenceSource::kGait);
+  EXPECT_NEAR(o.cx, Crossing(89, 0.9).box.cx(), 20);
+  EXPECT_NEAR(o.cy, 200, 10);
+  EXPECT_GT(o.vx, 25.0);  // it follows the swimmer, not the plant
+}
+
+TEST(DiverTracker, ABriefCrossingDoesNotStartAFusedTrack) {
+  // Under a second of crossing evidence (a rock the camera carries past for a moment), then
+  // nothing: no track. The same evidence starts one in gait-only mode, where it always did.
+  DiverTrackerParams fused, gait_only;
+  gait_only.mode = FusionMode::kGaitOnly;
+  DiverTracker t, u;
+  bool fused_valid = false, gait_valid = false;
+  for (int i = 0; i < 120; ++i) {
+    Scene s;
+    if (i < 25)
+      s.gait = {Crossing(i, 0.9)};
+    t.Update(s.At(i), fused);
+    u.Update(s.At(i), gait_only);
+    fused_valid = fused_valid || t.output().valid();
+    gait_valid = gait_valid || u.output().valid();
+  }
+  EXPECT_FALSE(fused_valid);
+  EXPECT_TRUE(gait_valid);
+}
+
+TEST(DiverTracker, WhereColourSeesSomethingACrossingMustAgreeWithIt) {
+  // A fin-coloured sponge inside the crossing silhouette that never changes shape: colour
+  // sees something there and does not agree (no kicking fin), so fused does not start; with
+  // kicking fins there it starts on the fused evidence.
+  DiverTrackerParams p;
+  DiverTracker t, u;
+  Scene sponge, fins;
+  sponge.blobs = {Blob(300, 200, 40, 30)};
+  fins.blobs = {Blob(300, 195, 30, 20), Blob(300, 210, 30, 20)};
+  fins.fins = {true, true};
+  for (int i = 0; i < 150; ++i) {
+    // The silhouette stays over the blobs (a diver swimming on the spot, seen side-on).
+    const GaitEvidence still{{170, 170, 260, 60}, 0.9, true};
+    sponge.gait = {still};
+    fins.gait = {still};
+    t.Update(sponge.At(i), p);
+    u.Update(fins.At(i), p);
+  }
+  EXPECT_FALSE(t.output().valid());
+  ASSERT_TRUE(u.output().valid());
+  EXPECT_EQ(u.output().source, EvidenceSource::kFused);
+}
+
+TEST(DiverTracker, CellsAloneStillDoNotStartAFusedTrack) {
+  // The paper's rule for the cells: where colour was looked for and saw nothing, a kick is
+  // as likely a plant or a caustic.
+  DiverTrackerParams p;
+  DiverTracker t;
+  Scene s;
+  s.gait = {Gait(300, 300, 0.9)};
+  for (int i = 0; i < 150; ++i)
+    t.Update(s.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+}

@@ -210,6 +210,58 @@ GST_START_TEST(test_properties_round_trip) {
 }
 GST_END_TEST;
 
+// A frame where colour ran and saw nothing, and the gait section holds one candidate of
+// the given size at a position moving 50 px/s, with the cell lattice's geometry.
+static GstBuffer *LoneGaitBuffer(int frame, int w, int h) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, kW * kH, NULL);
+  GST_BUFFER_PTS(buf) = frame * GST_SECOND / 30;
+  GST_BUFFER_DURATION(buf) = GST_SECOND / 30;
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  gst_diver_meta_begin_gait(meta);
+  GstDiverGaitCandidate c = {};
+  const int cx = 150 + 50 * frame / 30;
+  c.box = {cx - w / 2, 200 - h / 2, w, h};
+  c.score = 0.9;
+  gst_diver_meta_add_gait_candidate(meta, &c);
+  GstDiverGaitGrid grid = {};
+  grid.columns = 7;
+  grid.rows = 7;
+  grid.step_x = 90;
+  grid.step_y = 60;
+  grid.cell_width = 180;
+  grid.cell_height = 120;
+  gst_diver_meta_set_gait_grid(meta, &grid, NULL);
+  gst_diver_meta_begin_blobs(meta);
+  return buf;
+}
+
+// Fused: a crossing swimmer's silhouette (not cell-sized) starts a track where colour sees
+// nothing, a cell's kick does not.
+GST_START_TEST(test_crossing_swimmer_starts_a_fused_track) {
+  for (int cell = 0; cell < 2; ++cell) {
+    GstHarness *h = Harness();
+    gboolean tracked = FALSE;
+    guint source = 0;
+    for (int i = 0; i < 60; ++i) {
+      gst_harness_push(h, cell ? LoneGaitBuffer(i, 180, 120) : LoneGaitBuffer(i, 260, 60));
+      GstBuffer *out = gst_harness_pull(h);
+      const GstDiverTrack *track = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
+      fail_unless(track != NULL);
+      if (track->state == GST_DIVER_TRACK_STATE_TRACKING) {
+        tracked = TRUE;
+        source = track->source;
+        fail_unless(i >= 30, "started after %d frames, before a second of crossing", i);
+      }
+      gst_buffer_unref(out);
+    }
+    fail_unless_equals_int(tracked, !cell);
+    if (tracked)
+      fail_unless_equals_int(source, GST_DIVER_TRACK_SOURCE_GAIT);
+    gst_harness_teardown(h);
+  }
+}
+GST_END_TEST;
+
 static Suite *diverfuse_suite(void) {
   Suite *s = suite_create("diverfuse");
   TCase *tc = tcase_create("general");
@@ -219,6 +271,7 @@ static Suite *diverfuse_suite(void) {
   tcase_add_test(tc, test_lost_after_coast_time_and_flush_resets);
   tcase_add_test(tc, test_modes);
   tcase_add_test(tc, test_properties_round_trip);
+  tcase_add_test(tc, test_crossing_swimmer_starts_a_fused_track);
   return s;
 }
 

@@ -10,15 +10,11 @@ eval_seed = '1'
 eval_check_seed = '2'
 eval_frames = '1800' # 60 s at 30000/1001
 eval_out = meson.current_build_dir() / 'results'
-# Targets the trackers do not meet yet (issue 5 stays open until this is empty). They are
-# measured and reported; a miss does not fail the suite, meeting the target does, so an entry
-# must go as soon as the shortfall is fixed. Measured on seed 1 (docs/accuracy.md):
-#   lateral fused: colour never sees side-on fins at 5 m (yellow is washed to a pale green),
-#            so fused never starts (no outputs); gait alone finds the crossing diver by its
-#            outline (fouriergait's crossing stage, docs/lateral.md).
-eval_known_misses = {
-  'lateral' : ['fused'],
-}
+# Targets the trackers do not meet yet: scenario : [modes]. A miss listed here is measured and
+# reported but does not fail the suite; meeting the target does, so an entry must go as soon
+# as the shortfall is fixed. Empty since the side-on diver (`lateral`) is found by fused too
+# (docs/lateral.md).
+eval_known_misses = {}
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],
