@@ -13,13 +13,20 @@ namespace {
 
 constexpr int kW = 720, kH = 480;
 
-// One frame of evidence: the diver's kick at (300, 290) with its fin blob, a plant kicking
-// at (600, 100) with no colour, and a sponge of the fin colour at (100, 420).
-GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
+// Frame `frame` of a 30 fps stream, with an empty meta for the evidence.
+GstBuffer *FrameBuffer(int frame, GstDiverMeta **meta) {
   GstBuffer *buf = gst_buffer_new_allocate(NULL, kW * kH, NULL);
   GST_BUFFER_PTS(buf) = frame * GST_SECOND / 30;
   GST_BUFFER_DURATION(buf) = GST_SECOND / 30;
-  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  *meta = gst_buffer_add_diver_meta(buf);
+  return buf;
+}
+
+// One frame of evidence: the diver's kick at (300, 290) with its fin blob, a plant kicking
+// at (600, 100) with no colour, and a sponge of the fin colour at (100, 420).
+GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
+  GstDiverMeta *meta;
+  GstBuffer *buf = FrameBuffer(frame, &meta);
   gst_diver_meta_begin_gait(meta);
   GstDiverGaitCandidate plant = {};
   plant.box = {510, 40, 180, 120};
@@ -213,10 +220,8 @@ GST_END_TEST;
 // A frame where colour ran and saw nothing, and the gait section holds one candidate of
 // the given size at a position moving 50 px/s, with the cell lattice's geometry.
 static GstBuffer *LoneGaitBuffer(int frame, int w, int h) {
-  GstBuffer *buf = gst_buffer_new_allocate(NULL, kW * kH, NULL);
-  GST_BUFFER_PTS(buf) = frame * GST_SECOND / 30;
-  GST_BUFFER_DURATION(buf) = GST_SECOND / 30;
-  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  GstDiverMeta *meta;
+  GstBuffer *buf = FrameBuffer(frame, &meta);
   gst_diver_meta_begin_gait(meta);
   GstDiverGaitCandidate c = {};
   const int cx = 150 + 50 * frame / 30;
