@@ -80,7 +80,7 @@ GType gst_diver_fuse_mode_get_type(void) {
   static const GEnumValue values[] = {
       {int(FusionMode::kFused),
        "Gait and colour: regions both agree on, each cue weighting "
-       "and bridging the other",
+       "and bridging the other; a crossing swimmer alone where colour sees nothing",
        "fused"},
       {int(FusionMode::kGaitOnly), "Gait only (the paper's standalone Fourier tracker)",
        "gait-only"},

@@ -159,8 +159,8 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   // its outline beats), and colour often misses a side-on diver's fins, washed to the
   // water's colour at a distance (docs/lateral.md): where colour sees nothing at all, it is
   // taken alone, once it has persisted. Where colour does see something, it must agree
-  // (the fused measurements above): a sponge beside a rock carried past by the camera is
-  // not a diver.
+  // (the fused measurements above): a fin-coloured sponge inside a rock's silhouette is not
+  // a diver.
   if (use_gait) {
     for (const RememberedGait &g : memory_) {
       if (g.time != f.time || (fusing && !g.gait.crossing))
