@@ -426,6 +426,9 @@ void gst_diver_meta_set_gait_grid(GstDiverMeta *meta, const GstDiverGaitGrid *gr
  * gst_diver_meta_get_gait_grid:
  * @meta: a #GstDiverMeta
  *
+ * fouriergait sets the geometry on every meta it writes; the per-cell scores
+ * (gst_diver_meta_get_gait_scores()) only with its export-grid property.
+ *
  * Returns: (transfer none) (nullable): the lattice geometry, or NULL when no grid was set
  */
 const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta) {

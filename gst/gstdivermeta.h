@@ -75,7 +75,8 @@ typedef enum {
 /**
  * GstDiverGaitCandidate:
  * @box: the candidate region: a cell-sized box centred on the peak, or the silhouette of a
- *   swimmer crossing the view (fouriergait's crossing property)
+ *   swimmer crossing the view (fouriergait's crossing property); a box that is not the size
+ *   of the gait grid's cells (gst_diver_meta_get_gait_grid()) is a crossing swimmer's
  * @score: 0..1, kick-band purity x presence x salience (for a crossing swimmer: the outline
  *   beat's power against the rest of its changes, as a presence)
  * @frequency: dominant frequency in the kick band, Hz (for a crossing swimmer the outline's

@@ -68,7 +68,8 @@ class DiverTracker {
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
   void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
-  // Whether a colour blob that counts lies in the region.
+  // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
+  // sized it) lies in the region.
   bool SeesColour(const FrameEvidence &f, const Box &region) const;
   // Feeds the tentative (a not yet confirmed track): true when it is confirmed, after
   // hits_needed hits and the measurement's min_span.
