@@ -8,12 +8,12 @@
 #include <atomic>
 #include <vector>
 
-#include "blob_extractor.h"
-#include "color_segmenter.h"
+#include "colour/blob_extractor.h"
+#include "colour/color_segmenter.h"
+#include "colour/hsv_calibration.h"
 #include "elementmessage.h"
 #include "frameaccess.h"
 #include "gstdivermeta.h"
-#include "hsv_calibration.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_color_blob_debug);
 #define GST_CAT_DEFAULT gst_color_blob_debug

@@ -23,12 +23,12 @@
 #include <string>
 #include <thread>
 
+#include "control/mavlink_encoder.h"
+#include "control/servo_controller.h"
+#include "control/track_record.h"
+#include "control/udp_sender.h"
 #include "elementmessage.h"
 #include "gstdivermeta.h"
-#include "mavlink_encoder.h"
-#include "servo_controller.h"
-#include "track_record.h"
-#include "udp_sender.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_control_sink_debug);
 #define GST_CAT_DEFAULT gst_diver_control_sink_debug

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "diver_tracker.h"
 #include "elementmessage.h"
+#include "fusion/diver_tracker.h"
 #include "gstdivermeta.h"
 #include "timestamporder.h"
 

@@ -6,8 +6,8 @@
 #include <gst/video/video.h>
 
 #include "gstdivermeta.h"
-#include "overlay_canvas.h"
-#include "overlay_painter.h"
+#include "overlay/overlay_canvas.h"
+#include "overlay/overlay_painter.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_overlay_debug);
 #define GST_CAT_DEFAULT gst_diver_overlay_debug

@@ -12,8 +12,8 @@
 
 #include <new>
 
-#include "dive_scene.h"
 #include "gstdivermeta.h"
+#include "scene/dive_scene.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_test_src_debug);
 #define GST_CAT_DEFAULT gst_diver_test_src_debug

@@ -10,10 +10,10 @@
 #include <limits>
 #include <vector>
 
+#include "common/frame_rate_estimator.h"
 #include "elementmessage.h"
-#include "fourier_tracker.h"
-#include "frame_rate_estimator.h"
 #include "frameaccess.h"
+#include "gait/fourier_tracker.h"
 #include "gstdivermeta.h"
 #include "timestamporder.h"
 

@@ -4,8 +4,8 @@
 
 #include <gst/video/video.h>
 
-#include "color_source.h"
-#include "luma_source.h"
+#include "common/color_source.h"
+#include "common/luma_source.h"
 
 // The 8-bit formats whose luma the analysers read (Y plane, packed Y, or computed from RGB).
 #define DIVERTRACK_LUMA_FORMATS                                                           \

@@ -69,6 +69,7 @@ python_gi_skip = ['-c', 'print("needs python3-gi and the GstDivertrack typelib '
 test_common_inc = include_directories('common')
 
 subdir('core')
+subdir('layout')
 subdir('elements')
 subdir('pipeline')
 subdir('python')

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "blob_extractor.h"
-#include "color_segmenter.h"
+#include "colour/blob_extractor.h"
+#include "colour/color_segmenter.h"
 #include "scene_source.h"
 
 using namespace divertrack;

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "cell_sampler.h"
-#include "fourier_tracker.h"
+#include "gait/cell_sampler.h"
+#include "gait/fourier_tracker.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "color_source.h"
+#include "common/color_source.h"
 #include "water_scene.h"
 
 namespace divertrack_test {

@@ -1,30 +1,21 @@
-# Algorithm tests on raw arrays: no GStreamer.
-core_tests = [
-  'cell_grid',
-  'cell_sampler',
-  'spectral_peak',
-  'sinusoid_fit',
-  'gait_detector',
-  'kick_localizer',
-  'crossing_detector',
-  'frame_rate_estimator',
-  'diver_tracker',
-  'hsv_box',
-  'hsv_calibration',
-  'color_segmenter',
-  'blob_extractor',
-  'dive_scene',
-  'servo_controller',
-  'track_record',
-  'mavlink_encoder',
-  'udp_sender',
-]
+# Algorithm tests on raw arrays, no GStreamer: one folder per area of src/, the same names.
+core_tests = {
+  'common' : ['frame_rate_estimator'],
+  'gait' : ['cell_grid', 'cell_sampler', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
+  'gait/crossing' : ['crossing_detector'],
+  'colour' : ['blob_extractor', 'color_segmenter', 'hsv_box', 'hsv_calibration'],
+  'fusion' : ['diver_tracker'],
+  'control' : ['mavlink_encoder', 'servo_controller', 'track_record', 'udp_sender'],
+  'scene' : ['dive_scene'],
+}
 
 if gtest_dep.found()
-  foreach t : core_tests
-    exe = executable('test_' + t, 'test_' + t + '.cpp',
-      dependencies : [divertrack_core_dep, gtest_dep],
-      include_directories : test_common_inc)
-    test(t, exe, suite : 'core', protocol : 'gtest', timeout : 120)
+  foreach area, tests : core_tests
+    foreach t : tests
+      exe = executable('test_' + t, area / 'test_' + t + '.cpp',
+        dependencies : [divertrack_core_dep, gtest_dep],
+        include_directories : test_common_inc)
+      test(t, exe, suite : 'core', protocol : 'gtest', timeout : 120)
+    endforeach
   endforeach
 endif

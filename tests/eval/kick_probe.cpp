@@ -36,9 +36,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "dive_scene.h"
-#include "pixel_output.h"
-#include "scene_config.h"
+#include "scene/dive_scene.h"
+#include "scene/pixel_output.h"
+#include "scene/scene_config.h"
 
 namespace {
 

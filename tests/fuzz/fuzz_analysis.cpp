@@ -10,17 +10,17 @@
 #include <limits>
 #include <vector>
 
-#include "blob_extractor.h"
-#include "color_segmenter.h"
-#include "diver_tracker.h"
-#include "fourier_tracker.h"
-#include "frame_rate_estimator.h"
+#include "colour/blob_extractor.h"
+#include "colour/color_segmenter.h"
+#include "colour/hsv_calibration.h"
+#include "common/frame_rate_estimator.h"
+#include "control/servo_controller.h"
+#include "fusion/diver_tracker.h"
 #include "fuzz_check.h"
 #include "fuzz_frame.h"
 #include "fuzz_input.h"
-#include "hsv_calibration.h"
-#include "overlay_painter.h"
-#include "servo_controller.h"
+#include "gait/fourier_tracker.h"
+#include "overlay/overlay_painter.h"
 
 namespace {
 

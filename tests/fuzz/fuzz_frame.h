@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "color_source.h"
+#include "common/color_source.h"
+#include "common/luma_source.h"
 #include "fuzz_input.h"
-#include "luma_source.h"
-#include "overlay_canvas.h"
+#include "overlay/overlay_canvas.h"
 
 namespace fuzz {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "control/mavlink_encoder.h"
+#include "control/track_record.h"
 #include "fuzz_check.h"
 #include "fuzz_input.h"
 #include "json_value.h"
-#include "mavlink_encoder.h"
-#include "track_record.h"
 
 namespace {
 

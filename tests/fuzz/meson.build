@@ -23,7 +23,7 @@ if fuzzing.enabled()
       cpp_args : ['-fsanitize=fuzzer-no-link', '-fsanitize-coverage-ignorelist='
                   + meson.current_source_dir() / 'coverage-ignorelist.txt'],
       override_options : ['optimization=3']),
-    include_directories : include_directories('../../src'),
+    include_directories : divertrack_inc,
     dependencies : [fftw_dep, opencv_dep])
 endif
 

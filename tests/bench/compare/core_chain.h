@@ -4,12 +4,12 @@
 
 #include <vector>
 
-#include "blob_extractor.h"
-#include "color_segmenter.h"
-#include "diver_tracker.h"
-#include "evidence.h"
-#include "fourier_tracker.h"
-#include "hsv_box.h"
+#include "colour/blob_extractor.h"
+#include "colour/color_segmenter.h"
+#include "colour/hsv_box.h"
+#include "fusion/diver_tracker.h"
+#include "fusion/evidence.h"
+#include "gait/fourier_tracker.h"
 
 namespace compare {
 

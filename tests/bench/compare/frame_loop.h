@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "color_source.h"
+#include "common/color_source.h"
+#include "common/luma_source.h"
 #include "frame_set.h"
 #include "interleaved.h"
-#include "luma_source.h"
 
 namespace compare {
 

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "color_source.h"
-#include "luma_source.h"
+#include "common/color_source.h"
+#include "common/luma_source.h"
 
 namespace compare {
 

@@ -1,0 +1,70 @@
+#include "colour/hsv_box.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace divertrack {
+
+Hsv RgbToHsv(double r, double g, double b) {
+  // OpenCV's 8-bit formula: V = max, S = 255 (max - min) / max, H = 30 * sector offset / 60°.
+  const double v = std::max({r, g, b});
+  const double mn = std::min({r, g, b});
+  const double d = v - mn;
+  Hsv out;
+  out.v = uint8_t(std::clamp(std::lround(v), 0L, 255L));
+  out.s = v > 0 ? uint8_t(std::clamp(std::lround(255.0 * d / v), 0L, 255L)) : 0;
+  if (d <= 0)
+    return out;
+  double h;
+  if (v == r)
+    h = 60.0 * (g - b) / d;
+  else if (v == g)
+    h = 120.0 + 60.0 * (b - r) / d;
+  else
+    h = 240.0 + 60.0 * (r - g) / d;
+  if (h < 0)
+    h += 360.0;
+  long hh = std::lround(h / 2.0);
+  if (hh >= kHueLimit)
+    hh -= kHueLimit;
+  out.h = uint8_t(hh);
+  return out;
+}
+
+std::string HsvBox::Problem() const {
+  auto out = [](int v, int hi) { return v < 0 || v > hi; };
+  if (out(hue_min, kHueLimit - 1) || out(hue_max, kHueLimit - 1))
+    return "hue outside 0-179";
+  if (out(sat_min, 255) || out(sat_max, 255) || out(val_min, 255) || out(val_max, 255))
+    return "saturation or value outside 0-255";
+  if (sat_min > sat_max)
+    return "saturation-min " + std::to_string(sat_min) + " is above saturation-max " +
+           std::to_string(sat_max);
+  if (val_min > val_max)
+    return "value-min " + std::to_string(val_min) + " is above value-max " +
+           std::to_string(val_max);
+  return {};
+}
+
+HsvBox PresetBox(ColorPreset preset) {
+  // {hue_min, hue_max, sat_min, sat_max, val_min, val_max}; tuned on gray-world balanced
+  // renders of fins in a blue-green cast (tests/common/water_scene.h).
+  switch (preset) {
+    case ColorPreset::kOrange:
+      return {5, 13, 140, 255, 120, 255};
+    case ColorPreset::kRed:
+      return {168, 4, 140, 255, 90, 255};
+    case ColorPreset::kBlue:
+      return {110, 130, 90, 255, 90, 255};
+    case ColorPreset::kBlack:
+      return {0, 179, 0, 255, 0, 60};
+    case ColorPreset::kWhite:
+      return {0, 179, 0, 110, 200, 255};
+    case ColorPreset::kYellow:
+    case ColorPreset::kCustom:
+    default:
+      return {14, 34, 120, 255, 120, 255};
+  }
+}
+
+}  // namespace divertrack

@@ -1,0 +1,209 @@
+#include "control/track_record.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace divertrack {
+
+// Enough significant digits for pixels to 0.01 and scores to 1e-4, without float noise.
+constexpr int kDoublePrecision = 7;
+
+void TrackRecordWriter::Key(const char *key) {
+  line_ += '"';
+  line_ += key;
+  line_ += "\": ";
+}
+
+void TrackRecordWriter::Int(int64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  line_.append(buf, r.ptr);
+}
+
+void TrackRecordWriter::Uint(uint64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  line_.append(buf, r.ptr);
+}
+
+void TrackRecordWriter::Double(double v) {
+  if (!std::isfinite(v)) {
+    line_ += "null";
+    return;
+  }
+  if (v == 0.0)
+    v = 0.0;  // "-0" is valid JSON but surprises readers
+  char buf[32];
+  const auto r =
+      std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, kDoublePrecision);
+  line_.append(buf, r.ptr);
+}
+
+void TrackRecordWriter::String(const char *s) {
+  if (!s) {
+    line_ += "null";
+    return;
+  }
+  line_ += '"';
+  for (; *s; ++s) {
+    const unsigned char c = static_cast<unsigned char>(*s);
+    if (c == '"' || c == '\\') {
+      line_ += '\\';
+      line_ += char(c);
+    } else if (c < 0x20) {
+      char esc[8];
+      std::snprintf(esc, sizeof(esc), "\\u%04x", c);
+      line_ += esc;
+    } else {
+      line_ += char(c);
+    }
+  }
+  line_ += '"';
+}
+
+void TrackRecordWriter::Bool(bool v) {
+  line_ += v ? "true" : "false";
+}
+
+void TrackRecordWriter::Box(const RecordBox &b) {
+  Key("x");
+  Int(b.x);
+  line_ += ", ";
+  Key("y");
+  Int(b.y);
+  line_ += ", ";
+  Key("w");
+  Int(b.w);
+  line_ += ", ";
+  Key("h");
+  Int(b.h);
+}
+
+const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
+  line_.clear();
+  line_ += '{';
+  Key("frame");
+  Uint(r.frame);
+  line_ += ", ";
+  Key("pts");
+  if (r.has_pts)
+    Uint(r.pts);
+  else
+    line_ += "null";
+  line_ += ", ";
+  Key("width");
+  Int(r.width);
+  line_ += ", ";
+  Key("height");
+  Int(r.height);
+  line_ += ", ";
+
+  Key("diver");
+  if (r.has_diver) {
+    const RecordDiver &d = r.diver;
+    line_ += '{';
+    Key("state");
+    String(d.state);
+    line_ += ", ";
+    Box(d.box);
+    line_ += ", ";
+    Key("cx");
+    Double(d.cx);
+    line_ += ", ";
+    Key("cy");
+    Double(d.cy);
+    line_ += ", ";
+    Key("confidence");
+    Double(d.confidence);
+    line_ += ", ";
+    Key("source");
+    String(d.source);
+    line_ += ", ";
+    Key("id");
+    Uint(d.id);
+    line_ += '}';
+  } else {
+    line_ += "null";
+  }
+  line_ += ", ";
+
+  Key("gait");
+  line_ += '[';
+  for (size_t i = 0; i < r.gait.size(); ++i) {
+    const RecordGait &g = r.gait[i];
+    if (i)
+      line_ += ", ";
+    line_ += '{';
+    Box(g.box);
+    line_ += ", ";
+    Key("score");
+    Double(g.score);
+    line_ += ", ";
+    Key("frequency");
+    Double(g.frequency);
+    line_ += '}';
+  }
+  line_ += "], ";
+
+  Key("blobs");
+  line_ += '[';
+  for (size_t i = 0; i < r.blobs.size(); ++i) {
+    const RecordBlob &b = r.blobs[i];
+    if (i)
+      line_ += ", ";
+    line_ += '{';
+    Box(b.box);
+    line_ += ", ";
+    Key("area");
+    Uint(b.area);
+    line_ += '}';
+  }
+  line_ += "], ";
+
+  Key("command");
+  line_ += '{';
+  Key("yaw");
+  Double(r.command.yaw);
+  line_ += ", ";
+  Key("pitch");
+  Double(r.command.pitch);
+  line_ += ", ";
+  Key("surge");
+  Double(r.command.surge);
+  line_ += ", ";
+  Key("valid");
+  Bool(r.command.valid);
+  line_ += "}, ";
+
+  Key("state");
+  String(r.state);
+  line_ += ", ";
+  Key("failsafe");
+  String(r.failsafe);
+  line_ += ", ";
+  Key("truth");
+  if (r.has_truth) {
+    line_ += "{";
+    Key("visible");
+    Bool(r.truth.visible);
+    line_ += ", ";
+    Key("kicking");
+    Bool(r.truth.kicking);
+    line_ += ", ";
+    Key("diver");
+    line_ += "{";
+    Box(r.truth.diver);
+    line_ += "}, ";
+    Key("fins");
+    line_ += "{";
+    Box(r.truth.fins);
+    line_ += "}}";
+  } else {
+    line_ += "null";
+  }
+  line_ += "}\n";
+  return line_;
+}
+
+}  // namespace divertrack

@@ -1,0 +1,97 @@
+// Fuses gait and colour evidence into one diver track over time (paper, Sec. III-B and V):
+// regions both trackers agree on win; gait evidence weights the colour blobs; colour keeps
+// the diver while the kicking pauses; a swimmer crossing the view starts a track alone where
+// colour sees nothing; a constant-velocity filter with gating keeps one stray candidate
+// from moving the track.
+#pragma once
+
+#include <vector>
+
+#include "common/box.h"
+#include "fusion/blob_dynamics.h"
+#include "fusion/evidence.h"
+#include "fusion/track_filter.h"
+
+namespace divertrack {
+
+enum class FusionMode { kFused, kGaitOnly, kColorOnly };
+enum class TrackState { kSearching, kTracking, kCoasting, kLost };
+enum class EvidenceSource { kFused, kGait, kColor };
+
+struct DiverTrackerParams {
+  FusionMode mode = FusionMode::kFused;
+  double coast_time = 2.0;        // seconds a track survives without evidence
+  double gate = 4.0;              // association gate, in standard deviations of the prediction
+  double gait_memory = 1.0;       // seconds a gait detection keeps weighting the blobs
+  int confirm_hits = 3;           // consistent detections that start a track
+  double min_blob_area = 0.0005;  // fraction of the frame: blobs below weigh nothing
+};
+
+struct TrackOutput {
+  TrackState state = TrackState::kSearching;
+  Box box;
+  double cx = 0.0, cy = 0.0;  // pixels
+  double vx = 0.0, vy = 0.0;  // pixels per second
+  double confidence = 0.0;    // 0..1, see diverfuse's documentation
+  EvidenceSource source = EvidenceSource::kFused;
+  unsigned id = 0;  // new for every confirmed track, 0 before the first
+  // A position worth acting on: tracking, or coasting on a recent one.
+  bool valid() const { return state == TrackState::kTracking || state == TrackState::kCoasting; }
+};
+
+class DiverTracker {
+ public:
+  DiverTracker();
+  void Reset();  // forgets the track and the evidence (flush, discontinuity)
+  const TrackOutput &Update(const FrameEvidence &frame, const DiverTrackerParams &params);
+  const TrackOutput &output() const { return out_; }
+
+ private:
+  struct Measurement {
+    double cx, cy, w, h;
+    double strength;  // 0..1: how much this measurement says "diver here"
+    EvidenceSource source;
+    bool can_start;         // may start a track (in fused mode one cue alone does not, but for a
+                            // crossing swimmer where colour sees nothing)
+    double min_span = 0.0;  // seconds it must have been seen for before it starts one
+  };
+  struct RememberedGait {
+    GaitEvidence gait;
+    double time;
+  };
+  struct Tentative {
+    bool active = false;
+    double cx = 0, cy = 0, w = 0, h = 0, first_time = 0, last_time = 0, strength = 0;
+    int hits = 0;
+    EvidenceSource source = EvidenceSource::kFused;
+  };
+
+  void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
+  void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
+  // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
+  // sized it) lies in the region.
+  bool SeesColour(const FrameEvidence &f, const Box &region) const;
+  // Feeds the tentative (a not yet confirmed track): true when it is confirmed, after
+  // hits_needed hits and the measurement's min_span.
+  bool Nominate(Tentative &t, const Measurement &m, double time, double reach, int hits_needed);
+  void StartTrack(const Tentative &t, const FrameEvidence &f);
+  void Publish(const FrameEvidence &f);
+
+  std::vector<RememberedGait> memory_;
+  std::vector<Measurement> measurements_;
+  std::vector<double> support_, quality_;  // per blob: gait support, size quality
+  std::vector<int> cluster_;               // per blob: the fused measurement it joined
+  std::vector<double> liveliness_;         // per blob: how fin-like its area changes are
+  BlobDynamics dynamics_;
+  TrackFilter filter_;
+  bool have_track_ = false, ever_tracked_ = false;
+  double last_time_ = 0.0, last_hit_time_ = 0.0;
+  double last_primary_time_ = -1e9;  // last hit by evidence that may start a track
+  double primary_support_ = 0.0;     // smoothed strength of those hits
+  Tentative tentative_;              // a candidate track while searching
+  Tentative challenger_;             // a better-supported candidate elsewhere while tracking
+  unsigned next_id_ = 1;
+  TrackOutput out_;
+};
+
+}  // namespace divertrack

@@ -1,0 +1,57 @@
+// The things that stand out of the water: a coarse luma image compared with each row's water
+// level, cut into connected silhouettes (a side-on diver, a fish, a rock, a snow flake).
+// Underwater the background is mostly water whose brightness changes with depth, i.e. with
+// the row; a per-row median follows that gradient where one global level would not.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "common/box.h"
+#include "common/luma_source.h"
+
+namespace divertrack {
+
+struct Silhouette {
+  Box box;              // frame pixels
+  double area = 0.0;    // fraction of the frame
+  double spread = 0.0;  // standard deviation of its rows, frame pixels: the outline's height
+};
+
+class SilhouetteExtractor {
+ public:
+  // About this many coarse columns whatever the frame size (4x4-pixel blocks at 720x480).
+  static constexpr int kColumns = 180;
+  // Smaller silhouettes are ignored (snow, noise): a fraction of the frame.
+  static constexpr double kMinArea = 0.0009;
+
+  SilhouetteExtractor() = default;
+  SilhouetteExtractor(int frame_width, int frame_height);
+
+  bool empty() const { return columns_ == 0; }
+  int block() const { return block_; }
+  // The silhouettes of one frame, largest first. Allocates only when a frame holds more
+  // silhouettes than any before.
+  const std::vector<Silhouette> &Extract(const LumaSource &frame);
+
+ private:
+  void Downsample(const LumaSource &frame);
+  void Threshold();
+  void Describe();
+
+  int frame_width_ = 0, frame_height_ = 0;
+  int block_ = 0, columns_ = 0, rows_ = 0;
+  cv::Mat coarse_;                      // CV_32F block means
+  cv::Mat mask_;                        // CV_8U: 1 where a block stands out of its row's water
+  cv::Mat labels_, stats_, centroids_;  // centroids_: asked for by OpenCV, not used
+  std::vector<uint32_t> column_sums_;
+  std::vector<uint8_t> luma_row_;
+  std::vector<float> scratch_;                // the frame's absolute contrasts
+  std::vector<int> counts_;                   // Median's histogram
+  std::vector<float> bucket_;                 // Median's values of one bin
+  std::vector<double> row_sum_, row_square_;  // per label: sums of the row index
+  std::vector<Silhouette> silhouettes_;
+};
+
+}  // namespace divertrack

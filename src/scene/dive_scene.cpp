@@ -1,0 +1,235 @@
+#include "scene/dive_scene.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace divertrack {
+
+namespace {
+constexpr double kHalfFov = 35.0 * M_PI / 180.0;  // 70 degrees across, a typical dive housing
+constexpr int kMinSize = 16;
+
+SceneBox ClipBox(const cv::Rect2f &r, int w, int h) {
+  SceneBox b;
+  if (r.width <= 0 && r.height <= 0)
+    return b;
+  const int x0 = std::max(0, int(std::floor(r.x))), y0 = std::max(0, int(std::floor(r.y)));
+  const int x1 = std::min(w, int(std::ceil(r.x + r.width)));
+  const int y1 = std::min(h, int(std::ceil(r.y + r.height)));
+  if (x1 <= x0 || y1 <= y0)
+    return b;
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+cv::Rect2f Union(const cv::Rect2f &a, const cv::Rect2f &b) {
+  if (a.width <= 0 && a.height <= 0)
+    return b;
+  if (b.width <= 0 && b.height <= 0)
+    return a;
+  const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const float x1 = std::max(a.x + a.width, b.x + b.width);
+  const float y1 = std::max(a.y + a.height, b.y + b.height);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+}  // namespace
+
+bool operator==(const SceneConfig &a, const SceneConfig &b) {
+  return a.seed == b.seed && a.diver == b.diver && a.kick_frequency == b.kick_frequency &&
+         a.kick_jitter == b.kick_jitter && a.fin_color == b.fin_color && a.lateral == b.lateral &&
+         a.turning == b.turning && a.glide == b.glide && a.exit == b.exit &&
+         a.distance == b.distance && a.distance_swing == b.distance_swing &&
+         a.backdrop == b.backdrop && a.depth == b.depth && a.turbidity == b.turbidity &&
+         a.coral == b.coral && a.plant == b.plant && a.plant_frequency == b.plant_frequency &&
+         a.fish == b.fish && a.surge == b.surge && a.surge_frequency == b.surge_frequency &&
+         a.flicker == b.flicker && a.snow == b.snow && a.caustics == b.caustics &&
+         a.noise == b.noise && a.blocking == b.blocking;
+}
+
+bool DiveScene::Configure(const SceneConfig &config, int width, int height, int fps_n, int fps_d) {
+  if (width < kMinSize || height < kMinSize)
+    return false;
+  fps_n_ = fps_n > 0 && fps_d > 0 ? fps_n : 30.0;
+  fps_d_ = fps_n > 0 && fps_d > 0 ? fps_d : 1.0;
+  if (configured_ && config == config_ && width == width_ && height == height_)
+    return true;
+
+  config_ = config;
+  width_ = width;
+  height_ = height;
+  focal_ = 0.5 * width / std::tan(kHalfFov);
+  layout_ = LayoutFor(config);
+  optics_.Configure(config);
+  effects_.Configure(config, width, height);
+  diver_.Configure(config, std::tan(kHalfFov));
+  distractors_.Configure(config, layout_, std::tan(kHalfFov), double(width) / height);
+  SceneRng rng(config.seed, 909);
+  surge_wander_ = SmoothSignal(rng, 0.03, 0.1);
+  surge_phase_ = rng.Uniform(0, 2 * M_PI);
+
+  // The background is rendered with a margin so that surge can move the view over it.
+  margin_ = config.surge ? int(std::ceil(0.09 * height)) + 2 : 0;
+  background_.create(height + 2 * margin_, width + 2 * margin_, CV_8UC3);
+  background_surface_.create(background_.size(), CV_8UC1);
+  SceneCamera bg_cam = FrameCamera(0.0, 0.0);
+  bg_cam.cx += margin_;
+  bg_cam.cy += margin_;
+  RenderSeafloor(config, layout_, optics_, bg_cam, background_, background_surface_);
+  canvas_.create(height, width, CV_8UC3);
+  surface_.create(height, width, CV_8UC1);
+  configured_ = true;
+  return true;
+}
+
+void DiveScene::SurgeAt(double t, double *dx, double *dy, double *dz) const {
+  *dx = *dy = *dz = 0.0;
+  if (!config_.surge)
+    return;
+  // The vehicle heaves and pitches with the swell: the view bobs mostly vertically, with
+  // some sway and fore-aft surge, at the swell frequency (which wanders a little).
+  const double w = 2.0 * M_PI * std::clamp(config_.surge_frequency, 0.05, 2.0);
+  const double ph = w * t + 0.8 * surge_wander_.Integral(t) + surge_phase_;
+  *dy = 0.07 * height_ * std::sin(ph);
+  *dx = 0.025 * width_ * std::sin(0.7 * ph + 1.3);
+  *dz = 0.25 * std::sin(ph + 0.9);
+}
+
+SceneCamera DiveScene::FrameCamera(double dx, double dy) const {
+  SceneCamera cam;
+  cam.f = focal_;
+  cam.cx = 0.5 * width_ + dx;
+  cam.cy = 0.5 * height_ + dy;
+  cam.SetPitch(layout_.pitch);
+  return cam;
+}
+
+SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam) {
+  SceneTruth truth;
+  if (!config_.diver)
+    return truth;
+  truth.distance = pose.hips.z;
+  cv::Rect2f all, fins;
+  for (const DiverPart &p : parts_) {
+    const cv::Rect2f b = ProjectBounds(cam, p.pts, &scratch_);
+    all = Union(all, b);
+    if (p.kind == DiverPartKind::kFin)
+      fins = Union(fins, b);
+  }
+  truth.diver = ClipBox(all, width_, height_);
+  truth.fins = ClipBox(fins, width_, height_);
+  truth.visible = !truth.diver.empty();
+  truth.kicking = pose.kicking && !truth.fins.empty();
+  return truth;
+}
+
+SceneTruth DiveScene::Truth(int64_t frame) {
+  const double t = TimeOf(frame);
+  double dx, dy, dz;
+  SurgeAt(t, &dx, &dy, &dz);
+  DiverPose pose = diver_.Pose(t);
+  pose.hips.z += dz;
+  if (config_.diver)
+    diver_.Build(pose, &parts_);
+  return ComputeTruth(pose, FrameCamera(dx, dy));
+}
+
+const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
+  const double t = TimeOf(frame);
+  double dx, dy, dz;
+  SurgeAt(t, &dx, &dy, &dz);
+  const SceneCamera cam = FrameCamera(dx, dy);
+
+  // Background (moved with the view under surge) and its caustics weight.
+  if (margin_ == 0) {
+    background_.copyTo(canvas_);
+    background_surface_.copyTo(surface_);
+  } else {
+    const cv::Matx23d m(1, 0, margin_ - dx, 0, 1, margin_ - dy);
+    cv::warpAffine(background_, canvas_, m, canvas_.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                   cv::BORDER_REPLICATE);
+    const int ox = std::clamp(int(std::lround(margin_ - dx)), 0, 2 * margin_);
+    const int oy = std::clamp(int(std::lround(margin_ - dy)), 0, 2 * margin_);
+    background_surface_(cv::Rect(ox, oy, width_, height_)).copyTo(surface_);
+  }
+
+  // This frame's solids: the diver's parts, the plant's segments, the fish.
+  size_t used = 0;
+  DiverPose pose = diver_.Pose(t);
+  pose.hips.z += dz;
+  if (config_.diver) {
+    diver_.Build(pose, &parts_);
+    for (const DiverPart &p : parts_) {
+      if (drawables_.size() <= used)
+        drawables_.resize(used + 1);
+      Drawable &d = drawables_[used++];
+      d.pts = p.pts;  // reuses d.pts' capacity
+      Vec3 c;
+      for (const Vec3 &q : p.pts)
+        c = c + q;
+      const double range = Norm(c * (1.0 / double(std::max<size_t>(1, p.pts.size()))));
+      d.color = optics_.Shade(p.albedo, range, 0.6 * p.light);
+      d.highlight = optics_.Shade(p.albedo, range, 1.15 * p.light);
+      d.shaded = p.kind == DiverPartKind::kBody;
+      d.range = range + p.order;
+      d.surface = 180.0 * optics_.Transmission(range) * p.light;
+      d.group = 0;
+    }
+  }
+  distractors_.Build(t, optics_, &drawables_, &used);
+
+  order_.resize(used);
+  for (size_t i = 0; i < used; ++i)
+    order_[i] = i;
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](size_t a, size_t b) { return drawables_[a].range > drawables_[b].range; });
+  group_bounds_.assign(2 + 8, cv::Rect2f());
+  cv::Rect2f bounds;
+  for (size_t i : order_) {
+    const Drawable &d = drawables_[i];
+    if (d.shaded)
+      FillShadedSolid(canvas_, cam, d.pts, d.color, d.highlight, &scratch_, &bounds);
+    else
+      FillSolid(canvas_, cam, d.pts, d.color, &scratch_, &bounds);
+    if (d.surface > 0.0)
+      FillSolid(surface_, cam, d.pts, cv::Scalar(d.surface), &scratch_, &bounds);
+    const size_t g = std::min<size_t>(size_t(d.group), group_bounds_.size() - 1);
+    group_bounds_[g] = Union(group_bounds_[g], bounds);
+  }
+
+  // The water softens moving objects as it softened the background, more with distance.
+  const double sigma =
+      0.5 + 1.2 * std::clamp(config_.turbidity, 0.0, 1.0) * std::min(2.0, pose.hips.z / 4.0 + 0.5);
+  const int pad = int(std::ceil(3.0 * sigma)) + 1;
+  for (const cv::Rect2f &g : group_bounds_) {
+    if (g.width <= 0 || g.height <= 0)
+      continue;
+    const SceneBox b = ClipBox(
+        cv::Rect2f(g.x - pad, g.y - pad, g.width + 2 * pad, g.height + 2 * pad), width_, height_);
+    if (b.width < 3 || b.height < 3)
+      continue;
+    cv::Mat roi = canvas_(cv::Rect(b.x, b.y, b.width, b.height));
+    cv::GaussianBlur(roi, roi, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  }
+
+  effects_.ApplyLight(t, dx, dy, surface_, canvas_);
+  distractors_.DrawSnow(t, cam, optics_, canvas_);
+  effects_.ApplyNoise(frame, canvas_);
+  effects_.ApplyBlocking(frame, canvas_);
+
+  if (truth)
+    *truth = ComputeTruth(pose, cam);
+  return canvas_;
+}
+
+SceneTruth DiveScene::Render(int64_t frame, const ImageOut &out) {
+  SceneTruth truth;
+  const cv::Mat &rgb = RenderRgb(frame, &truth);
+  ImageOut o = out;
+  o.width = std::min(out.width > 0 ? out.width : width_, width_);
+  o.height = std::min(out.height > 0 ? out.height : height_, height_);
+  WriteImage(rgb, o);
+  return truth;
+}
+
+}  // namespace divertrack

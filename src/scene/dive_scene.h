@@ -1,0 +1,90 @@
+// A deterministic synthetic dive scene: a diver seen from behind (or crossing, turning,
+// gliding, leaving), the water between them and the camera, and the distractors, rendered for
+// any frame index into an RGB, YUV or grey destination, with the ground truth of that frame.
+// The same seed, configuration, size and rate give the same bytes, frame by frame, in any
+// order (every frame is a closed-form function of its time).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/distractors.h"
+#include "scene/diver_model.h"
+#include "scene/pixel_output.h"
+#include "scene/scene_config.h"
+#include "scene/scene_geometry.h"
+#include "scene/seafloor.h"
+#include "scene/water_effects.h"
+#include "scene/water_optics.h"
+
+namespace divertrack {
+
+struct SceneBox {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
+// Ground truth of one frame, in pixels of the frame.
+struct SceneTruth {
+  bool visible = false;   // some part of the diver is inside the frame
+  bool kicking = false;   // the fins oscillate in this frame (and some fin is in the frame)
+  SceneBox diver;         // the visible diver, fins included, clipped to the frame
+  SceneBox fins;          // union of both fins, clipped (empty when no fin is in the frame)
+  double distance = 0.0;  // m, camera to the diver's hips
+};
+
+class DiveScene {
+ public:
+  // Prepares the scene for frames of this size and rate (fps_n/fps_d frames per second; a
+  // non-positive rate counts as 30). Renders the static background only when the config or
+  // the size changed. Returns false for sizes below 16x16.
+  bool Configure(const SceneConfig &config, int width, int height, int fps_n, int fps_d);
+  const SceneConfig &config() const { return config_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double TimeOf(int64_t frame) const { return double(frame) * fps_d_ / fps_n_; }
+
+  // Renders frame `frame` into `out` (its format, planes and strides; width/height must match
+  // the configured size) and returns its truth.
+  SceneTruth Render(int64_t frame, const ImageOut &out);
+  // Renders into the internal RGB canvas (R first) and returns it; valid until the next call.
+  const cv::Mat &RenderRgb(int64_t frame, SceneTruth *truth);
+  // The truth alone, without drawing.
+  SceneTruth Truth(int64_t frame);
+  DiverPose Pose(int64_t frame) const { return diver_.Pose(TimeOf(frame)); }
+
+ private:
+  void SurgeAt(double t, double *dx, double *dy, double *dz) const;
+  SceneCamera FrameCamera(double dx, double dy) const;
+  SceneTruth ComputeTruth(const DiverPose &pose, const SceneCamera &cam);
+
+  SceneConfig config_;
+  bool configured_ = false;
+  int width_ = 0, height_ = 0, margin_ = 0;
+  double fps_n_ = 30.0, fps_d_ = 1.0;
+  double focal_ = 500.0;
+  SceneLayout layout_;
+  WaterOptics optics_;
+  WaterEffects effects_;
+  DiverModel diver_;
+  Distractors distractors_;
+  SmoothSignal surge_wander_;
+  double surge_phase_ = 0.0;
+
+  cv::Mat background_, background_surface_;  // with margin_ on every side, for surge
+  cv::Mat canvas_, surface_;                 // this frame
+  std::vector<DiverPart> parts_;
+  std::vector<Drawable> drawables_;
+  std::vector<size_t> order_;
+  std::vector<cv::Rect2f> group_bounds_;
+  HullScratch scratch_;
+};
+
+bool operator==(const SceneConfig &a, const SceneConfig &b);
+inline bool operator!=(const SceneConfig &a, const SceneConfig &b) {
+  return !(a == b);
+}
+
+}  // namespace divertrack

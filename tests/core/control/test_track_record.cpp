@@ -1,0 +1,136 @@
+// The JSON-lines record: exact field names and order, nulls, number formatting independent
+// of the locale, and no allocation once the line buffer has grown.
+#include <gtest/gtest.h>
+
+#include <clocale>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "control/track_record.h"
+
+using divertrack::TrackRecord;
+using divertrack::TrackRecordWriter;
+
+namespace {
+
+TrackRecord Example() {
+  TrackRecord r;
+  r.frame = 12;
+  r.has_pts = true;
+  r.pts = 400000000;
+  r.width = 720;
+  r.height = 480;
+  r.has_diver = true;
+  r.diver.state = "tracking";
+  r.diver.box = {300, 180, 90, 70};
+  r.diver.cx = 345;
+  r.diver.cy = 215;
+  r.diver.confidence = 0.93;
+  r.diver.source = "fused";
+  r.diver.id = 1;
+  r.gait.push_back({{270, 180, 180, 120}, 0.81, 1.4});
+  r.blobs.push_back({{310, 230, 40, 25}, 610});
+  r.command = {0.12, -0.05, 0.4, true};
+  r.state = "tracking";
+  return r;
+}
+
+const char *kExample =
+    "{\"frame\": 12, \"pts\": 400000000, \"width\": 720, \"height\": 480, "
+    "\"diver\": {\"state\": \"tracking\", \"x\": 300, \"y\": 180, \"w\": 90, \"h\": 70, "
+    "\"cx\": 345, \"cy\": 215, \"confidence\": 0.93, \"source\": \"fused\", \"id\": 1}, "
+    "\"gait\": [{\"x\": 270, \"y\": 180, \"w\": 180, \"h\": 120, \"score\": 0.81, "
+    "\"frequency\": 1.4}], "
+    "\"blobs\": [{\"x\": 310, \"y\": 230, \"w\": 40, \"h\": 25, \"area\": 610}], "
+    "\"command\": {\"yaw\": 0.12, \"pitch\": -0.05, \"surge\": 0.4, \"valid\": true}, "
+    "\"state\": \"tracking\", \"failsafe\": null, \"truth\": null}\n";
+
+}  // namespace
+
+TEST(TrackRecord, TheDesignExampleExactly) {
+  TrackRecordWriter w;
+  EXPECT_EQ(w.Write(Example()), kExample);
+}
+
+TEST(TrackRecord, NullsAndEmptyArrays) {
+  TrackRecord r;
+  r.frame = 3;
+  r.width = 320;
+  r.height = 240;
+  r.failsafe = "timeout";
+  TrackRecordWriter w;
+  EXPECT_EQ(w.Write(r),
+            "{\"frame\": 3, \"pts\": null, \"width\": 320, \"height\": 240, \"diver\": null, "
+            "\"gait\": [], \"blobs\": [], "
+            "\"command\": {\"yaw\": 0, \"pitch\": 0, \"surge\": 0, \"valid\": false}, "
+            "\"state\": null, \"failsafe\": \"timeout\", \"truth\": null}\n");
+}
+
+TEST(TrackRecord, TruthWhenTheSourceKnewIt) {
+  TrackRecord r = Example();
+  r.has_truth = true;
+  r.truth.visible = true;
+  r.truth.kicking = false;
+  r.truth.diver = {280, 160, 120, 200};
+  r.truth.fins = {290, 300, 100, 60};
+  TrackRecordWriter w;
+  const std::string &line = w.Write(r);
+  EXPECT_NE(line.find("\"truth\": {\"visible\": true, \"kicking\": false, \"diver\": {\"x\": 280, "
+                      "\"y\": 160, \"w\": 120, \"h\": 200}, \"fins\": {\"x\": 290, \"y\": 300, "
+                      "\"w\": 100, \"h\": 60}}}\n"),
+            std::string::npos)
+      << line;
+}
+
+TEST(TrackRecord, NonFiniteNumbersAreNullAndNegativeZeroIsZero) {
+  TrackRecord r = Example();
+  r.diver.confidence = std::numeric_limits<double>::quiet_NaN();
+  r.diver.cx = std::numeric_limits<double>::infinity();
+  r.command.yaw = -0.0;
+  TrackRecordWriter w;
+  const std::string &line = w.Write(r);
+  EXPECT_NE(line.find("\"confidence\": null"), std::string::npos);
+  EXPECT_NE(line.find("\"cx\": null"), std::string::npos);
+  EXPECT_NE(line.find("\"yaw\": 0,"), std::string::npos);
+}
+
+TEST(TrackRecord, NumbersIgnoreTheLocale) {
+  const char *locales[] = {"de_DE.UTF-8", "de_DE", "fr_FR.UTF-8", "nl_NL.UTF-8"};
+  const char *set = nullptr;
+  for (const char *l : locales)
+    if ((set = std::setlocale(LC_NUMERIC, l)))
+      break;
+  TrackRecordWriter w;
+  const std::string line = w.Write(Example());
+  std::setlocale(LC_NUMERIC, "C");
+  EXPECT_EQ(line, kExample);
+  if (!set)
+    GTEST_SKIP() << "no comma-decimal locale installed; checked in the C locale only";
+}
+
+TEST(TrackRecord, StringsAreEscaped) {
+  TrackRecord r = Example();
+  r.diver.source = "a\"b\\c\n";
+  TrackRecordWriter w;
+  EXPECT_NE(w.Write(r).find("\"source\": \"a\\\"b\\\\c\\u000a\""), std::string::npos);
+}
+
+TEST(TrackRecord, NoAllocationOnceWarm) {
+  TrackRecord r = Example();
+  for (int i = 0; i < 16; ++i)
+    r.gait.push_back(r.gait.front());
+  for (int i = 0; i < 32; ++i)
+    r.blobs.push_back(r.blobs.front());
+  TrackRecordWriter w;
+  w.Write(r);
+  const char *data = w.line().data();
+  const size_t capacity = w.line().capacity();
+  for (int i = 0; i < 1000; ++i) {
+    r.frame = 1000000000ull + i;
+    r.diver.cx = 123.456789 + i;
+    w.Write(r);
+    ASSERT_EQ(w.line().data(), data);
+    ASSERT_EQ(w.line().capacity(), capacity);
+  }
+}

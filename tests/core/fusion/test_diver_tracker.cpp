@@ -1,0 +1,333 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fusion/diver_tracker.h"
+
+using namespace divertrack;
+
+namespace {
+
+constexpr int kW = 720, kH = 480;
+constexpr double kFps = 30.0;
+
+// Evidence for one frame, built by hand: what the gait and colour trackers would report.
+struct Scene {
+  std::vector<GaitEvidence> gait;
+  std::vector<BlobEvidence> blobs;
+  std::vector<bool> fins;  // per blob: a kicking fin, whose apparent area swings
+  bool gait_analysed = true, blobs_analysed = true;
+  std::vector<BlobEvidence> now;  // this frame's blobs
+
+  FrameEvidence At(int frame) {
+    now = blobs;
+    for (size_t b = 0; b < now.size(); ++b)
+      if (b < fins.size() && fins[b])  // two fins in antiphase, +-40% at 1.5 Hz
+        now[b].area *= 1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / kFps + M_PI * b);
+    FrameEvidence f;
+    f.time = frame / kFps;
+    f.width = kW;
+    f.height = kH;
+    f.gait_analysed = gait_analysed;
+    f.gait = gait.data();
+    f.gait_count = int(gait.size());
+    f.blobs_analysed = blobs_analysed;
+    f.blobs = now.data();
+    f.blob_count = int(now.size());
+    return f;
+  }
+};
+
+GaitEvidence Gait(int cx, int cy, double score) {
+  return {{cx - 90, cy - 60, 180, 120}, score};
+}
+BlobEvidence Blob(int cx, int cy, int w, int h) {
+  return {{cx - w / 2, cy - h / 2, w, h}, double(cx), double(cy), 0.8 * w * h};
+}
+
+// The diver's fins at (300, 300), kicking; a plant swaying at (600, 100) in the kick band
+// but of the wrong colour; a sponge of the fin colour at (100, 420) that does not kick.
+Scene Disagreeing() {
+  Scene s;
+  s.gait = {Gait(600, 100, 0.8), Gait(300, 290, 0.7)};
+  s.blobs = {Blob(100, 420, 50, 40), Blob(305, 305, 40, 26), Blob(285, 300, 36, 24)};
+  s.fins = {false, true, true};
+  return s;
+}
+
+}  // namespace
+
+TEST(DiverTracker, FusedPicksTheDiverWhenTheCuesDisagree) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  for (int i = 0; i < 30; ++i)
+    t.Update(s.At(i), p);
+  const TrackOutput &o = t.output();
+  ASSERT_EQ(o.state, TrackState::kTracking);
+  EXPECT_EQ(o.source, EvidenceSource::kFused);
+  EXPECT_NEAR(o.cx, 296, 10);
+  EXPECT_NEAR(o.cy, 303, 10);
+  EXPECT_GT(o.confidence, 0.5);
+  EXPECT_EQ(o.id, 1u);
+}
+
+TEST(DiverTracker, SingleCuesAreFooledWhereFusionIsNot) {
+  Scene s = Disagreeing();
+  DiverTrackerParams gait_only, color_only;
+  gait_only.mode = FusionMode::kGaitOnly;
+  color_only.mode = FusionMode::kColorOnly;
+  DiverTracker a, b;
+  for (int i = 0; i < 30; ++i) {
+    a.Update(s.At(i), gait_only);
+    b.Update(s.At(i), color_only);
+  }
+  ASSERT_TRUE(a.output().valid());
+  EXPECT_NEAR(a.output().cx, 600, 10);  // the plant: the stronger periodic signal
+  ASSERT_TRUE(b.output().valid());
+  EXPECT_NEAR(b.output().cx, 100, 10);  // the sponge: the largest blob
+}
+
+TEST(DiverTracker, ColourHoldsTheTrackWhileTheKickingPauses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  Scene glide = s;
+  glide.gait = {Gait(600, 100, 0.8)};  // only the plant still "kicks"
+  for (; i < 90; ++i) {
+    t.Update(glide.At(i), p);
+    ASSERT_EQ(t.output().state, TrackState::kTracking) << "frame " << i;
+    EXPECT_NEAR(t.output().cx, 296, 15);
+  }
+  EXPECT_EQ(t.output().source, EvidenceSource::kColor);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  p.coast_time = 1.0;
+  Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  Scene empty;
+  empty.gait = {Gait(600, 100, 0.8)};
+  empty.blobs = {Blob(100, 420, 50, 40)};
+  int coasting = 0;
+  for (; i < 30 + 60; ++i) {
+    t.Update(empty.At(i), p);
+    if (t.output().state == TrackState::kCoasting)
+      coasting++;
+  }
+  EXPECT_NEAR(coasting, 30, 2);  // one second of coasting at 30 fps
+  EXPECT_EQ(t.output().state, TrackState::kLost);
+  EXPECT_FALSE(t.output().valid());
+  // Back again: re-acquired with a new id.
+  for (; i < 150; ++i)
+    t.Update(s.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_EQ(t.output().id, 2u);
+}
+
+TEST(DiverTracker, OneOutlierFrameDoesNotMoveTheTrack) {
+  // Two trackers see the same dive; one of them also sees one frame where both cues jump
+  // across the frame. Their tracks must stay together.
+  DiverTracker t, twin;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 60; ++i) {
+    t.Update(s.At(i), p);
+    twin.Update(s.At(i), p);
+  }
+  Scene jump;
+  jump.gait = {Gait(620, 380, 0.9)};
+  jump.blobs = {Blob(620, 390, 40, 26)};
+  jump.fins = {true};
+  t.Update(jump.At(i), p);
+  twin.Update(s.At(i), p);
+  EXPECT_LT(std::hypot(t.output().cx - twin.output().cx, t.output().cy - twin.output().cy), 5.0);
+  for (++i; i < 70; ++i) {
+    t.Update(s.At(i), p);
+    twin.Update(s.At(i), p);
+  }
+  EXPECT_LT(std::hypot(t.output().cx - twin.output().cx, t.output().cy - twin.output().cy), 5.0);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, GaitEveryNthFrameStillFuses) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  Scene between = s;
+  between.gait_analysed = false;
+  between.gait.clear();
+  for (int i = 0; i < 90; ++i) {
+    t.Update(i % 15 == 14 ? s.At(i) : between.At(i), p);
+    if (i > 60) {
+      ASSERT_EQ(t.output().state, TrackState::kTracking) << i;
+      EXPECT_NEAR(t.output().cx, 296, 10);
+    }
+  }
+}
+
+TEST(DiverTracker, FollowsAMovingDiver) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  for (int i = 0; i < 120; ++i) {
+    const int x = 200 + 2 * i;  // 60 px/s to the right
+    Scene s;
+    s.gait = {Gait(x, 290, 0.7)};
+    s.blobs = {Blob(x, 300, 40, 26)};
+    s.fins = {true};
+    t.Update(s.At(i), p);
+  }
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_NEAR(t.output().cx, 200 + 2 * 119, 8);
+  EXPECT_NEAR(t.output().vx, 60.0, 15.0);
+}
+
+TEST(DiverTracker, AStaticBlobBesideAPeriodicDistractorIsNotTheDiver) {
+  // A sponge of the fin colour at the foot of a swaying plant: both cues agree on the
+  // place, but the blob never changes shape as a kicking fin does.
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene reef;
+  reef.gait = {Gait(600, 100, 0.8)};
+  reef.blobs = {Blob(610, 120, 50, 36)};
+  for (int i = 0; i < 150; ++i)
+    t.Update(reef.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  // The same place with a kicking fin is a diver.
+  DiverTracker u;
+  reef.fins = {true};
+  for (int i = 0; i < 150; ++i)
+    u.Update(reef.At(i), p);
+  EXPECT_TRUE(u.output().valid());
+}
+
+TEST(DiverTracker, AWeakCoincidenceDoesNotStartATrack) {
+  // A faint in-band score over a small lively blob (a fish's tail) is not a diver; the same
+  // blob under a strong kick is.
+  DiverTrackerParams p;
+  Scene weak;
+  weak.gait = {Gait(400, 300, 0.3)};
+  weak.blobs = {Blob(400, 305, 24, 12)};
+  weak.fins = {true};
+  DiverTracker t;
+  for (int i = 0; i < 90; ++i)
+    t.Update(weak.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  Scene strong = weak;
+  strong.gait = {Gait(400, 300, 0.8)};
+  strong.blobs = {Blob(400, 305, 40, 26)};
+  DiverTracker u;
+  for (int i = 0; i < 90; ++i)
+    u.Update(strong.At(i), p);
+  EXPECT_TRUE(u.output().valid());
+}
+
+TEST(DiverTracker, NothingToTrackKeepsSearching) {
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene reef;
+  reef.blobs = {Blob(100, 420, 50, 40), Blob(500, 400, 60, 30)};
+  for (int i = 0; i < 90; ++i)
+    t.Update(reef.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kSearching);
+  EXPECT_EQ(t.output().id, 0u);
+}
+
+namespace {
+
+// A side-on diver's silhouette crossing the view from (150, 200) at 50 px/s.
+GaitEvidence Crossing(int frame, double score) {
+  const int cx = 150 + int(std::lround(50.0 * frame / kFps));
+  return {{cx - 130, 170, 260, 60}, score, true};
+}
+
+}  // namespace
+
+TEST(DiverTracker, ACrossingSwimmerStartsAFusedTrackWhereColourSeesNothing) {
+  // The colour tracker ran and saw nothing (side-on fins washed to the water's colour): the
+  // crossing swimmer starts the fused track on its own, once it has been seen for a second.
+  DiverTrackerParams p;
+  Scene s;
+  DiverTracker t;
+  int started = -1;
+  for (int i = 0; i < 90; ++i) {
+    s.gait = {Crossing(i, 0.9), Gait(600, 380, 0.8)};  // and a swaying plant's cell
+    t.Update(s.At(i), p);
+    if (started < 0 && t.output().valid())
+      started = i;
+  }
+  ASSERT_GE(started, 0);
+  EXPECT_GE(started / kFps, 1.0 - 1e-9);
+  EXPECT_LT(started / kFps, 1.5);
+  const TrackOutput &o = t.output();
+  EXPECT_EQ(o.state, TrackState::kTracking);
+  EXPECT_EQ(o.source, EvidenceSource::kGait);
+  EXPECT_NEAR(o.cx, Crossing(89, 0.9).box.cx(), 20);
+  EXPECT_NEAR(o.cy, 200, 10);
+  EXPECT_GT(o.vx, 25.0);  // it follows the swimmer, not the plant
+}
+
+TEST(DiverTracker, ABriefCrossingDoesNotStartAFusedTrack) {
+  // Under a second of crossing evidence (a rock the camera carries past for a moment), then
+  // nothing: no track. The same evidence starts one in gait-only mode, where it always did.
+  DiverTrackerParams fused, gait_only;
+  gait_only.mode = FusionMode::kGaitOnly;
+  DiverTracker t, u;
+  bool fused_valid = false, gait_valid = false;
+  for (int i = 0; i < 120; ++i) {
+    Scene s;
+    if (i < 25)
+      s.gait = {Crossing(i, 0.9)};
+    t.Update(s.At(i), fused);
+    u.Update(s.At(i), gait_only);
+    fused_valid = fused_valid || t.output().valid();
+    gait_valid = gait_valid || u.output().valid();
+  }
+  EXPECT_FALSE(fused_valid);
+  EXPECT_TRUE(gait_valid);
+}
+
+TEST(DiverTracker, WhereColourSeesSomethingACrossingMustAgreeWithIt) {
+  // A fin-coloured sponge inside the crossing silhouette that never changes shape: colour
+  // sees something there and does not agree (no kicking fin), so fused does not start; with
+  // kicking fins there it starts on the fused evidence.
+  DiverTrackerParams p;
+  DiverTracker t, u;
+  Scene sponge, fins;
+  sponge.blobs = {Blob(300, 200, 40, 30)};
+  fins.blobs = {Blob(300, 195, 30, 20), Blob(300, 210, 30, 20)};
+  fins.fins = {true, true};
+  for (int i = 0; i < 150; ++i) {
+    // The silhouette stays over the blobs (a diver swimming on the spot, seen side-on).
+    const GaitEvidence still{{170, 170, 260, 60}, 0.9, true};
+    sponge.gait = {still};
+    fins.gait = {still};
+    t.Update(sponge.At(i), p);
+    u.Update(fins.At(i), p);
+  }
+  EXPECT_FALSE(t.output().valid());
+  ASSERT_TRUE(u.output().valid());
+  EXPECT_EQ(u.output().source, EvidenceSource::kFused);
+}
+
+TEST(DiverTracker, CellsAloneStillDoNotStartAFusedTrack) {
+  // The paper's rule for the cells: where colour was looked for and saw nothing, a kick is
+  // as likely a plant or a caustic.
+  DiverTrackerParams p;
+  DiverTracker t;
+  Scene s;
+  s.gait = {Gait(300, 300, 0.9)};
+  for (int i = 0; i < 150; ++i)
+    t.Update(s.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+}
