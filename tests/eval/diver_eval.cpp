@@ -923,14 +923,15 @@ int RunReport(const Options &o) {
           "branches give frame for frame the tracks of three separate pipelines).\n\n"
           "![error rate per scenario](%s)\n\n"
           "## Definitions\n\n%s\n"
-          "## Targets (asserted on seed %u, every frame)\n\n"
+          "## Targets (asserted on seeds %u and %u, every frame)\n\n"
           "Fused error rate <= 2.2%% (the paper's Table II) on every scenario with a diver; "
           "gait-only error rate <= 20%% (Table I) on open-water, pool and lateral; fused "
           "false-output rate <= 2%% on `empty`. A missed target fails that scenario's "
-          "`meson test`. Seed %u is a check against overfitting to one seed; it is reported, "
-          "not asserted.\n\n",
+          "`meson test`. Seed %u, the check against tuning to seed %u, is held to the same "
+          "targets, not looser ones: they are the paper's claim for any dive of the scenario, "
+          "and a margin would let a regression that shows only on an unseen layout pass.\n\n",
           main_results.empty() ? 1800L : main_results[0].every[0].frames, o.seed, o.seed,
-          png_name.c_str(), kDefinitions, o.seed, o.check_seed);
+          png_name.c_str(), kDefinitions, o.seed, o.check_seed, o.check_seed, o.seed);
 
   // summary
   fprintf(md,

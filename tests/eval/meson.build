@@ -1,19 +1,22 @@
 # The accuracy evaluation (issue 5; the paper's Sec. IV, Tables I and II): `meson test --suite
 # eval`. One test per scenario and seed, run in parallel, each scoring gait-only, color-only and
-# fused in one pipeline pass and writing eval/<scenario>-seed<K>.json; the seed-1 tests assert
-# the targets (fused error <= 2.2% with a diver, gait-only <= 20% on open-water, pool and
-# lateral, false outputs <= 2% on empty), the seed-2 ones are an overfitting check (reported,
-# not asserted). The last test (priority -100, alone) combines them into eval/report.md,
-# report.json and accuracy.png; scripts/eval.sh copies those into docs/.
+# fused in one pipeline pass and writing eval/<scenario>-seed<K>.json. Every test asserts the
+# targets (fused error <= 2.2% with a diver, gait-only <= 20% on open-water, pool and lateral,
+# false outputs <= 2% on empty), on both seeds: seed 2, the check against tuning to seed 1, is
+# held to the same bounds, not looser ones, because the targets are the paper's claim for any
+# dive of the scenario, and seed 2 meets them (docs/accuracy.md); a margin would let a
+# regression that only shows on an unseen layout pass. The last test (priority -100, alone)
+# combines them into eval/report.md, report.json and accuracy.png; scripts/eval.sh copies those
+# into docs/.
 eval_scenarios = ['open-water', 'pool', 'reef', 'surge', 'glide', 'lateral', 'exit', 'empty']
 eval_seed = '1'
 eval_check_seed = '2'
 eval_frames = '1800' # 60 s at 30000/1001
 eval_out = meson.current_build_dir() / 'results'
-# Targets the trackers do not meet yet: scenario : [modes]. A miss listed here is measured and
-# reported but does not fail the suite; meeting the target does, so an entry must go as soon
-# as the shortfall is fixed. Empty since the side-on diver (`lateral`) is found by fused too
-# (docs/lateral.md).
+# Targets the trackers do not meet yet: test name ('reef', or 'reef-seed2' for the check seed)
+# : [modes]. A miss listed here is measured and reported but does not fail the suite; meeting
+# the target does, so an entry must go as soon as the shortfall is fixed. Empty since the
+# side-on diver (`lateral`) is found by fused too (docs/lateral.md).
 eval_known_misses = {}
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
@@ -29,15 +32,10 @@ eval_env = gst_test_env_vars + {
 foreach s : eval_scenarios
   foreach seed : [eval_seed, eval_check_seed]
     args = ['--scenario', s, '--seed', seed, '--frames', eval_frames, '--out', eval_out]
-    name = s
-    if seed != eval_seed
-      args += '--no-assert'
-      name = s + '-seed' + seed
-    else
-      foreach m : eval_known_misses.get(s, [])
-        args += ['--known-miss', m]
-      endforeach
-    endif
+    name = seed == eval_seed ? s : s + '-seed' + seed
+    foreach m : eval_known_misses.get(name, [])
+      args += ['--known-miss', m]
+    endforeach
     test(name, diver_eval, args : args, suite : 'eval', timeout : 900, is_parallel : true,
       depends : gstdivertrack_plugin,
       env : environment(eval_env + {
