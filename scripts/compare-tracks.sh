@@ -57,7 +57,7 @@ Options:
   --footage DIR     the clips (default ../shared/footage from the repo root); skipped with a
                     message when absent
   --no-footage      skip the clips
-  --only REGEX      only the inputs whose name matches (grep -E), e.g. 'seed1|clip-lateral'
+  --only REGEX      only the inputs whose name matches (extended regex), e.g. 'seed1|clip-'
   --jobs N          inputs run at a time (default 2)
   --ignore PATH     a field left out of the comparison; repeatable. A dotted path, [] for
                     every element of a list: gait[].kind (the default), diver.confidence,
@@ -68,7 +68,8 @@ Options:
   -h, --help        this text
 
 Prints per input and mode: identical, or N lines differ with the first difference. Exit 0
-when every input is identical, 1 when one differs or is missing, 2 on a usage or run error.
+when every input is identical, 1 when one differs or is missing (--record: when a run
+failed), 2 on a usage error.
 EOF
 }
 
@@ -176,7 +177,7 @@ gst_env() { # PLUGIN_DIR REGISTRY COMMAND...
 }
 
 record() { # BUILD_OR_PLUGIN_DIR OUT_DIR
-  local plugin_dir out registry loaded source_dir commit inputs
+  local plugin_dir out registry loaded source_dir commit modified inputs
   plugin_dir=$(plugin_dir_of "$1") || exit 2
   out="$2"
   mkdir -p "$out" || die "cannot create $out"
@@ -195,9 +196,11 @@ record() { # BUILD_OR_PLUGIN_DIR OUT_DIR
 print(json.load(open(sys.argv[1]))["directories"]["source"])' \
     "$plugin_dir/../meson-info/meson-info.json" 2>/dev/null)
   commit=$(git -C "${source_dir:-/nonexistent}" rev-parse HEAD 2>/dev/null || echo unknown)
+  modified=$(GIT_OPTIONAL_LOCKS=0 git -C "${source_dir:-/nonexistent}" status --porcelain \
+    --untracked-files=no 2>/dev/null | wc -l)
   inputs=$(list_inputs) || exit 2
   [ -n "$only" ] && inputs=$(awk -F'\t' -v re="$only" '$1 ~ re' <<<"$inputs")
-  [ -n "$inputs" ] || die "no inputs${only:+ match '$only'}"
+  [ -n "$inputs" ] || die "no inputs (--only '$only')"
   echo "compare-tracks: recording $plugin_dir (commit ${commit:0:12}) into $out" >&2
 
   local start=$SECONDS failed=0 running=0 name source preset
@@ -230,12 +233,13 @@ print(json.load(open(sys.argv[1]))["directories"]["source"])' \
     running=$((running - 1))
   done
 
-  python3 - "$out/manifest.json" "$1" "$plugin_dir" "$commit" "$frames" "$failed" \
-    "${names[@]}" <<'PY'
+  python3 - "$out/manifest.json" "$(cd "$1" && pwd)" "$plugin_dir" "$commit" "$modified" \
+    "$frames" "$failed" "${names[@]}" <<'PY'
 import datetime, hashlib, json, sys
-path, build, plugin_dir, commit, frames, failed, *names = sys.argv[1:]
+path, build, plugin_dir, commit, modified, frames, failed, *names = sys.argv[1:]
 so = open(plugin_dir + "/libgstdivertrack.so", "rb").read()
 json.dump({"build": build, "plugin_dir": plugin_dir, "commit": commit,
+           "modified_files": int(modified),
            "plugin_sha256": hashlib.sha256(so).hexdigest(), "frames": int(frames),
            "failed_runs": int(failed), "inputs": names,
            "recorded": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")},
@@ -319,8 +323,10 @@ def inputs_of(d):
 
 
 man_a, man_b = inputs_of(dir_a), inputs_of(dir_b)
-print(f"A: {man_a['build']} (commit {man_a['commit'][:12]}, {man_a['frames']} frames)")
-print(f"B: {man_b['build']} (commit {man_b['commit'][:12]}, {man_b['frames']} frames)")
+for label, man in (("A", man_a), ("B", man_b)):
+    modified = man.get("modified_files", 0)
+    print(f"{label}: {man['build']} (commit {man['commit'][:12]}"
+          + (f" with {modified} modified files" if modified else "") + f", {man['frames']} frames)")
 print("ignoring: " + (", ".join(ignores) if ignores else "nothing"))
 if man_a["frames"] != man_b["frames"]:
     print("note: the recordings use different --frames")
