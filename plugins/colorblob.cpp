@@ -5,7 +5,6 @@
 
 #include <gst/video/video.h>
 
-#include <atomic>
 #include <vector>
 
 #include "colour/blob_extractor.h"
@@ -59,8 +58,6 @@ struct Settings {
 
 // What the caps and the stream create. Rebuilt on caps, reset on flush and stream start.
 struct State {
-  GstVideoInfo info;
-  bool have_info = false;
   divertrack::ColorSegmenter segmenter;
   divertrack::BlobExtractor extractor;
   std::vector<divertrack::Blob> blobs;
@@ -70,13 +67,12 @@ struct State {
   double min_area = kDefaultMinArea, max_area = kDefaultMaxArea;
   bool warned_box = false;
   bool warned_area = false;
-  std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
 };
 
 }  // namespace
 
 struct _GstColorBlob {
-  GstBaseTransform parent;
+  GstDiverAnalyser parent;
   Settings settings;
   State *state;
 };
@@ -139,7 +135,7 @@ GType gst_color_blob_white_balance_get_type(void) {
 }
 
 #define gst_color_blob_parent_class parent_class
-G_DEFINE_TYPE(GstColorBlob, gst_color_blob, GST_TYPE_BASE_TRANSFORM);
+G_DEFINE_TYPE(GstColorBlob, gst_color_blob, GST_TYPE_DIVER_ANALYSER);
 GST_ELEMENT_REGISTER_DEFINE(colorblob, "colorblob", GST_RANK_NONE, GST_TYPE_COLOR_BLOB);
 
 static GstStaticPadTemplate sink_template =
@@ -320,54 +316,26 @@ static gboolean gst_color_blob_calibrate(GstColorBlob *self, gint x, gint y, gin
   return TRUE;
 }
 
-static gboolean gst_color_blob_set_caps(GstBaseTransform *trans, GstCaps *incaps,
-                                        GstCaps *outcaps) {
-  GstColorBlob *self = GST_COLOR_BLOB(trans);
-  State *state = self->state;
-  GstVideoInfo info;
-  if (!gst_video_info_from_caps(&info, incaps)) {
-    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
-    return FALSE;
-  }
-  state->info = info;
-  state->have_info = true;
+static void gst_color_blob_set_info(GstDiverAnalyser *analyser, const GstVideoInfo *,
+                                    const GstVideoInfo *info) {
+  State *state = GST_COLOR_BLOB(analyser)->state;
   // Scratch sized once per caps: the per-frame path does not allocate the mask.
-  state->segmenter.Configure(GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info));
+  state->segmenter.Configure(GST_VIDEO_INFO_WIDTH(info), GST_VIDEO_INFO_HEIGHT(info));
   state->segmenter.Reset();
   state->blobs.reserve(GST_DIVER_META_MAX_BLOBS);
-  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT, incaps);
-  return TRUE;
 }
 
-static gboolean gst_color_blob_sink_event(GstBaseTransform *trans, GstEvent *event) {
-  GstColorBlob *self = GST_COLOR_BLOB(trans);
-  switch (GST_EVENT_TYPE(event)) {
-    case GST_EVENT_FLUSH_STOP:
-    case GST_EVENT_STREAM_START:
-      // A new scene may have another cast: take the next frame's gains as they come.
-      self->state->reset_pending = true;
-      break;
-    default:
-      break;
-  }
-  return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
-}
-
-static gboolean gst_color_blob_start(GstBaseTransform *trans) {
-  GstColorBlob *self = GST_COLOR_BLOB(trans);
-  self->state->have_info = false;
-  self->state->segmenter.Reset();
-  return TRUE;
+// A new scene may have another cast: take the next frame's gains as they come.
+static void gst_color_blob_reset(GstDiverAnalyser *analyser) {
+  GST_COLOR_BLOB(analyser)->state->segmenter.Reset();
 }
 
 static gboolean gst_color_blob_stop(GstBaseTransform *trans) {
-  GstColorBlob *self = GST_COLOR_BLOB(trans);
-  State *state = self->state;
-  state->have_info = false;
+  State *state = GST_COLOR_BLOB(trans)->state;
   // Release the frame-sized scratch (tables and masks).
   state->segmenter = divertrack::ColorSegmenter();
   state->extractor = divertrack::BlobExtractor();
-  return TRUE;
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->stop(trans);
 }
 
 // Takes the current thresholds and areas if valid, else warns once and keeps the last valid.
@@ -473,28 +441,19 @@ static GstMessage *calibrated_message(GstColorBlob *self, GstBuffer *buf, const 
   return gst_message_new_element(GST_OBJECT(self), st);
 }
 
-static GstFlowReturn gst_color_blob_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
-  GstColorBlob *self = GST_COLOR_BLOB(trans);
+static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffer *buf,
+                                            const GstVideoFrame *frame) {
+  GstColorBlob *self = GST_COLOR_BLOB(analyser);
   State *state = self->state;
-  if (!state->have_info)
-    return GST_FLOW_NOT_NEGOTIATED;
 
   GST_OBJECT_LOCK(self);
   const Settings s = self->settings;
   self->settings.calibrate_pending = false;  // taken by this frame
   GST_OBJECT_UNLOCK(self);
 
-  if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf))
-    state->segmenter.Reset();
   validate_settings(self, state, s);
 
-  GstVideoFrame frame;
-  if (!gst_video_frame_map(&frame, &state->info, buf, GST_MAP_READ)) {
-    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Cannot read the video frame"),
-                      ("gst_video_frame_map failed for %" GST_PTR_FORMAT, buf));
-    return GST_FLOW_ERROR;
-  }
-  const divertrack::ColorSource src = ColorSourceFromFrame(&frame);
+  const divertrack::ColorSource src = ColorSourceFromFrame(frame);
   state->segmenter.UpdateWhiteBalance(src, s.white_balance, s.white_balance_strength);
   HsvBox learnt;
   const bool calibrated = s.calibrate_pending && run_calibration(self, state, s, src, &learnt);
@@ -507,7 +466,6 @@ static GstFlowReturn gst_color_blob_transform_ip(GstBaseTransform *trans, GstBuf
   params.min_fill = s.min_fill;
   params.max_blobs = int(MIN(s.max_blobs, guint(GST_DIVER_META_MAX_BLOBS)));
   state->extractor.Extract(state->segmenter.mask(), src, params, &state->blobs);
-  gst_video_frame_unmap(&frame);
 
   add_blob_meta(buf, s, state);
   GST_LOG_OBJECT(self, "%zu blobs", state->blobs.size());
@@ -535,6 +493,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
   GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
   GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  GstDiverAnalyserClass *analyser_class = GST_DIVER_ANALYSER_CLASS(klass);
 
   gobject_class->set_property = gst_color_blob_set_property;
   gobject_class->get_property = gst_color_blob_get_property;
@@ -646,13 +605,10 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);
 
-  trans_class->passthrough_on_same_caps = FALSE;
-  trans_class->transform_ip_on_passthrough = FALSE;
-  trans_class->set_caps = GST_DEBUG_FUNCPTR(gst_color_blob_set_caps);
-  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_color_blob_transform_ip);
-  trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_color_blob_sink_event);
-  trans_class->start = GST_DEBUG_FUNCPTR(gst_color_blob_start);
   trans_class->stop = GST_DEBUG_FUNCPTR(gst_color_blob_stop);
+  analyser_class->set_info = GST_DEBUG_FUNCPTR(gst_color_blob_set_info);
+  analyser_class->reset = GST_DEBUG_FUNCPTR(gst_color_blob_reset);
+  analyser_class->analyse = GST_DEBUG_FUNCPTR(gst_color_blob_analyse);
 
   gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_PRESET, GstPluginAPIFlags(0));
   gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_WHITE_BALANCE, GstPluginAPIFlags(0));
@@ -662,6 +618,4 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
 static void gst_color_blob_init(GstColorBlob *self) {
   new (&self->settings) Settings();
   self->state = new State();
-  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
-  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), FALSE);
 }

@@ -1,13 +1,14 @@
 // colorblob: flipper-colour segmentation and blobs as an in-place video analyser.
 #pragma once
 
-#include <gst/base/gstbasetransform.h>
 #include <gst/gst.h>
+
+#include "diveranalyser.h"
 
 G_BEGIN_DECLS
 
 #define GST_TYPE_COLOR_BLOB (gst_color_blob_get_type())
-G_DECLARE_FINAL_TYPE(GstColorBlob, gst_color_blob, GST, COLOR_BLOB, GstBaseTransform)
+G_DECLARE_FINAL_TYPE(GstColorBlob, gst_color_blob, GST, COLOR_BLOB, GstDiverAnalyser)
 
 #define GST_TYPE_COLOR_BLOB_PRESET (gst_color_blob_preset_get_type())
 GType gst_color_blob_preset_get_type(void);

@@ -5,7 +5,6 @@
 
 #include <gst/video/video.h>
 
-#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -45,20 +44,17 @@ struct Settings {
 };
 
 struct State {
-  GstVideoInfo info;
-  bool have_info = false;
   divertrack::DiverTracker tracker;
   std::vector<divertrack::GaitEvidence> gait;
   std::vector<divertrack::BlobEvidence> blobs;
   guint64 frames = 0;  // since the last reset, for streams without timestamps
   TimestampOrder timestamps;
-  std::atomic<bool> reset_pending{false};
 };
 
 }  // namespace
 
 struct _GstDiverFuse {
-  GstBaseTransform parent;
+  GstDiverAnalyser parent;
   Settings settings;
   State *state;
 };
@@ -92,7 +88,7 @@ GType gst_diver_fuse_mode_get_type(void) {
 }
 
 #define gst_diver_fuse_parent_class parent_class
-G_DEFINE_TYPE(GstDiverFuse, gst_diver_fuse, GST_TYPE_BASE_TRANSFORM);
+G_DEFINE_TYPE(GstDiverFuse, gst_diver_fuse, GST_TYPE_DIVER_ANALYSER);
 GST_ELEMENT_REGISTER_DEFINE(diverfuse, "diverfuse", GST_RANK_NONE, GST_TYPE_DIVER_FUSE);
 
 static GstStaticPadTemplate sink_template =
@@ -178,48 +174,25 @@ static void gst_diver_fuse_get_property(GObject *object, guint prop_id, GValue *
   GST_OBJECT_UNLOCK(self);
 }
 
-static gboolean gst_diver_fuse_set_caps(GstBaseTransform *trans, GstCaps *incaps, GstCaps *) {
-  GstDiverFuse *self = GST_DIVER_FUSE(trans);
-  GstVideoInfo info;
-  if (!gst_video_info_from_caps(&info, incaps)) {
-    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
-    return FALSE;
-  }
-  const bool resized = !self->state->have_info || info.width != self->state->info.width ||
-                       info.height != self->state->info.height;
-  self->state->info = info;
-  self->state->have_info = true;
+static void gst_diver_fuse_set_info(GstDiverAnalyser *analyser, const GstVideoInfo *previous,
+                                    const GstVideoInfo *info) {
   // Positions in the old frame size mean nothing in the new one.
-  if (resized)
-    self->state->reset_pending = true;
-  return TRUE;
+  if (!previous || info->width != previous->width || info->height != previous->height)
+    gst_diver_analyser_request_reset(analyser);
 }
 
-static gboolean gst_diver_fuse_sink_event(GstBaseTransform *trans, GstEvent *event) {
-  GstDiverFuse *self = GST_DIVER_FUSE(trans);
-  switch (GST_EVENT_TYPE(event)) {
-    case GST_EVENT_FLUSH_STOP:
-    case GST_EVENT_STREAM_START:
-      self->state->reset_pending = true;
-      break;
-    default:
-      break;
-  }
-  return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
+static void gst_diver_fuse_reset(GstDiverAnalyser *analyser) {
+  GstDiverFuse *self = GST_DIVER_FUSE(analyser);
+  GST_DEBUG_OBJECT(self, "discontinuity: the track restarts");
+  self->state->tracker.Reset();
+  self->state->frames = 0;
+  self->state->timestamps.Restart();
 }
 
 static gboolean gst_diver_fuse_start(GstBaseTransform *trans) {
-  GstDiverFuse *self = GST_DIVER_FUSE(trans);
-  self->state->tracker = divertrack::DiverTracker();
-  self->state->have_info = false;
-  self->state->frames = 0;
-  self->state->timestamps.Restart();
-  return TRUE;
-}
-
-static gboolean gst_diver_fuse_stop(GstBaseTransform *trans) {
-  GST_DIVER_FUSE(trans)->state->have_info = false;
-  return TRUE;
+  // A new run numbers its tracks from 1 again (a reset keeps counting).
+  GST_DIVER_FUSE(trans)->state->tracker = divertrack::DiverTracker();
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->start(trans);
 }
 
 static divertrack::Box to_box(const GstVideoRectangle &r) {
@@ -237,11 +210,12 @@ static bool is_crossing_candidate(const GstDiverGaitCandidate *c, const GstDiver
 }
 
 // The evidence on this buffer, in the core's terms.
-static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *meta, double t) {
+static divertrack::FrameEvidence gather_evidence(State *state, const GstVideoInfo *info,
+                                                 GstDiverMeta *meta, double t) {
   divertrack::FrameEvidence f;
   f.time = t;
-  f.width = GST_VIDEO_INFO_WIDTH(&state->info);
-  f.height = GST_VIDEO_INFO_HEIGHT(&state->info);
+  f.width = GST_VIDEO_INFO_WIDTH(info);
+  f.height = GST_VIDEO_INFO_HEIGHT(info);
   state->gait.clear();
   state->blobs.clear();
   if (meta && gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT)) {
@@ -335,22 +309,17 @@ static GstMessage *location_message(GstDiverFuse *self, GstBuffer *buf, const Gs
   return gst_message_new_element(GST_OBJECT(self), s);
 }
 
-static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
-  GstDiverFuse *self = GST_DIVER_FUSE(trans);
+// The frame's pixels are not read: mapping it only proves the buffer is what the caps say.
+static GstFlowReturn gst_diver_fuse_analyse(GstDiverAnalyser *analyser, GstBuffer *buf,
+                                            const GstVideoFrame *) {
+  GstDiverFuse *self = GST_DIVER_FUSE(analyser);
   State *state = self->state;
-  if (!state->have_info)
-    return GST_FLOW_NOT_NEGOTIATED;
+  const GstVideoInfo *info = gst_diver_analyser_get_info(analyser);
 
   GST_OBJECT_LOCK(self);
   const Settings s = self->settings;
   GST_OBJECT_UNLOCK(self);
 
-  if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf)) {
-    GST_DEBUG_OBJECT(self, "discontinuity: the track restarts");
-    state->tracker.Reset();
-    state->frames = 0;
-    state->timestamps.Restart();
-  }
   // Time of this frame: the PTS (a stray one held at the last in-order time, so that one bad
   // timestamp does not restart the track), else frames counted at the caps' rate.
   GstClockTime pts = GST_BUFFER_PTS(buf);
@@ -360,9 +329,8 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
   if (GST_CLOCK_TIME_IS_VALID(pts)) {
     t = double(pts) / GST_SECOND;
   } else {
-    const GstVideoInfo &vi = state->info;
     const double fps =
-        vi.fps_n > 0 && vi.fps_d > 0 ? double(vi.fps_n) / vi.fps_d : kFallbackFrameRate;
+        info->fps_n > 0 && info->fps_d > 0 ? double(info->fps_n) / info->fps_d : kFallbackFrameRate;
     t = state->frames / fps;
   }
   state->frames++;
@@ -377,7 +345,7 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
 
   GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
   const divertrack::TrackOutput &out =
-      state->tracker.Update(gather_evidence(state, meta, t), params);
+      state->tracker.Update(gather_evidence(state, info, meta, t), params);
   const GstDiverTrack track = to_meta_track(out);
   gst_diver_meta_set_track(meta, &track);
   if (out.valid() && track.box.w > 0 && track.box.h > 0)
@@ -402,6 +370,7 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
   GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
   GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
   GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  GstDiverAnalyserClass *analyser_class = GST_DIVER_ANALYSER_CLASS(klass);
 
   gobject_class->set_property = gst_diver_fuse_set_property;
   gobject_class->get_property = gst_diver_fuse_get_property;
@@ -458,13 +427,10 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);
 
-  trans_class->passthrough_on_same_caps = FALSE;
-  trans_class->transform_ip_on_passthrough = FALSE;
-  trans_class->set_caps = GST_DEBUG_FUNCPTR(gst_diver_fuse_set_caps);
-  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_diver_fuse_transform_ip);
-  trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_diver_fuse_sink_event);
   trans_class->start = GST_DEBUG_FUNCPTR(gst_diver_fuse_start);
-  trans_class->stop = GST_DEBUG_FUNCPTR(gst_diver_fuse_stop);
+  analyser_class->set_info = GST_DEBUG_FUNCPTR(gst_diver_fuse_set_info);
+  analyser_class->reset = GST_DEBUG_FUNCPTR(gst_diver_fuse_reset);
+  analyser_class->analyse = GST_DEBUG_FUNCPTR(gst_diver_fuse_analyse);
 
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_FUSE_MODE, GstPluginAPIFlags(0));
   GST_DEBUG_CATEGORY_INIT(gst_diver_fuse_debug, "diverfuse", 0, "Diver track fusion");
@@ -476,6 +442,4 @@ static void gst_diver_fuse_init(GstDiverFuse *self) {
   self->state = new State();
   self->state->gait.reserve(GST_DIVER_META_MAX_GAIT_CANDIDATES);
   self->state->blobs.reserve(GST_DIVER_META_MAX_BLOBS);
-  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
-  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), FALSE);
 }

@@ -1,13 +1,14 @@
 // diverfuse: fuses gait and colour evidence into one diver track.
 #pragma once
 
-#include <gst/base/gstbasetransform.h>
 #include <gst/gst.h>
+
+#include "diveranalyser.h"
 
 G_BEGIN_DECLS
 
 #define GST_TYPE_DIVER_FUSE (gst_diver_fuse_get_type())
-G_DECLARE_FINAL_TYPE(GstDiverFuse, gst_diver_fuse, GST, DIVER_FUSE, GstBaseTransform)
+G_DECLARE_FINAL_TYPE(GstDiverFuse, gst_diver_fuse, GST, DIVER_FUSE, GstDiverAnalyser)
 
 #define GST_TYPE_DIVER_FUSE_MODE (gst_diver_fuse_mode_get_type())
 GType gst_diver_fuse_mode_get_type(void);

@@ -5,7 +5,6 @@
 
 #include <gst/video/video.h>
 
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -73,8 +72,6 @@ struct Settings {
 
 // What the caps and the stream create. Rebuilt on caps, reset on flush, gap and discont.
 struct State {
-  GstVideoInfo info;
-  bool have_info = false;
   divertrack::FourierTracker tracker;
   divertrack::FrameRateEstimator rate_estimator;
   double caps_rate = 0.0;  // 0 for variable-rate caps
@@ -83,14 +80,13 @@ struct State {
   bool warned_no_cells = false;
   bool warned_band = false;
   bool warned_no_rate = false;
-  std::vector<float> spectrum;             // the best cell's spectrum as the meta stores it
-  std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
+  std::vector<float> spectrum;  // the best cell's spectrum as the meta stores it
 };
 
 }  // namespace
 
 struct _GstFourierGait {
-  GstBaseTransform parent;
+  GstDiverAnalyser parent;
   Settings settings;
   State *state;
 };
@@ -120,7 +116,7 @@ enum {
 };
 
 #define gst_fourier_gait_parent_class parent_class
-G_DEFINE_TYPE(GstFourierGait, gst_fourier_gait, GST_TYPE_BASE_TRANSFORM);
+G_DEFINE_TYPE(GstFourierGait, gst_fourier_gait, GST_TYPE_DIVER_ANALYSER);
 GST_ELEMENT_REGISTER_DEFINE(fouriergait, "fouriergait", GST_RANK_NONE, GST_TYPE_FOURIER_GAIT);
 
 static GstStaticPadTemplate sink_template =
@@ -282,54 +278,33 @@ static void gst_fourier_gait_get_property(GObject *object, guint prop_id, GValue
   GST_OBJECT_UNLOCK(self);
 }
 
-static gboolean gst_fourier_gait_set_caps(GstBaseTransform *trans, GstCaps *incaps,
-                                          GstCaps *outcaps) {
-  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+static void gst_fourier_gait_set_info(GstDiverAnalyser *analyser, const GstVideoInfo *,
+                                      const GstVideoInfo *info) {
+  GstFourierGait *self = GST_FOURIER_GAIT(analyser);
   State *state = self->state;
-  GstVideoInfo info;
-  if (!gst_video_info_from_caps(&info, incaps)) {
-    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
-    return FALSE;
-  }
-  state->info = info;
-  state->have_info = true;
-  state->caps_rate = (info.fps_n > 0 && info.fps_d > 0) ? double(info.fps_n) / info.fps_d : 0.0;
+  state->caps_rate = (info->fps_n > 0 && info->fps_d > 0) ? double(info->fps_n) / info->fps_d : 0.0;
   // A new size or rate means a new lattice and new plans: build them on the next frame.
   state->tracker = divertrack::FourierTracker();
   state->warned_no_cells = false;
   reset_state(state);
-  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT ", nominal rate %.3f", incaps, state->caps_rate);
-  return TRUE;
+  GST_DEBUG_OBJECT(self, "%dx%d, nominal rate %.3f", GST_VIDEO_INFO_WIDTH(info),
+                   GST_VIDEO_INFO_HEIGHT(info), state->caps_rate);
+}
+
+static void gst_fourier_gait_reset(GstDiverAnalyser *analyser) {
+  reset_state(GST_FOURIER_GAIT(analyser)->state);
 }
 
 static gboolean gst_fourier_gait_sink_event(GstBaseTransform *trans, GstEvent *event) {
-  GstFourierGait *self = GST_FOURIER_GAIT(trans);
-  switch (GST_EVENT_TYPE(event)) {
-    case GST_EVENT_FLUSH_STOP:
-    case GST_EVENT_GAP:
-    case GST_EVENT_STREAM_START:
-      // The window must not span the discontinuity: start it again on the next frame.
-      self->state->reset_pending = true;
-      break;
-    default:
-      break;
-  }
+  // The window must not span a gap either (the base resets on flushes and stream starts).
+  if (GST_EVENT_TYPE(event) == GST_EVENT_GAP)
+    gst_diver_analyser_request_reset(GST_DIVER_ANALYSER(trans));
   return GST_BASE_TRANSFORM_CLASS(parent_class)->sink_event(trans, event);
 }
 
-static gboolean gst_fourier_gait_start(GstBaseTransform *trans) {
-  GstFourierGait *self = GST_FOURIER_GAIT(trans);
-  self->state->have_info = false;
-  reset_state(self->state);
-  return TRUE;
-}
-
 static gboolean gst_fourier_gait_stop(GstBaseTransform *trans) {
-  GstFourierGait *self = GST_FOURIER_GAIT(trans);
-  State *state = self->state;
-  state->tracker = divertrack::FourierTracker();  // releases the plans and buffers
-  state->have_info = false;
-  return TRUE;
+  GST_FOURIER_GAIT(trans)->state->tracker = divertrack::FourierTracker();  // frees plans, buffers
+  return GST_BASE_TRANSFORM_CLASS(parent_class)->stop(trans);
 }
 
 // The sample rate the analysis runs at: the caps' rate, else one measured from timestamps.
@@ -418,11 +393,10 @@ static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Sett
   return gst_message_new_element(GST_OBJECT(self), st);
 }
 
-static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstBuffer *buf) {
-  GstFourierGait *self = GST_FOURIER_GAIT(trans);
+static GstFlowReturn gst_fourier_gait_analyse(GstDiverAnalyser *analyser, GstBuffer *buf,
+                                              const GstVideoFrame *frame) {
+  GstFourierGait *self = GST_FOURIER_GAIT(analyser);
   State *state = self->state;
-  if (!state->have_info)
-    return GST_FLOW_NOT_NEGOTIATED;
 
   GST_OBJECT_LOCK(self);
   const Settings s = self->settings;
@@ -443,9 +417,8 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   const GstClockTime pts = GST_BUFFER_PTS(buf);
   const GstClockTime last_pts = state->timestamps.last();
   const TimestampOrder::Verdict order = state->timestamps.Check(pts);
-  if (state->reset_pending.exchange(false) || GST_BUFFER_IS_DISCONT(buf) ||
-      order == TimestampOrder::Verdict::kWentBack) {
-    GST_DEBUG_OBJECT(self, "discontinuity at %" GST_TIME_FORMAT ": window restarts",
+  if (order == TimestampOrder::Verdict::kWentBack) {
+    GST_DEBUG_OBJECT(self, "went back to %" GST_TIME_FORMAT ": window restarts",
                      GST_TIME_ARGS(pts));
     reset_state(state);
     state->timestamps.Restart(pts);
@@ -480,8 +453,7 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
       params.sample_rate = current;
   }
 
-  const int width = GST_VIDEO_INFO_WIDTH(&state->info),
-            height = GST_VIDEO_INFO_HEIGHT(&state->info);
+  const int width = GST_VIDEO_FRAME_WIDTH(frame), height = GST_VIDEO_FRAME_HEIGHT(frame);
   if (!state->tracker.Configure(width, height, layout, params, crossing)) {
     if (!state->warned_no_cells) {
       state->warned_no_cells = true;
@@ -495,19 +467,12 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   }
   state->warned_no_cells = false;
 
-  GstVideoFrame frame;
-  if (!gst_video_frame_map(&frame, &state->info, buf, GST_MAP_READ)) {
-    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Cannot read the video frame"),
-                      ("gst_video_frame_map failed for %" GST_PTR_FORMAT, buf));
-    return GST_FLOW_ERROR;
-  }
   divertrack::GaitSelection selection;
   selection.threshold = s.threshold;
   selection.max_candidates = int(MIN(s.max_candidates, guint(GST_DIVER_META_MAX_GAIT_CANDIDATES)));
   selection.min_amplitude = s.min_amplitude;
   selection.interval = int(s.interval);
-  const bool analysed = state->tracker.Process(LumaSourceFromFrame(&frame), t, selection);
-  gst_video_frame_unmap(&frame);
+  const bool analysed = state->tracker.Process(LumaSourceFromFrame(frame), t, selection);
   if (!analysed)
     return GST_FLOW_OK;
 
@@ -530,6 +495,7 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
   GObjectClass *gobject_class = G_OBJECT_CLASS(klass);
   GstElementClass *element_class = GST_ELEMENT_CLASS(klass);
   GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  GstDiverAnalyserClass *analyser_class = GST_DIVER_ANALYSER_CLASS(klass);
 
   gobject_class->set_property = gst_fourier_gait_set_property;
   gobject_class->get_property = gst_fourier_gait_get_property;
@@ -665,13 +631,11 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);
 
-  trans_class->passthrough_on_same_caps = FALSE;
-  trans_class->transform_ip_on_passthrough = FALSE;
-  trans_class->set_caps = GST_DEBUG_FUNCPTR(gst_fourier_gait_set_caps);
-  trans_class->transform_ip = GST_DEBUG_FUNCPTR(gst_fourier_gait_transform_ip);
   trans_class->sink_event = GST_DEBUG_FUNCPTR(gst_fourier_gait_sink_event);
-  trans_class->start = GST_DEBUG_FUNCPTR(gst_fourier_gait_start);
   trans_class->stop = GST_DEBUG_FUNCPTR(gst_fourier_gait_stop);
+  analyser_class->set_info = GST_DEBUG_FUNCPTR(gst_fourier_gait_set_info);
+  analyser_class->reset = GST_DEBUG_FUNCPTR(gst_fourier_gait_reset);
+  analyser_class->analyse = GST_DEBUG_FUNCPTR(gst_fourier_gait_analyse);
 
   GST_DEBUG_CATEGORY_INIT(gst_fourier_gait_debug, "fouriergait", 0, "Fourier gait tracker");
 }
@@ -679,6 +643,4 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
 static void gst_fourier_gait_init(GstFourierGait *self) {
   new (&self->settings) Settings();
   self->state = new State();
-  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
-  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), FALSE);
 }

@@ -1,6 +1,7 @@
 # The divertrack plugin: one .cpp/.h pair per element; thin wrappers over src/.
 plugin_sources = files(
   'colorblob.cpp',
+  'diveranalyser.cpp',
   'divercontrolsink.cpp',
   'diverfuse.cpp',
   'divertestsrc.cpp',

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gstdivermeta.h"
+#include "undersized_buffer.h"
 #include "water_scene.h"
 
 using namespace divertrack_test;
@@ -374,6 +375,23 @@ GST_START_TEST(test_bad_values_warn_and_keep_last_valid) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_undersized_buffer_passes_untouched) {
+  const WaterScene s = TwoFins();
+  GstBus *bus;
+  GstHarness *h = NewHarness("I420", &bus);
+  auto good = [&](int i) {
+    GstBuffer *buf = SceneBuffer(s, GST_VIDEO_FORMAT_I420);
+    GST_BUFFER_PTS(buf) = gst_util_uint64_scale(i, GST_SECOND, 30);
+    return buf;
+  };
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 1,
+                                                       GST_DIVER_META_SECTION_BLOBS);
+  gst_element_set_bus(h->element, nullptr);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 static Suite *colorblob_suite(void) {
   Suite *s = suite_create("colorblob");
   TCase *tc = tcase_create("general");
@@ -385,6 +403,7 @@ static Suite *colorblob_suite(void) {
   tcase_add_test(tc, test_calibrate);
   tcase_add_test(tc, test_export_mask);
   tcase_add_test(tc, test_bad_values_warn_and_keep_last_valid);
+  tcase_add_test(tc, test_undersized_buffer_passes_untouched);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <initializer_list>
 
 #include "gstdivermeta.h"
+#include "undersized_buffer.h"
 
 namespace {
 
@@ -267,6 +268,19 @@ GST_START_TEST(test_crossing_swimmer_starts_a_fused_track) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_undersized_buffer_passes_untouched) {
+  GstHarness *h = Harness();
+  GstBus *bus = gst_bus_new();
+  gst_element_set_bus(h->element, bus);
+  auto good = [](int i) { return EvidenceBuffer(i); };
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 1,
+                                                       GST_DIVER_META_SECTION_TRACK);
+  gst_element_set_bus(h->element, NULL);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 static Suite *diverfuse_suite(void) {
   Suite *s = suite_create("diverfuse");
   TCase *tc = tcase_create("general");
@@ -277,6 +291,7 @@ static Suite *diverfuse_suite(void) {
   tcase_add_test(tc, test_modes);
   tcase_add_test(tc, test_properties_round_trip);
   tcase_add_test(tc, test_crossing_swimmer_starts_a_fused_track);
+  tcase_add_test(tc, test_undersized_buffer_passes_untouched);
   return s;
 }
 

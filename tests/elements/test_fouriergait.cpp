@@ -10,6 +10,7 @@
 
 #include "gait_scene.h"
 #include "gstdivermeta.h"
+#include "undersized_buffer.h"
 #include "video_fill.h"
 
 using divertrack_test::GaitScene;
@@ -568,6 +569,34 @@ GST_START_TEST(test_properties_round_trip) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_undersized_buffer_passes_untouched) {
+  constexpr int kW = 160, kH = 120;
+  GaitScene scene = KickScene(kW, kH);
+  GstHarness *h = Harness(Caps("GRAY8", kW, kH, "30/1"));
+  GstBus *bus = gst_bus_new();
+  gst_element_set_bus(h->element, bus);
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, kW, kH);
+  std::vector<uint8_t> gray(kW * kH);
+  auto good = [&](int i) {
+    scene.Render(i / 30.0, gray.data(), kW);
+    GstBuffer *buf = gst_buffer_new_allocate(NULL, GST_VIDEO_INFO_SIZE(&info), NULL);
+    GstVideoFrame frame;
+    fail_unless(gst_video_frame_map(&frame, &info, buf, GST_MAP_WRITE));
+    divertrack_test::FillFrameFromGray(&frame, gray.data(), kW);
+    gst_video_frame_unmap(&frame);
+    GST_BUFFER_PTS(buf) = gst_util_uint64_scale(i, GST_SECOND, 30);
+    return buf;
+  };
+  // The 1 s window fills on the 30th frame.
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 30,
+                                                       GST_DIVER_META_SECTION_GAIT);
+  gst_element_set_bus(h->element, NULL);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 static Suite *fouriergait_suite(void) {
   Suite *s = suite_create("fouriergait");
   TCase *tc = tcase_create("general");
@@ -585,6 +614,7 @@ static Suite *fouriergait_suite(void) {
   tcase_add_test(tc, test_stray_timestamp_keeps_the_window);
   tcase_add_test(tc, test_flush_and_discont_restart_the_window);
   tcase_add_test(tc, test_frame_smaller_than_a_cell_warns);
+  tcase_add_test(tc, test_undersized_buffer_passes_untouched);
   tcase_add_test(tc, test_invalid_band_warns_and_keeps_the_last_valid);
   tcase_add_test(tc, test_pixels_pass_through_without_a_copy);
   tcase_add_test(tc, test_message_and_spectrum);
