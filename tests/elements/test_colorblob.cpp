@@ -377,17 +377,13 @@ GST_END_TEST;
 
 GST_START_TEST(test_undersized_buffer_passes_untouched) {
   const WaterScene s = TwoFins();
-  GstBus *bus;
-  GstHarness *h = NewHarness("I420", &bus);
+  GstHarness *h = NewHarness("I420");
   auto good = [&](int i) {
     GstBuffer *buf = SceneBuffer(s, GST_VIDEO_FORMAT_I420);
     GST_BUFFER_PTS(buf) = gst_util_uint64_scale(i, GST_SECOND, 30);
     return buf;
   };
-  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 1,
-                                                       GST_DIVER_META_SECTION_BLOBS);
-  gst_element_set_bus(h->element, nullptr);
-  gst_object_unref(bus);
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, good, 1, GST_DIVER_META_SECTION_BLOBS);
   gst_harness_teardown(h);
 }
 GST_END_TEST;

@@ -270,13 +270,8 @@ GST_END_TEST;
 
 GST_START_TEST(test_undersized_buffer_passes_untouched) {
   GstHarness *h = Harness();
-  GstBus *bus = gst_bus_new();
-  gst_element_set_bus(h->element, bus);
   auto good = [](int i) { return EvidenceBuffer(i); };
-  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 1,
-                                                       GST_DIVER_META_SECTION_TRACK);
-  gst_element_set_bus(h->element, NULL);
-  gst_object_unref(bus);
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, good, 1, GST_DIVER_META_SECTION_TRACK);
   gst_harness_teardown(h);
 }
 GST_END_TEST;

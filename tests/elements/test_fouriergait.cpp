@@ -573,8 +573,6 @@ GST_START_TEST(test_undersized_buffer_passes_untouched) {
   constexpr int kW = 160, kH = 120;
   GaitScene scene = KickScene(kW, kH);
   GstHarness *h = Harness(Caps("GRAY8", kW, kH, "30/1"));
-  GstBus *bus = gst_bus_new();
-  gst_element_set_bus(h->element, bus);
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, kW, kH);
   std::vector<uint8_t> gray(kW * kH);
@@ -589,10 +587,7 @@ GST_START_TEST(test_undersized_buffer_passes_untouched) {
     return buf;
   };
   // The 1 s window fills on the 30th frame.
-  divertrack_test::CheckUndersizedBuffersPassUntouched(h, bus, good, 30,
-                                                       GST_DIVER_META_SECTION_GAIT);
-  gst_element_set_bus(h->element, NULL);
-  gst_object_unref(bus);
+  divertrack_test::CheckUndersizedBuffersPassUntouched(h, good, 30, GST_DIVER_META_SECTION_GAIT);
   gst_harness_teardown(h);
 }
 GST_END_TEST;
