@@ -276,6 +276,25 @@ GST_START_TEST(test_undersized_buffer_passes_untouched) {
 }
 GST_END_TEST;
 
+// A discont buffer that cannot be read still marks a break: the next good frame restarts.
+GST_START_TEST(test_undersized_discont_buffer_restarts_the_track) {
+  GstHarness *h = Harness();
+  int i = 0;
+  for (; i < 30; ++i)
+    gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
+  const guint8 byte = 0;
+  GstBuffer *bad = gst_buffer_new_memdup(&byte, 1);
+  GST_BUFFER_PTS(bad) = i++ * GST_SECOND / 30;
+  GST_BUFFER_FLAG_SET(bad, GST_BUFFER_FLAG_DISCONT);
+  gst_buffer_unref(gst_harness_push_and_pull(h, bad));
+  GstBuffer *out = gst_harness_push_and_pull(h, EvidenceBuffer(i));
+  const GstDiverTrack *t = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
+  fail_if(t->state == GST_DIVER_TRACK_STATE_TRACKING, "the discont was lost with its buffer");
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 static Suite *diverfuse_suite(void) {
   Suite *s = suite_create("diverfuse");
   TCase *tc = tcase_create("general");
@@ -287,6 +306,7 @@ static Suite *diverfuse_suite(void) {
   tcase_add_test(tc, test_properties_round_trip);
   tcase_add_test(tc, test_crossing_swimmer_starts_a_fused_track);
   tcase_add_test(tc, test_undersized_buffer_passes_untouched);
+  tcase_add_test(tc, test_undersized_discont_buffer_restarts_the_track);
   return s;
 }
 
