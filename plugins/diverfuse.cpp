@@ -1,6 +1,7 @@
 // diverfuse: reads the gait and blobs sections of GstDiverMeta, keeps one diver track over
 // time, and writes the track section, a GstVideoRegionOfInterestMeta "diver" and a
-// diver-location message on every buffer. It never maps the pixels.
+// diver-location message on every buffer that holds a frame as its caps say. It reads no
+// pixels.
 #include "diverfuse.h"
 
 #include <gst/video/video.h>
