@@ -98,7 +98,7 @@ static void pass_unmappable(GstDiverAnalyser *self, GstBuffer *buf) {
   if (priv->unmappable == 1) {
     GST_ELEMENT_WARNING(
         self, STREAM, FORMAT, ("Cannot read a video frame"),
-        ("a buffer of %" G_GSIZE_FORMAT " bytes does not hold a %dx%d %s frame "
+        ("a %" G_GSIZE_FORMAT "-byte buffer does not hold a %dx%d %s frame "
          "(%" G_GSIZE_FORMAT " bytes): passed on unanalysed (%" G_GUINT64_FORMAT
          " so far; later ones are counted in the debug log)",
          gst_buffer_get_size(buf), GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info),
