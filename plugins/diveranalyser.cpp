@@ -84,8 +84,8 @@ static gboolean gst_diver_analyser_stop(GstBaseTransform *trans) {
 }
 
 // A buffer smaller than its caps say (or whose memory cannot be read) is not worth stopping
-// the pipeline for: it goes on as it came, as videofilter-based elements do. One warning
-// for the application, the running count in the debug log.
+// the pipeline for: it goes on as it came, as GstVideoFilter (diveroverlay) lets it, but
+// with one warning for the application, not one per buffer; the running count is logged.
 static void pass_unmappable(GstDiverAnalyser *self, GstBuffer *buf) {
   GstDiverAnalyserPrivate *priv = private_of(self);
   priv->unmappable++;
