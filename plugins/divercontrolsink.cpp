@@ -2,7 +2,9 @@
 // on its image-space errors and sends the commands: a JSON line per buffer to `location`, UDP
 // datagrams (the JSON record, or MAVLink v2 MANUAL_CONTROL for ArduSub) and a `diver-control`
 // element message. A timer thread (not the streaming thread) sends neutral commands when no
-// buffer has arrived for `timeout` ms, and the MAVLink HEARTBEAT once a second.
+// buffer has arrived for `timeout` ms, and the MAVLink HEARTBEAT once a second. The policy
+// (stall timeout, lost latch, reopen backoff) is in src/control/failsafe.h and
+// reopen_backoff.h; this file holds the threads, the I/O and the GStreamer glue.
 //
 // Locking: properties under GST_OBJECT_LOCK, copied once per buffer. The outputs (file,
 // socket, MAVLink sequence) are shared by the streaming and timer threads under
@@ -11,8 +13,8 @@
 
 #include <gst/video/video.h>
 
+#include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -23,9 +25,13 @@
 #include <string>
 #include <thread>
 
+#include "control/failsafe.h"
+#include "control/line_output.h"
 #include "control/mavlink_encoder.h"
+#include "control/reopen_backoff.h"
 #include "control/servo_controller.h"
 #include "control/track_record.h"
+#include "control/udp_opener.h"
 #include "control/udp_sender.h"
 #include "elementmessage.h"
 #include "gstdivermeta.h"
@@ -47,16 +53,10 @@ constexpr guint kDefaultTargetSystem = 1;  // ArduSub's SYSID_THISMAV default
 constexpr guint kDefaultTimeout = 500;     // ms
 constexpr gboolean kDefaultPostMessages = TRUE;
 
-constexpr auto kHeartbeatInterval = std::chrono::seconds(1);
-// While the failsafe holds, neutral commands are repeated this often so the vehicle keeps
-// hearing "stop" rather than nothing.
-constexpr auto kFailsafeRepeat = std::chrono::milliseconds(100);
-// The timer wakes at least this often to see property changes.
-constexpr auto kMaxTimerSleep = std::chrono::milliseconds(100);
-constexpr auto kReopenInterval = std::chrono::seconds(2);
-constexpr auto kSendWarningInterval = std::chrono::seconds(5);
-// Consecutive send errors after which the socket is re-resolved and reopened.
-constexpr unsigned kReopenAfterErrors = 10;
+using divertrack::MonotonicNs;
+constexpr MonotonicNs kHeartbeatIntervalNs = divertrack::kNsPerSecond;
+// The timer wakes at least this often to see property changes and finished lookups.
+constexpr MonotonicNs kMaxTimerSleepNs = 100 * divertrack::kNsPerMs;
 
 const divertrack::ServoConfig kDefaultServo;
 
@@ -80,8 +80,8 @@ struct State {
   divertrack::ServoController controller;
   divertrack::TrackRecord record;
   divertrack::TrackRecordWriter writer;
-  uint64_t frame = 0;         // buffers rendered since start
-  bool lost_latched = false;  // the track was lost and has not been re-acquired
+  uint64_t frame = 0;  // buffers rendered since start
+  divertrack::LostLatch lost_latch;
   std::atomic<bool> reset_pending{false};
 
   State() {
@@ -97,35 +97,24 @@ struct Outputs {
   std::thread timer;
   bool stop = false;
 
-  FILE *file = nullptr;
-  bool file_owned = false;
-  bool write_failed = false;
+  divertrack::LineOutput file;
 
   divertrack::UdpSender udp;
-  bool udp_wanted = false;
-  bool reopen_needed = false;
-  Clock::time_point next_reopen;
-  bool warned_resolve = false;
-  uint64_t send_errors = 0;
-  unsigned consecutive_errors = 0;
-  bool have_send_warning = false;
-  Clock::time_point last_send_warning;
+  divertrack::ReopenBackoff reopen;
+  // Resolves udp-host for the timer thread on a detached thread: stop() never waits on DNS.
+  divertrack::UdpOpener opener;
+  std::string udp_target;  // host:port, for the log
 
   divertrack::mavlink::Encoder encoder;
   uint8_t packet[divertrack::mavlink::kMaxPacketLength];
-  Clock::time_point next_heartbeat;
+  divertrack::Periodic heartbeat{kHeartbeatIntervalNs};
 
-  bool armed = false;  // a buffer has arrived and the stream has not ended
-  Clock::time_point last_buffer;
-  bool timed_out = false;
-  Clock::time_point next_repeat;
+  divertrack::StallFailsafe stall;
   uint64_t last_frame = 0;
   int width = 0, height = 0;
   divertrack::TrackRecord failsafe_record;
   divertrack::TrackRecordWriter failsafe_writer;
 };
-
-enum class LostEvent { kNone, kEntered, kCleared };
 
 }  // namespace
 
@@ -322,44 +311,26 @@ static Settings copy_settings(GstDiverControlSink *self) {
   return s;
 }
 
-/* ---- outputs (called with Outputs::mutex held) ---- */
-
-// Returns the errno of the first failed write, to be reported once after unlocking; else 0.
-static int write_line(Outputs *o, const std::string &line) {
-  if (!o->file)
-    return 0;
-  if (std::fwrite(line.data(), 1, line.size(), o->file) == line.size() && !std::fflush(o->file))
-    return 0;
-  const int err = errno ? errno : EIO;
-  if (o->write_failed)
-    return 0;
-  o->write_failed = true;
-  return err;
+static MonotonicNs monotonic_now() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
 }
+
+/* ---- outputs (called with Outputs::mutex held) ---- */
 
 static void send_datagram(GstDiverControlSink *self, Outputs *o, const void *data, size_t size) {
   if (!o->udp.is_open())
     return;
   const int err = o->udp.Send(data, size);
   if (err == 0) {
-    if (o->consecutive_errors)
-      GST_INFO_OBJECT(self, "UDP sends work again after %u errors", o->consecutive_errors);
-    o->consecutive_errors = 0;
+    if (const unsigned errors = o->reopen.OnSendSucceeded())
+      GST_INFO_OBJECT(self, "UDP sends work again after %u errors", errors);
     return;
   }
-  o->send_errors++;
-  o->consecutive_errors++;
-  const Clock::time_point now = Clock::now();
-  if (!o->have_send_warning || now - o->last_send_warning >= kSendWarningInterval) {
-    o->have_send_warning = true;
-    o->last_send_warning = now;
+  // After enough of them the timer thread re-resolves and reopens.
+  if (o->reopen.OnSendFailed(monotonic_now()))
     GST_WARNING_OBJECT(self, "UDP send failed: %s (%" G_GUINT64_FORMAT " failed sends so far)",
-                       g_strerror(err), o->send_errors);
-  }
-  if (o->consecutive_errors >= kReopenAfterErrors && !o->reopen_needed) {
-    o->reopen_needed = true;  // the timer thread re-resolves and reopens
-    o->next_reopen = now;
-  }
+                       g_strerror(err), o->reopen.total_errors());
 }
 
 // The command of one record on the network: the record itself (json) or MANUAL_CONTROL.
@@ -454,7 +425,8 @@ static void report_write_failure(GstDiverControlSink *self, int err) {
   gchar *location = g_strdup(self->location);
   GST_OBJECT_UNLOCK(self);
   GST_ELEMENT_WARNING(self, RESOURCE, WRITE, ("Could not write the JSON-lines track"),
-                      ("%s: %s; commands are still sent", location, g_strerror(err)));
+                      ("%s: %s; nothing more is written there, commands are still sent", location,
+                       g_strerror(err)));
   g_free(location);
 }
 
@@ -464,7 +436,7 @@ static void timer_loop(GstDiverControlSink *self) {
   Outputs *o = self->outputs;
   std::unique_lock<std::mutex> lk(o->mutex);
   while (!o->stop) {
-    const bool want_reopen = o->reopen_needed && Clock::now() >= o->next_reopen;
+    const bool start_open = !o->opener.busy() && o->reopen.Due(monotonic_now());
     lk.unlock();
 
     Settings s;
@@ -472,65 +444,68 @@ static void timer_loop(GstDiverControlSink *self) {
     int port = 0;
     GST_OBJECT_LOCK(self);
     s = self->settings;
-    if (want_reopen) {
+    if (start_open) {
       host = self->udp_host ? self->udp_host : "";
       port = self->udp_port;
     }
     GST_OBJECT_UNLOCK(self);
-    // Resolution may block on DNS: done here, with no lock held, never in the streaming thread.
-    divertrack::UdpSender fresh;
-    const bool reopened = want_reopen && fresh.Open(host, port);
 
     lk.lock();
     if (o->stop)
       break;
-    const Clock::time_point now = Clock::now();
+    const MonotonicNs now = monotonic_now();
     bool warn_resolve = false, timeout_entered = false;
     int write_error = 0;
     uint64_t frame = o->last_frame;
     std::string resolve_error;
-    if (want_reopen) {
-      o->next_reopen = now + kReopenInterval;
-      if (reopened) {
-        o->udp = std::move(fresh);
-        o->reopen_needed = false;
-        o->consecutive_errors = 0;
-        o->warned_resolve = false;
-        GST_INFO_OBJECT(self, "UDP output to %s:%d open", host.c_str(), port);
+    // The lookup may block on DNS: it runs detached, and its result is picked up here.
+    if (start_open && !o->opener.Start(host, port) && o->reopen.OnAttempt(now, false)) {
+      warn_resolve = true;
+      resolve_error = "no thread to resolve " + host;
+    }
+    divertrack::UdpSender opened;
+    if (o->opener.Take(&opened)) {
+      if (opened.is_open()) {
+        o->udp = std::move(opened);
+        o->reopen.OnAttempt(now, true);
+        GST_INFO_OBJECT(self, "UDP output to %s open", o->udp_target.c_str());
       } else {
-        GST_WARNING_OBJECT(self, "UDP output: %s; retrying", fresh.error().c_str());
-        if (!o->warned_resolve) {
-          o->warned_resolve = warn_resolve = true;
-          resolve_error = fresh.error();
+        GST_WARNING_OBJECT(self, "UDP output: %s; retrying", opened.error().c_str());
+        if (o->reopen.OnAttempt(now, false)) {
+          warn_resolve = true;
+          resolve_error = opened.error();
         }
       }
     }
 
-    const auto timeout = std::chrono::milliseconds(s.timeout_ms);
-    if (s.timeout_ms > 0 && o->armed && !o->timed_out && now - o->last_buffer >= timeout) {
-      o->timed_out = timeout_entered = true;
-      const std::string &line = neutral_line(o, "timeout");
-      write_error = write_line(o, line);
-      send_command(self, o, s, line, o->failsafe_record.command);
-      o->next_repeat = now + kFailsafeRepeat;
-    } else if (o->timed_out && now >= o->next_repeat) {
-      const std::string &line = neutral_line(o, "timeout");
-      send_command(self, o, s, line, o->failsafe_record.command);
-      o->next_repeat = now + kFailsafeRepeat;
+    switch (o->stall.Poll(now, s.timeout_ms)) {
+      case divertrack::StallFailsafe::Action::kEnter: {
+        timeout_entered = true;
+        const std::string &line = neutral_line(o, "timeout");
+        write_error = o->file.Write(line.data(), line.size());
+        send_command(self, o, s, line, o->failsafe_record.command);
+        break;
+      }
+      case divertrack::StallFailsafe::Action::kRepeat: {
+        const std::string &line = neutral_line(o, "timeout");
+        send_command(self, o, s, line, o->failsafe_record.command);
+        break;
+      }
+      case divertrack::StallFailsafe::Action::kNone:
+        break;
     }
 
     const bool mavlink = s.protocol == GST_DIVER_CONTROL_PROTOCOL_MAVLINK;
-    if (mavlink && o->udp.is_open() && now >= o->next_heartbeat) {
+    if (mavlink && o->udp.is_open() && o->heartbeat.Fire(now))
       send_heartbeat(self, o, s);
-      o->next_heartbeat = now + kHeartbeatInterval;
-    }
 
     if (warn_resolve || timeout_entered || write_error) {
       lk.unlock();
       if (warn_resolve)
-        GST_ELEMENT_WARNING(self, RESOURCE, NOT_FOUND, ("Cannot send to udp-host"),
-                            ("%s; retrying every %d s", resolve_error.c_str(),
-                             int(std::chrono::seconds(kReopenInterval).count())));
+        GST_ELEMENT_WARNING(
+            self, RESOURCE, NOT_FOUND, ("Cannot send to udp-host"),
+            ("%s; retrying, at least every %d s", resolve_error.c_str(),
+             int(divertrack::ReopenBackoff::kMaxDelayNs / divertrack::kNsPerSecond)));
       if (write_error)
         report_write_failure(self, write_error);
       if (timeout_entered) {
@@ -544,16 +519,14 @@ static void timer_loop(GstDiverControlSink *self) {
       continue;
     }
 
-    Clock::time_point wake = now + kMaxTimerSleep;
-    if (s.timeout_ms > 0 && o->armed && !o->timed_out && o->last_buffer + timeout < wake)
-      wake = o->last_buffer + timeout;
-    if (o->timed_out && o->next_repeat < wake)
-      wake = o->next_repeat;
-    if (mavlink && o->udp.is_open() && o->next_heartbeat < wake)
-      wake = o->next_heartbeat;
-    if (o->reopen_needed && o->next_reopen < wake)
-      wake = o->next_reopen;
-    o->cv.wait_until(lk, wake, [o] { return o->stop; });
+    MonotonicNs wake = o->stall.NextDeadline(now + kMaxTimerSleepNs, s.timeout_ms);
+    if (mavlink && o->udp.is_open())
+      wake = std::min(wake, o->heartbeat.next());
+    if (!o->opener.busy())  // while a lookup runs, its result is polled every kMaxTimerSleepNs
+      wake = o->reopen.NextDeadline(wake);
+    const Clock::time_point wake_time{
+        std::chrono::duration_cast<Clock::duration>(std::chrono::nanoseconds(wake))};
+    o->cv.wait_until(lk, wake_time, [o] { return o->stop; });
   }
 }
 
@@ -597,28 +570,21 @@ static gboolean gst_diver_control_sink_start(GstBaseSink *bsink) {
 
   st->width = st->height = 0;
   st->frame = 0;
-  st->lost_latched = false;
+  st->lost_latch.Forget();
   st->controller.Reset();
   st->reset_pending = false;
 
   {
     std::lock_guard<std::mutex> lock(o->mutex);
+    const MonotonicNs now = monotonic_now();
     o->stop = false;
-    o->file = file;
-    o->file_owned = owned;
-    o->write_failed = false;
+    o->file.Attach(file, owned);
     o->udp = std::move(udp);
-    o->udp_wanted = !host.empty();
-    o->reopen_needed = resolve_later;
-    o->next_reopen = Clock::now();
-    o->warned_resolve = false;
-    o->send_errors = 0;
-    o->consecutive_errors = 0;
-    o->have_send_warning = false;
+    o->reopen.Reset(now, resolve_later);
+    o->udp_target = host + ":" + std::to_string(port);
     o->encoder = divertrack::mavlink::Encoder(uint8_t(s.system_id), uint8_t(s.component_id));
-    o->next_heartbeat = Clock::now();
-    o->armed = false;
-    o->timed_out = false;
+    o->heartbeat.Start(now);
+    o->stall.Reset();
     o->last_frame = 0;
     o->width = o->height = 0;
   }
@@ -637,24 +603,18 @@ static gboolean gst_diver_control_sink_stop(GstBaseSink *bsink) {
   o->cv.notify_all();
   if (o->timer.joinable())
     o->timer.join();
+  o->opener.Abandon();  // a lookup still running finishes on its own, into nothing
 
   const Settings s = copy_settings(self);
   std::lock_guard<std::mutex> lock(o->mutex);
   // Leave the vehicle with a neutral command rather than the last one.
-  if (o->udp.is_open() && o->armed && s.protocol == GST_DIVER_CONTROL_PROTOCOL_MAVLINK) {
+  if (o->udp.is_open() && o->stall.armed() && s.protocol == GST_DIVER_CONTROL_PROTOCOL_MAVLINK) {
     const std::string &line = neutral_line(o, "stopped");
     send_command(self, o, s, line, o->failsafe_record.command);
   }
   o->udp.Close();
-  if (o->file) {
-    if (o->file_owned)
-      std::fclose(o->file);
-    else
-      std::fflush(o->file);
-  }
-  o->file = nullptr;
-  o->file_owned = false;
-  o->armed = false;
+  o->file.Close();
+  o->stall.Disarm();
   return TRUE;
 }
 
@@ -689,8 +649,7 @@ static gboolean gst_diver_control_sink_event(GstBaseSink *bsink, GstEvent *event
       const Settings s = copy_settings(self);
       Outputs *o = self->outputs;
       std::lock_guard<std::mutex> lock(o->mutex);
-      o->armed = false;
-      o->timed_out = false;
+      o->stall.Disarm();
       const std::string &line = neutral_line(o, "eos");
       send_command(self, o, s, line, o->failsafe_record.command);
       break;
@@ -773,28 +732,27 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
   Outputs *o = self->outputs;
   Settings s = copy_settings(self);
   s.servo.fallback_dt = st->frame_dt;
-  const Clock::time_point now = Clock::now();
+  const MonotonicNs now = monotonic_now();
 
   bool resumed;
   {
     std::lock_guard<std::mutex> lock(o->mutex);
-    o->armed = true;
-    o->last_buffer = now;
-    resumed = o->timed_out;
-    o->timed_out = false;
+    resumed = o->stall.OnBuffer(now);
   }
   const GstClockTime pts = GST_BUFFER_PTS(buf);
   if (st->reset_pending.exchange(false) || resumed || GST_BUFFER_IS_DISCONT(buf)) {
     st->controller.Reset();
     if (!resumed)
-      st->lost_latched = false;
+      st->lost_latch.Forget();
   }
 
   const GstDiverTrack *track = fill_record(st, buf);
   divertrack::TrackRecord &r = st->record;
-  LostEvent lost_event = LostEvent::kNone;
+  const bool following = r.has_diver && st->width > 0 && st->height > 0;
+  const divertrack::LostLatch::Change lost_change =
+      st->lost_latch.Update(following, track && track->state == GST_DIVER_TRACK_STATE_LOST);
   divertrack::ServoCommand cmd;
-  if (r.has_diver && st->width > 0 && st->height > 0) {
+  if (following) {
     divertrack::ServoTarget target;
     target.cx = track->cx;
     target.cy = track->cy;
@@ -805,18 +763,10 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
     const double t = GST_CLOCK_TIME_IS_VALID(pts) ? double(pts) / GST_SECOND
                                                   : std::numeric_limits<double>::quiet_NaN();
     cmd = st->controller.Update(target, t, s.servo);
-    if (st->lost_latched) {
-      st->lost_latched = false;
-      lost_event = LostEvent::kCleared;
-    }
   } else {
     // No diver (no track section, searching, lost): neutral, and forget the loop's history.
     cmd = st->controller.Neutral();
-    if (track && track->state == GST_DIVER_TRACK_STATE_LOST && !st->lost_latched) {
-      st->lost_latched = true;
-      lost_event = LostEvent::kEntered;
-    }
-    if (st->lost_latched)
+    if (st->lost_latch.latched())
       r.failsafe = "lost";
   }
   r.command.yaw = cmd.yaw;
@@ -831,7 +781,7 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
     o->last_frame = r.frame;
     o->width = st->width;
     o->height = st->height;
-    write_error = write_line(o, line);
+    write_error = o->file.Write(line.data(), line.size());
     send_command(self, o, s, line, r.command);
   }
   st->frame++;
@@ -842,10 +792,10 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
     GST_INFO_OBJECT(self, "buffers again: failsafe cleared");
     post_failsafe(self, buf, r.frame, "timeout", false);
   }
-  if (lost_event == LostEvent::kEntered) {
+  if (lost_change == divertrack::LostLatch::Change::kEntered) {
     GST_WARNING_OBJECT(self, "diver track lost: sending neutral commands");
     post_failsafe(self, buf, r.frame, "lost", true);
-  } else if (lost_event == LostEvent::kCleared) {
+  } else if (lost_change == divertrack::LostLatch::Change::kCleared) {
     GST_INFO_OBJECT(self, "diver re-acquired: commands valid again");
     post_failsafe(self, buf, r.frame, "lost", false);
   }

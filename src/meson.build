@@ -16,5 +16,5 @@ subdir('scene')
 divertrack_core_dep = declare_dependency(
   link_with : divertrack_area_libs,
   include_directories : divertrack_inc,
-  dependencies : [fftw_dep, opencv_dep],
+  dependencies : [fftw_dep, opencv_dep, thread_dep],
 )

@@ -5,7 +5,8 @@ core_tests = {
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'hsv_box', 'hsv_calibration'],
   'fusion' : ['diver_tracker'],
-  'control' : ['mavlink_encoder', 'servo_controller', 'track_record', 'udp_sender'],
+  'control' : ['failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
+    'track_record', 'udp_opener', 'udp_sender'],
   'scene' : ['dive_scene'],
 }
 
