@@ -20,8 +20,8 @@ void LineOutput::Attach(FILE *file, bool owned) {
   owned_ = owned;
   struct stat st {};
   // When in doubt, guard: the guard only costs a few system calls per line.
-  may_raise_sigpipe_ = file && (::fstat(::fileno(file), &st) != 0 || S_ISFIFO(st.st_mode) ||
-                                S_ISSOCK(st.st_mode));
+  may_raise_sigpipe_ =
+      file && (::fstat(::fileno(file), &st) != 0 || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode));
 }
 
 void LineOutput::Close() {

@@ -1,5 +1,5 @@
 // divercontrolsink through GstHarness: JSON lines, UDP (JSON and MAVLink), failsafe timing,
-// lost track, bad configuration.
+// lost track, bad configuration, a JSON-lines reader that goes away.
 // The C++ streams come first: gstcheck.h defines a `fail` macro that breaks <ios>.
 #include <fstream>
 #include <string>
@@ -10,6 +10,7 @@
 #include <gst/check/gstharness.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -482,6 +483,50 @@ GST_START_TEST(test_unreachable_host_never_blocks) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_dead_pipe_reader_is_a_warning_and_udp_goes_on) {
+  // `divercontrolsink location=- | head -c 100`: the reader of the JSON lines goes away. With
+  // SIGPIPE's default disposition a write raising it would kill this process.
+  signal(SIGPIPE, SIG_DFL);
+  int fds[2];
+  fail_unless(pipe(fds) == 0);
+  const std::string location = "/dev/fd/" + std::to_string(fds[1]);
+  Receiver rx;
+  GstBus *bus = gst_bus_new();
+  GstElement *e = Sink();
+  g_object_set(e, "location", location.c_str(), "udp-host", "127.0.0.1", "udp-port", rx.port,
+               "post-messages", FALSE, NULL);
+  GstHarness *h = Harness(e, bus);  // opens the pipe while it has a reader
+  close(fds[0]);
+  close(fds[1]);
+  const int kBuffers = 5;
+  for (int i = 0; i < kBuffers; ++i) {
+    GstBuffer *buf = Buffer(i);
+    AddTrack(buf, GST_DIVER_TRACK_STATE_TRACKING);
+    fail_unless_equals_int(gst_harness_push(h, buf), GST_FLOW_OK);
+    std::string d;
+    fail_unless(rx.Receive(&d), "no datagram for buffer %d after the reader left", i);
+    fail_unless(d.rfind("{\"frame\": " + std::to_string(i) + ", ", 0) == 0, "%s", d.c_str());
+  }
+  gst_harness_teardown(h);
+  int warnings = 0;
+  while (GstMessage *m =
+             gst_bus_pop_filtered(bus, GstMessageType(GST_MESSAGE_WARNING | GST_MESSAGE_ERROR))) {
+    fail_unless(GST_MESSAGE_TYPE(m) == GST_MESSAGE_WARNING, "an error, not a warning");
+    GError *err = NULL;
+    gst_message_parse_warning(m, &err, NULL);
+    fail_unless(g_error_matches(err, GST_RESOURCE_ERROR, GST_RESOURCE_ERROR_WRITE), "%s",
+                err->message);
+    g_error_free(err);
+    gst_message_unref(m);
+    warnings++;
+  }
+  fail_unless_equals_int(warnings, 1);
+  fail_unless(signal(SIGPIPE, SIG_DFL) == SIG_DFL, "the element changed SIGPIPE's disposition");
+  gst_bus_set_flushing(bus, TRUE);
+  gst_object_unref(bus);
+}
+GST_END_TEST;
+
 static Suite *divercontrolsink_suite(void) {
   Suite *s = suite_create("divercontrolsink");
   TCase *tc = tcase_create("general");
@@ -495,6 +540,7 @@ static Suite *divercontrolsink_suite(void) {
   tcase_add_test(tc, test_searching_without_track_is_neutral_not_failsafe);
   tcase_add_test(tc, test_bad_location_is_a_clear_error);
   tcase_add_test(tc, test_unreachable_host_never_blocks);
+  tcase_add_test(tc, test_dead_pipe_reader_is_a_warning_and_udp_goes_on);
   return s;
 }
 

@@ -96,8 +96,7 @@ TEST(StallFailsafe, NextDeadlineIsTheTimeoutOrTheRepeat) {
   EXPECT_EQ(stall.NextDeadline(far, kTimeoutMs), kStart + kTimeoutNs);
   EXPECT_EQ(stall.NextDeadline(kStart + 1, kTimeoutMs), kStart + 1);
   ASSERT_EQ(stall.Poll(kStart + kTimeoutNs, kTimeoutMs), Action::kEnter);
-  EXPECT_EQ(stall.NextDeadline(far, kTimeoutMs),
-            kStart + kTimeoutNs + StallFailsafe::kRepeatNs);
+  EXPECT_EQ(stall.NextDeadline(far, kTimeoutMs), kStart + kTimeoutNs + StallFailsafe::kRepeatNs);
 }
 
 TEST(Periodic, FiresOncePerPeriod) {
@@ -118,7 +117,7 @@ TEST(LostLatch, HoldsThroughSearchingAndClearsOnReacquisition) {
   EXPECT_EQ(latch.Update(true, false), Change::kNone);  // tracking
   EXPECT_EQ(latch.Update(false, true), Change::kEntered);
   EXPECT_TRUE(latch.latched());
-  EXPECT_EQ(latch.Update(false, true), Change::kNone);  // said once
+  EXPECT_EQ(latch.Update(false, true), Change::kNone);   // said once
   EXPECT_EQ(latch.Update(false, false), Change::kNone);  // searching keeps it
   EXPECT_TRUE(latch.latched());
   EXPECT_EQ(latch.Update(true, false), Change::kCleared);  // tracked (or coasting) again

@@ -46,7 +46,7 @@ TEST(ReopenBackoff, ReopensAfterTenConsecutiveErrors) {
 TEST(ReopenBackoff, DelayGrowsAndCaps) {
   ReopenBackoff b;
   b.Reset(kStart, true);
-  const MonotonicNs expected[] = {250 * kNsPerMs, 500 * kNsPerMs, 1000 * kNsPerMs,
+  const MonotonicNs expected[] = {250 * kNsPerMs,  500 * kNsPerMs,  1000 * kNsPerMs,
                                   2000 * kNsPerMs, 2000 * kNsPerMs, 2000 * kNsPerMs};
   MonotonicNs now = kStart;
   for (const MonotonicNs delay : expected) {
