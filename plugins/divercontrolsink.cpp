@@ -504,7 +504,7 @@ static void timer_loop(GstDiverControlSink *self) {
       if (warn_resolve)
         GST_ELEMENT_WARNING(
             self, RESOURCE, NOT_FOUND, ("Cannot send to udp-host"),
-            ("%s; retrying, at least every %d s", resolve_error.c_str(),
+            ("%s; retrying, at most %d s apart", resolve_error.c_str(),
              int(divertrack::ReopenBackoff::kMaxDelayNs / divertrack::kNsPerSecond)));
       if (write_error)
         report_write_failure(self, write_error);
