@@ -1,7 +1,6 @@
 #include "control/line_output.h"
 
 #include <pthread.h>
-#include <stdio_ext.h>
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -40,9 +39,8 @@ int LineOutput::WriteOrShut(const char *data, size_t size) {
   if (std::fwrite(data, 1, size, file_) == size && std::fflush(file_) == 0)
     return 0;
   const int err = errno ? errno : EIO;
-  // Shut, dropping what is still buffered: flushing it again (in fclose, or in exit() for
-  // stdout) would only fail again, and outside the guard.
-  __fpurge(file_);
+  // Shut. The failed write has dropped the buffer (glibc and musl both do), so neither
+  // fclose nor exit()'s flush of stdout writes to the dead reader again.
   if (owned_)
     std::fclose(file_);
   file_ = nullptr;
@@ -55,14 +53,14 @@ int LineOutput::Write(const char *data, size_t size) {
     return 0;
   if (!may_raise_sigpipe_)
     return WriteOrShut(data, size);
-  sigset_t sigpipe, old_mask, pending;
+  sigset_t sigpipe, old_mask;
   sigemptyset(&sigpipe);
   sigaddset(&sigpipe, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &sigpipe, &old_mask);
-  // A SIGPIPE already pending is someone else's: leave it for them.
-  const bool was_pending = sigpending(&pending) == 0 && sigismember(&pending, SIGPIPE) == 1;
   const int err = WriteOrShut(data, size);
-  if (err == EPIPE && !was_pending) {
+  // With SIGPIPE unblocked before, none could be pending here but the one the write raised.
+  // A caller that blocks SIGPIPE itself handles what is pending: left alone.
+  if (err == EPIPE && !sigismember(&old_mask, SIGPIPE)) {
     const timespec no_wait{};
     while (sigtimedwait(&sigpipe, nullptr, &no_wait) < 0 && errno == EINTR) {
     }
