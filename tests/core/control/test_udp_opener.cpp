@@ -72,7 +72,7 @@ TEST(UdpOpener, OpensInTheBackground) {
   getsockname(rx, reinterpret_cast<sockaddr *>(&a), &len);
 
   UdpOpener opener;
-  ASSERT_TRUE(opener.Start("localhost", ntohs(a.sin_port)));
+  ASSERT_TRUE(opener.Start("127.0.0.1", ntohs(a.sin_port)));  // "localhost" may be ::1 first
   EXPECT_TRUE(opener.busy());
   UdpSender sender;
   ASSERT_TRUE(TakeWithin(&opener, &sender, std::chrono::milliseconds(5000)));
