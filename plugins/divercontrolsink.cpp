@@ -8,7 +8,9 @@
 //
 // Locking: properties under GST_OBJECT_LOCK, copied once per buffer. The outputs (file,
 // socket, MAVLink sequence) are shared by the streaming and timer threads under
-// Outputs::mutex, which is never held while taking the object lock or posting a message.
+// Outputs::mutex, which is never held while taking the object lock or posting a message. A
+// udp-host name is resolved on a detached thread (control/udp_opener.h) that shares nothing
+// with the element but its result, so stop() never waits on DNS.
 #include "divercontrolsink.h"
 
 #include <gst/video/video.h>
