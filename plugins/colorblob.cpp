@@ -308,6 +308,20 @@ static gboolean gst_color_blob_calibrate(GstColorBlob *self, gint x, gint y, gin
     GST_WARNING_OBJECT(self, "calibrate: empty region %dx%d ignored", w, h);
     return FALSE;
   }
+  // Clipped to the frame when its size is known (the caps are read from the pad: this runs in
+  // the application's thread); before caps the frame clips it.
+  GstCaps *caps = gst_pad_get_current_caps(GST_BASE_TRANSFORM_SINK_PAD(self));
+  GstVideoInfo info;
+  const bool sized = caps && gst_video_info_from_caps(&info, caps);
+  if (caps)
+    gst_caps_unref(caps);
+  if (sized &&
+      divertrack::ClipRegion(x, y, w, h, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info))
+          .empty()) {
+    GST_WARNING_OBJECT(self, "calibrate: region %dx%d at %d,%d is outside the %dx%d frame", w, h, x,
+                       y, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info));
+    return FALSE;
+  }
   GST_OBJECT_LOCK(self);
   Settings &s = self->settings;
   s.calibrate_pending = true;
@@ -631,7 +645,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
    * hue/saturation/value properties (notify is emitted) and a `colorblob-calibrated`
    * element message is posted.
    *
-   * Returns: TRUE when the request was accepted (a non-empty region)
+   * Returns: TRUE when the request was accepted (a region with some of it inside the frame)
    */
   signals[SIGNAL_CALIBRATE] = g_signal_new_class_handler(
       "calibrate", G_TYPE_FROM_CLASS(klass), GSignalFlags(G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "colour/hsv_calibration.h"
 #include "common/pixel_loops.h"
 
 namespace divertrack {
@@ -183,12 +184,11 @@ Hsv ColorSegmenter::BalancedHsv(const ColorSource &src, int bx, int by) const {
 
 void ColorSegmenter::SampleRegion(const ColorSource &src, int x, int y, int w, int h,
                                   std::vector<Hsv> *out) const {
-  // In 64 bits: the calibrate action takes any int region, and x + w may overflow an int.
-  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-  const int x1 = int(std::min<int64_t>(int64_t(x) + w, src.width));
-  const int y1 = int(std::min<int64_t>(int64_t(y) + h, src.height));
-  if (x1 <= x0 || y1 <= y0)
+  const Box region = ClipRegion(x, y, w, h, src.width, src.height);
+  if (region.empty())
     return;
+  const int x0 = region.x, y0 = region.y;
+  const int x1 = region.x + region.width, y1 = region.y + region.height;
   // Blocks whose top-left pixel lies inside: a block straddling the edge is half outside.
   for (int by = (y0 + 1) / 2; 2 * by < y1; ++by)
     for (int bx = (x0 + 1) / 2; 2 * bx < x1; ++bx)

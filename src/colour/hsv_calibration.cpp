@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace divertrack {
 
@@ -76,6 +77,15 @@ bool LearnHsvBox(const std::vector<Hsv> &samples, const CalibrationParams &param
   }
   *box = out;
   return true;
+}
+
+Box ClipRegion(int x, int y, int w, int h, int frame_width, int frame_height) {
+  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const int x1 = int(std::min<int64_t>(int64_t(x) + w, frame_width));
+  const int y1 = int(std::min<int64_t>(int64_t(y) + h, frame_height));
+  if (x1 <= x0 || y1 <= y0)
+    return Box();
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 }  // namespace divertrack

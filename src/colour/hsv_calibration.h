@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "colour/hsv_box.h"
+#include "common/box.h"
 
 namespace divertrack {
 
@@ -23,6 +24,10 @@ struct CalibrationParams {
 
 // Fewer samples than this cannot give meaningful percentiles.
 constexpr int kMinCalibrationSamples = 16;
+
+// The part of the region (x, y, w, h) inside a frame_width x frame_height frame; empty when
+// none of it is. Any int region: x + w may overflow an int.
+Box ClipRegion(int x, int y, int w, int h, int frame_width, int frame_height);
 
 // Hue is circular: the quantiles are taken around the samples' circular mean, so a red patch
 // straddling 0 gives a wrapping box (hue_min > hue_max) rather than 0-179.

@@ -264,6 +264,10 @@ GST_START_TEST(test_calibrate) {
   fail_unless(accepted);
   g_signal_emit_by_name(h->element, "calibrate", 10, 10, 0, 5, &accepted);
   fail_if(accepted, "an empty region is refused");
+  g_signal_emit_by_name(h->element, "calibrate", kW, 120, 40, 20, &accepted);
+  fail_if(accepted, "a region right of the frame is refused");
+  g_signal_emit_by_name(h->element, "calibrate", -100, -50, 100, 50, &accepted);
+  fail_if(accepted, "a region above and left of the frame is refused");
   g_signal_emit_by_name(h->element, "calibrate", 160, 120, 40, 20, &accepted);
   // Applied on the next frame, which already uses the learnt box.
   const std::vector<GstDiverBlob> blobs = PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420));

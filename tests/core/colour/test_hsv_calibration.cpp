@@ -68,3 +68,20 @@ TEST(HsvCalibration, TooFewSamplesLeaveTheBoxAlone) {
                            CalibrationParams(), &box));
   EXPECT_EQ(box, (HsvBox{1, 2, 3, 4, 5, 6}));
 }
+
+TEST(HsvCalibration, ClipsTheRegionToTheFrame) {
+  const Box inside = ClipRegion(10, 20, 30, 40, 640, 480);
+  EXPECT_EQ(inside.x, 10);
+  EXPECT_EQ(inside.y, 20);
+  EXPECT_EQ(inside.width, 30);
+  EXPECT_EQ(inside.height, 40);
+  const Box corner = ClipRegion(620, -10, 40, 30, 640, 480);
+  EXPECT_EQ(corner.x, 620);
+  EXPECT_EQ(corner.y, 0);
+  EXPECT_EQ(corner.width, 20);
+  EXPECT_EQ(corner.height, 20);
+  EXPECT_TRUE(ClipRegion(640, 0, 40, 30, 640, 480).empty()) << "right of the frame";
+  EXPECT_TRUE(ClipRegion(-40, -30, 40, 30, 640, 480).empty()) << "above and left, touching";
+  EXPECT_TRUE(ClipRegion(0, 0, 0, 30, 640, 480).empty());
+  EXPECT_TRUE(ClipRegion(2147483600, 0, 1000, 30, 640, 480).empty()) << "x + w overflows an int";
+}
