@@ -12,21 +12,20 @@ void FrameRateEstimator::Reset() {
 void FrameRateEstimator::Add(double t) {
   if (!std::isfinite(t))
     return;
-  if (have_last_ && t <= last_)
+  const auto at = [this](int age) { return times_[(next_ - 1 - age + 2 * kTimes) % kTimes]; };
+  if (count_ > 0 && t <= at(0))
     return;
-  if (have_last_) {
-    intervals_[next_] = t - last_;
-    next_ = (next_ + 1) % kIntervals;
-    count_ = std::min(count_ + 1, kIntervals);
-  }
-  last_ = t;
-  have_last_ = true;
-  if (count_ < 2)
+  times_[next_] = t;
+  next_ = (next_ + 1) % kTimes;
+  count_ = std::min(count_ + 1, kTimes);
+  if (count_ < 3)
     return;
-  std::array<double, kIntervals> sorted = intervals_;
-  auto end = sorted.begin() + count_;
-  auto mid = sorted.begin() + count_ / 2;
-  std::nth_element(sorted.begin(), mid, end);
+  const int span = std::min(kSpan, count_ - 1);
+  const int spans = count_ - span;
+  for (int i = 0; i < spans; ++i)
+    spans_[i] = (at(i) - at(i + span)) / span;
+  auto mid = spans_.begin() + spans / 2;
+  std::nth_element(spans_.begin(), mid, spans_.begin() + spans);
   rate_ = *mid > 0.0 ? 1.0 / *mid : 0.0;
 }
 
