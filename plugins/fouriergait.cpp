@@ -354,7 +354,7 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
   const divertrack::GaitResult &result = tracker.result();
   GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
   gst_diver_meta_begin_gait(meta);
-  for (const divertrack::GaitCandidate &c : result.candidates) {
+  for (const divertrack::GaitCandidate &c : tracker.candidates()) {
     GstDiverGaitCandidate gc = {};
     gc.box.x = c.box.x;
     gc.box.y = c.box.y;
@@ -395,10 +395,11 @@ static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Sett
   const divertrack::GaitResult &result = tracker.result();
   GstStructure *st =
       DivertrackMessageStructure("fouriergait", &GST_BASE_TRANSFORM(self)->segment, buf);
-  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(result.candidates.size()), "sample-rate",
+  const std::vector<divertrack::GaitCandidate> &candidates = tracker.candidates();
+  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(candidates.size()), "sample-rate",
                     G_TYPE_DOUBLE, result.sample_rate, nullptr);
-  if (!result.candidates.empty()) {
-    const divertrack::GaitCandidate &best = result.candidates.front();
+  if (!candidates.empty()) {
+    const divertrack::GaitCandidate &best = candidates.front();
     gst_structure_set(st, "x", G_TYPE_INT, best.box.x, "y", G_TYPE_INT, best.box.y, "w", G_TYPE_INT,
                       best.box.width, "h", G_TYPE_INT, best.box.height, "score", G_TYPE_DOUBLE,
                       best.score, "frequency", G_TYPE_DOUBLE, best.frequency, "energy",

@@ -50,28 +50,6 @@ void YuvToRgb(const YuvEncoding &enc, double y, double cb, double cr, double rgb
   rgb[2] = 255.0 * b;
 }
 
-void RgbToYuv(const YuvEncoding &enc, double r, double g, double b, uint8_t yuv[3]) {
-  r /= 255.0;
-  g /= 255.0;
-  b /= 255.0;
-  const double kg = 1.0 - enc.kr - enc.kb;
-  const double yn = enc.kr * r + kg * g + enc.kb * b;
-  const double pb = (b - yn) / (2.0 * (1.0 - enc.kb));
-  const double pr = (r - yn) / (2.0 * (1.0 - enc.kr));
-  double out[3];
-  if (enc.full_range) {
-    out[0] = 255.0 * yn;
-    out[1] = 128.0 + 255.0 * pb;
-    out[2] = 128.0 + 255.0 * pr;
-  } else {
-    out[0] = 16.0 + 219.0 * yn;
-    out[1] = 128.0 + 224.0 * pb;
-    out[2] = 128.0 + 224.0 * pr;
-  }
-  for (int c = 0; c < 3; ++c)
-    yuv[c] = uint8_t(std::clamp(std::lround(out[c]), 0L, 255L));
-}
-
 void BlockRgb(const ColorSource &src, int bx, int by, double rgb[3]) {
   int m[3];
   BlockMean(src, bx, by, m);

@@ -63,8 +63,6 @@ void BlockMean(const ColorSource &src, int bx, int by, int out[3]);
 
 // Converts Y'CbCr (0-255 codes) to R'G'B' in 0-255 (unclamped) for an encoding.
 void YuvToRgb(const YuvEncoding &enc, double y, double cb, double cr, double rgb[3]);
-// Converts R'G'B' to Y'CbCr codes for an encoding (rounded, clamped to 0-255).
-void RgbToYuv(const YuvEncoding &enc, double r, double g, double b, uint8_t yuv[3]);
 
 // Mean R'G'B' (0-255, before any white balance) of the block (bx, by).
 void BlockRgb(const ColorSource &src, int bx, int by, double rgb[3]);

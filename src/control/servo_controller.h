@@ -87,7 +87,6 @@ class ServoController {
   // Neutral, invalid command; forgets integral, derivative and time (track lost, no diver).
   ServoCommand Neutral();
   void Reset();
-  const ServoErrors &errors() const { return errors_; }
 
  private:
   PidAxis yaw_, pitch_, surge_;

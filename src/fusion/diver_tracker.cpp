@@ -57,7 +57,7 @@ bool DiverTracker::SeesColour(const FrameEvidence &f, const Box &region) const {
 }
 
 DiverTracker::DiverTracker() {
-  memory_.reserve(32);
+  memory_.reserve(kMaxRememberedGaits);
   measurements_.reserve(64);
   support_.reserve(64);
   quality_.reserve(64);
@@ -79,7 +79,7 @@ void DiverTracker::Reset() {
 void DiverTracker::Remember(const FrameEvidence &f, const DiverTrackerParams &p) {
   if (f.gait_analysed) {
     memory_.clear();
-    for (int i = 0; i < f.gait_count && memory_.size() < memory_.capacity(); ++i)
+    for (int i = 0; i < std::min(f.gait_count, kMaxRememberedGaits); ++i)
       memory_.push_back({f.gait[i], f.time});
   }
   memory_.erase(std::remove_if(memory_.begin(), memory_.end(),

@@ -77,6 +77,8 @@ class DiverTracker {
   void StartTrack(const Tentative &t, const FrameEvidence &f);
   void Publish(const FrameEvidence &f);
 
+  // The latest analysed frame's gait candidates, at most kMaxRememberedGaits (the best first).
+  static constexpr int kMaxRememberedGaits = 32;
   std::vector<RememberedGait> memory_;
   std::vector<Measurement> measurements_;
   std::vector<double> support_, quality_;  // per blob: gait support, size quality

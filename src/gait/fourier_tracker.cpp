@@ -10,6 +10,40 @@ int CellExtent(int frame_extent, int pixels, double fraction) {
   return (extent >= kMinCellSize && extent <= frame_extent) ? extent : 0;
 }
 
+size_t CellMemoryBytes(const CellGrid &grid, const GaitParams &params) {
+  if (grid.empty())
+    return 0;
+  const int window = GaitDetector::WindowFrames(params);
+  const int tile_width = grid.cell_width() / FourierTracker::kTilesPerCell;
+  const int tile_height = grid.cell_height() / FourierTracker::kTilesPerCell;
+  // Per cell besides the detector: its mean, the sampler's accumulator, a reserved candidate.
+  const size_t per_cell = sizeof(float) + sizeof(double) + sizeof(GaitCandidate);
+  return GaitDetector::BytesNeeded(grid.size(), params) +
+         KickLocalizer::BytesNeeded(grid.frame_width(), grid.frame_height(), tile_width,
+                                    tile_height, window) +
+         static_cast<size_t>(grid.size()) * per_cell;
+}
+
+CellGrid BudgetedGrid(int frame_width, int frame_height, int cell_width, int cell_height,
+                      double overlap, const GaitParams &params, size_t budget) {
+  if (cell_width <= 0 || cell_height <= 0)
+    return CellGrid();
+  // Grow the longer side a pixel at a time, the shorter in proportion: the memory falls as
+  // the cells (and so their steps) grow.
+  const bool wide = cell_width >= cell_height;
+  const int longer = wide ? cell_width : cell_height, shorter = wide ? cell_height : cell_width;
+  for (int l = longer; l <= (wide ? frame_width : frame_height); ++l) {
+    const int s = static_cast<int>(std::lround(static_cast<double>(shorter) * l / longer));
+    const int w = wide ? l : s, h = wide ? s : l;
+    if (h > frame_height || w > frame_width)
+      break;
+    const CellGrid grid(frame_width, frame_height, w, h, overlap);
+    if (!grid.empty() && CellMemoryBytes(grid, params) <= budget)
+      return grid;
+  }
+  return CellGrid();
+}
+
 bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayout &layout,
                                const GaitParams &params, const CrossingParams &crossing) {
   const bool geometry_same =
@@ -21,19 +55,23 @@ bool FourierTracker::Configure(int frame_width, int frame_height, const CellLayo
     return true;
   }
 
-  if (!geometry_same) {
+  // The window sets the cells' memory too: new params may need other cells.
+  const int cw = CellExtent(frame_width, layout.cell_width, layout.cell_fraction);
+  const int ch = CellExtent(frame_height, layout.cell_height, layout.cell_fraction);
+  const CellGrid grid =
+      BudgetedGrid(frame_width, frame_height, cw, ch, layout.overlap, params, kCellMemoryBudget);
+  if (!geometry_same || grid != grid_) {
     frame_width_ = frame_width;
     frame_height_ = frame_height;
     layout_ = layout;
-    const int cw = CellExtent(frame_width, layout.cell_width, layout.cell_fraction);
-    const int ch = CellExtent(frame_height, layout.cell_height, layout.cell_fraction);
-    grid_ = (cw > 0 && ch > 0) ? CellGrid(frame_width, frame_height, cw, ch, layout.overlap)
-                               : CellGrid();
+    grid_ = grid;
     sampler_ = grid_.empty() ? nullptr : std::make_unique<CellSampler>(grid_);
     localizer_ = KickLocalizer();
     means_.assign(grid_.size(), 0.0f);
   }
   detector_ = sampler_ ? std::make_unique<GaitDetector>(grid_, params) : nullptr;
+  candidates_.clear();
+  candidates_.reserve(grid_.size() + SilhouetteTracks::kMaxTracks);
   if (detector_)
     localizer_ = KickLocalizer(frame_width, frame_height, grid_.cell_width() / kTilesPerCell,
                                grid_.cell_height() / kTilesPerCell, detector_->window_frames(),
@@ -54,6 +92,7 @@ void FourierTracker::Reset() {
     detector_->Reset();
   localizer_.Reset();
   crossing_.Reset();
+  candidates_.clear();
 }
 
 bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
@@ -65,13 +104,16 @@ bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
   crossing_.Push(frame);
   if (!detector_->Push(means_.data(), time_seconds, selection))
     return false;
+  const std::vector<GaitCandidate> &cells = detector_->result().candidates;
+  candidates_.assign(cells.begin(), cells.end());
   Localize();
+  crossing_.Update();
   AddCrossings(selection);
   return true;
 }
 
 void FourierTracker::AddCrossings(const GaitSelection &selection) {
-  std::vector<GaitCandidate> &candidates = detector_->mutable_result().candidates;
+  std::vector<GaitCandidate> &candidates = candidates_;
   const size_t cells = candidates.size();
   crossing_.Detect(grid_, &candidates);
   if (candidates.size() == cells)
@@ -88,13 +130,13 @@ void FourierTracker::AddCrossings(const GaitSelection &selection) {
 }
 
 void FourierTracker::Localize() {
-  GaitResult &result = detector_->mutable_result();
+  const double sample_rate = detector_->result().sample_rate;
   const int cw = grid_.cell_width(), ch = grid_.cell_height();
-  for (GaitCandidate &cand : result.candidates) {
+  for (GaitCandidate &cand : candidates_) {
     // The candidate's box and half a cell around it: the cells its neighbours share.
     const Box region{cand.box.x - cw / 2, cand.box.y - ch / 2, 2 * cw, 2 * ch};
     double x, y;
-    if (!localizer_.Locate(region, cand.frequency, result.sample_rate, &x, &y))
+    if (!localizer_.Locate(region, cand.frequency, sample_rate, &x, &y))
       continue;
     cand.box.x = std::clamp(static_cast<int>(std::lround(x - 0.5 * cw)), 0, frame_width_ - cw);
     cand.box.y = std::clamp(static_cast<int>(std::lround(y - 0.5 * ch)), 0, frame_height_ - ch);

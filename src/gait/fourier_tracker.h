@@ -1,6 +1,7 @@
 // The Fourier gait tracker: frames in, kick-band scores and candidates out.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -33,10 +34,29 @@ constexpr int kMinCellSize = 4;
 // Cell size in pixels for a frame, per the layout; 0 when it cannot be at least kMinCellSize.
 int CellExtent(int frame_extent, int pixels, double fraction);
 
+// Bytes the tracker allocates for a grid's cells at params (the analysis, the kick
+// localisation, the sampling), known before anything is allocated. The crossing stage's do
+// not depend on the cells.
+size_t CellMemoryBytes(const CellGrid &grid, const GaitParams &params);
+
+// What the cells may take. The defaults need under 1 MiB at 4K and the longest window (30 s)
+// at 120 fps about 35 MiB; a lattice of every-pixel cells needs gigabytes.
+constexpr size_t kCellMemoryBudget = size_t(256) << 20;
+
+// The lattice of cell_width x cell_height cells when their memory fits the budget, else that
+// of the smallest larger cells of the same aspect and overlap that fit (an empty grid when
+// none does).
+CellGrid BudgetedGrid(int frame_width, int frame_height, int cell_width, int cell_height,
+                      double overlap, const GaitParams &params, size_t budget);
+
 class FourierTracker {
  public:
+  // Fine tiles per cell side for locating the kick inside a candidate.
+  static constexpr int kTilesPerCell = 6;
+
   // Rebuilds what the frame size, layout or params change; keeps the history otherwise.
-  // Returns false when no cell fits in the frame (the tracker then produces nothing).
+  // Returns false when no cell fits in the frame (the tracker then produces nothing). The
+  // cells are those of BudgetedGrid under kCellMemoryBudget: grid() tells their size.
   bool Configure(int frame_width, int frame_height, const CellLayout &layout,
                  const GaitParams &params, const CrossingParams &crossing = CrossingParams());
 
@@ -45,12 +65,14 @@ class FourierTracker {
   bool Process(const LumaSource &frame, double time_seconds, const GaitSelection &selection);
 
   const CellGrid &grid() const { return grid_; }
+  // The cells' analysis (scores, spectra). Its candidates are the cells' before localisation:
+  // the tracker's are candidates().
   const GaitResult &result() const { return detector_->result(); }
+  // The localised cell candidates and the crossing swimmers, best first.
+  const std::vector<GaitCandidate> &candidates() const { return candidates_; }
   const GaitDetector *detector() const { return detector_.get(); }
 
  private:
-  // Fine tiles per cell side for locating the kick inside a candidate.
-  static constexpr int kTilesPerCell = 6;
   void Localize();
   // Rebuilds the crossing stage (its history restarts; the cells' does not).
   void ConfigureCrossing(const GaitParams &params, const CrossingParams &crossing);
@@ -66,6 +88,7 @@ class FourierTracker {
   KickLocalizer localizer_;
   CrossingParams crossing_params_;
   CrossingDetector crossing_;
+  std::vector<GaitCandidate> candidates_;
 };
 
 }  // namespace divertrack

@@ -26,6 +26,14 @@ constexpr int kPadding = 4;
 // Salience: band power against kSalienceMedianWeight times the median cell's band power.
 constexpr double kSalienceMedianWeight = 2.0;
 
+double SampleRate(const GaitParams &params) {
+  return params.sample_rate > 0.0 ? params.sample_rate : 30.0;
+}
+
+int FftSize(int window) {
+  return std::max(64, kPadding * NextPowerOfTwo(window));
+}
+
 }  // namespace
 
 bool GaitParams::operator==(const GaitParams &o) const {
@@ -35,12 +43,29 @@ bool GaitParams::operator==(const GaitParams &o) const {
          detrend == o.detrend;
 }
 
+int GaitDetector::WindowFrames(const GaitParams &params) {
+  return static_cast<int>(
+      std::clamp<long>(std::lround(params.window_seconds * SampleRate(params)), 4, 4096));
+}
+
+size_t GaitDetector::BytesNeeded(int cells, const GaitParams &params) {
+  const size_t w = WindowFrames(params), m = FftSize(static_cast<int>(w)), bins = m / 2 + 1;
+  // Per cell: the mirrored ring (floats), the residuals, the FFT input and output, the
+  // common-mode estimator's two doubles, the result's three floats, and the scratch (total
+  // energy, order, fit pointers and frequencies, a reserved candidate).
+  const size_t per_cell = 2 * w * sizeof(float) + w * sizeof(double) + m * sizeof(double) +
+                          bins * 2 * sizeof(double) + 2 * sizeof(double) + 3 * sizeof(float) +
+                          sizeof(double) + sizeof(int) + sizeof(const double *) + sizeof(double) +
+                          sizeof(GaitCandidate);
+  return static_cast<size_t>(std::max(cells, 0)) * per_cell;
+}
+
 GaitDetector::GaitDetector(const CellGrid &grid, const GaitParams &params)
     : grid_(grid), params_(params), cells_(grid.size()) {
-  const double fs = params_.sample_rate > 0.0 ? params_.sample_rate : 30.0;
+  const double fs = SampleRate(params_);
   params_.sample_rate = fs;
-  window_ = static_cast<int>(std::clamp<long>(std::lround(params_.window_seconds * fs), 4, 4096));
-  const int fft_size = std::max(64, kPadding * NextPowerOfTwo(window_));
+  window_ = WindowFrames(params_);
+  const int fft_size = FftSize(window_);
   bank_ = SpectrumBank(std::max(cells_, 0), fft_size);
 
   weights_.resize(window_);

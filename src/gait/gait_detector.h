@@ -2,6 +2,7 @@
 // amplitude spectra and the kick-band score (paper, Sec. III-A, and beyond it).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -59,6 +60,11 @@ class GaitDetector {
   GaitDetector() = default;
   GaitDetector(const CellGrid &grid, const GaitParams &params);
 
+  // The window, in frames, that params give.
+  static int WindowFrames(const GaitParams &params);
+  // Bytes a detector of `cells` cells allocates for params, known before it is built.
+  static size_t BytesNeeded(int cells, const GaitParams &params);
+
   const GaitParams &params() const { return params_; }
   int window_frames() const { return window_; }
   bool filled() const { return count_ >= window_; }
@@ -69,8 +75,6 @@ class GaitDetector {
   // Returns true when this frame produced a new result(). Allocates nothing.
   bool Push(const float *means, double time_seconds, const GaitSelection &selection);
   const GaitResult &result() const { return result_; }
-  // For the owner's refinements of the candidates (FourierTracker's localisation).
-  GaitResult &mutable_result() { return result_; }
 
  private:
   void Analyse(const GaitSelection &selection);

@@ -7,6 +7,25 @@
 
 namespace divertrack {
 
+namespace {
+
+// Tiles along one side of the frame: whole tiles, at least one, a tile at most the frame.
+int TilesAlong(int frame, int tile) {
+  return std::max(1, frame / std::clamp(tile, 1, std::max(1, frame)));
+}
+
+}  // namespace
+
+size_t KickLocalizer::BytesNeeded(int frame_width, int frame_height, int tile_width,
+                                  int tile_height, int window) {
+  if (frame_width <= 0 || frame_height <= 0 || window < 4)
+    return 0;
+  const size_t tiles = static_cast<size_t>(TilesAlong(frame_width, tile_width)) *
+                       TilesAlong(frame_height, tile_height);
+  // The mirrored ring, the power and the selection's index.
+  return tiles * (2 * static_cast<size_t>(window) * sizeof(float) + sizeof(double) + sizeof(int));
+}
+
 KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height,
                              int window, double decay_seconds)
     : frame_width_(frame_width),
@@ -17,8 +36,8 @@ KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, 
       decay_seconds_(decay_seconds) {
   if (frame_width <= 0 || frame_height <= 0 || window < 4)
     return;
-  columns_ = std::max(1, frame_width / tile_width_);
-  rows_ = std::max(1, frame_height / tile_height_);
+  columns_ = TilesAlong(frame_width, tile_width_);
+  rows_ = TilesAlong(frame_height, tile_height_);
   rings_.assign(static_cast<size_t>(columns_) * rows_ * 2 * window_, 0.0f);
   column_sums_.resize(static_cast<size_t>(columns_) * tile_width_);
   luma_row_.resize(frame_width);

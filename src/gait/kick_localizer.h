@@ -4,6 +4,7 @@
 // frequency, put the candidate on the pixels that actually oscillate.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,9 @@ class KickLocalizer {
   // weighted as GaitDetector weights it (causal exponential of decay_seconds; 0 = flat).
   KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height, int window,
                 double decay_seconds);
+  // Bytes such a localizer allocates per tile, times its tiles: known before it is built.
+  static size_t BytesNeeded(int frame_width, int frame_height, int tile_width, int tile_height,
+                            int window);
 
   bool empty() const { return columns_ == 0; }
   void Reset();

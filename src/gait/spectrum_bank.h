@@ -17,7 +17,6 @@ class SpectrumBank {
   SpectrumBank(SpectrumBank &&other) noexcept;
   SpectrumBank &operator=(SpectrumBank &&other) noexcept;
 
-  int signals() const { return signals_; }
   int fft_size() const { return fft_size_; }
   int bins() const { return fft_size_ / 2 + 1; }  // DC .. Nyquist
 

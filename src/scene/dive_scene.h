@@ -41,7 +41,6 @@ class DiveScene {
   // non-positive rate counts as 30). Renders the static background only when the config or
   // the size changed. Returns false for sizes below 16x16.
   bool Configure(const SceneConfig &config, int width, int height, int fps_n, int fps_d);
-  const SceneConfig &config() const { return config_; }
   int width() const { return width_; }
   int height() const { return height_; }
   double TimeOf(int64_t frame) const { return double(frame) * fps_d_ / fps_n_; }

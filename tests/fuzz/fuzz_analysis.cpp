@@ -269,7 +269,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (gait_configured && gait.Process(frame.Luma(), t, s.selection)) {
       analysed = true;
       CheckGait(gait.result(), gait.grid(), s.selection);
-      for (const GaitCandidate &c : gait.result().candidates)
+      for (const GaitCandidate &c : gait.candidates())
         gait_evidence.push_back({c.box, c.score});
     }
 

@@ -83,11 +83,13 @@ CrossingDetector::CrossingDetector(int frame_width, int frame_height, double sam
       q[k] /= norm;
   }
   residual_.assign(window_, 0.0);
+  swimmers_.reserve(SilhouetteTracks::kMaxTracks);
 }
 
 void CrossingDetector::Reset() {
   tracks_.Reset();
   frames_ = 0;
+  swimmers_.clear();
 }
 
 void CrossingDetector::Push(const LumaSource &frame) {
@@ -137,7 +139,8 @@ bool CrossingDetector::Travels(const Edges &e) const {
   return leading.rms <= params_.max_wobble * e.height && Coherent(e);
 }
 
-void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates) {
+void CrossingDetector::Update() {
+  swimmers_.clear();
   if (empty())
     return;
   for (SilhouetteTrack &t : tracks_.mutable_tracks()) {
@@ -176,9 +179,15 @@ void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *
     c.score = score;
     c.frequency = frequency;
     c.energy = explained / window_;
+    swimmers_.push_back(c);
+  }
+}
+
+void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates) const {
+  for (GaitCandidate c : swimmers_) {
     if (!grid.empty()) {
-      const double cx = t.box.cx() - grid.origin_x() - 0.5 * grid.cell_width();
-      const double cy = t.box.cy() - grid.origin_y() - 0.5 * grid.cell_height();
+      const double cx = c.box.cx() - grid.origin_x() - 0.5 * grid.cell_width();
+      const double cy = c.box.cy() - grid.origin_y() - 0.5 * grid.cell_height();
       c.column = std::clamp(static_cast<int>(std::lround(cx / std::max(1, grid.step_x()))), 0,
                             grid.columns() - 1);
       c.row = std::clamp(static_cast<int>(std::lround(cy / std::max(1, grid.step_y()))), 0,

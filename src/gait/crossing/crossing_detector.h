@@ -40,16 +40,19 @@ class CrossingDetector {
                    double max_frequency, const CrossingParams &params);
 
   bool empty() const { return window_ == 0; }
-  int window_samples() const { return window_; }
   void Reset();
   // Follows one frame's silhouettes (every frame while the rate is low, every Nth so that
   // the outline is sampled at 24 Hz or more otherwise). Allocates nothing once the first
   // frames have been seen.
   void Push(const LumaSource &frame);
-  // Appends a candidate for every followed silhouette that travels steadily and beats in the
-  // band, box = the silhouette's, energy = the beat's power in pixels squared of outline
-  // height, column/row = the cell of `grid` holding its centre.
-  void Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates);
+  // Judges the followed silhouettes: those that travel steadily and beat in the band become
+  // (and those that keep beating coherently stay) swimmers, and are kept for Detect. Called
+  // on the frames whose candidates are wanted. Allocates nothing.
+  void Update();
+  // Appends a candidate for every swimmer of the last Update, box = the silhouette's,
+  // energy = the beat's power in pixels squared of outline height, column/row = the cell of
+  // `grid` holding its centre.
+  void Detect(const CellGrid &grid, std::vector<GaitCandidate> *candidates) const;
 
  private:
   struct Line {
@@ -78,9 +81,10 @@ class CrossingDetector {
   SilhouetteExtractor extractor_;
   SilhouetteTracks tracks_;
   SinusoidFit fit_;
-  std::vector<double> weights_;   // flat
-  std::vector<double> basis_;     // constant and linear trend, orthonormal, row each
-  std::vector<double> residual_;  // the outline height without its trend
+  std::vector<double> weights_;          // flat
+  std::vector<double> basis_;            // constant and linear trend, orthonormal, row each
+  std::vector<double> residual_;         // the outline height without its trend
+  std::vector<GaitCandidate> swimmers_;  // the last Update's, column and row not yet set
 };
 
 }  // namespace divertrack

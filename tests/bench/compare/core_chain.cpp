@@ -26,7 +26,7 @@ bool CoreChain::Gait(const divertrack::LumaSource &luma, double time) {
   findings_.gait_analysed = gait_.Process(luma, time, settings_.selection);
   findings_.gait.clear();
   if (findings_.gait_analysed)
-    for (const divertrack::GaitCandidate &c : gait_.result().candidates)
+    for (const divertrack::GaitCandidate &c : gait_.candidates())
       findings_.gait.push_back({c.box, c.score});
   return findings_.gait_analysed;
 }

@@ -149,6 +149,7 @@ std::vector<GaitCandidate> Detections(const Swimmer &s, double seconds,
     f.Paint(s, i / kRate, &rng);
     detector.Push(f.source());
   }
+  detector.Update();
   detector.Detect(grid, &candidates);
   return candidates;
 }
@@ -235,6 +236,7 @@ TEST(CrossingDetector, HoldsASwimmerThatStopsWhileItsEdgesStayCoherent) {
       f.Paint(now, t, &rng);
       detector.Push(f.source());
       c.clear();
+      detector.Update();
       detector.Detect(grid, &c);
       found += !c.empty();
     }
