@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <vector>
 
 #include "common/frame_rate_estimator.h"
@@ -81,6 +82,8 @@ struct State {
   TimestampOrder timestamps;
   double band_min = kDefaultMinFrequency, band_max = kDefaultMaxFrequency;  // last valid band
   bool warned_no_cells = false;
+  bool warned_budget = false;
+  bool planned_on_measured_rate = false;  // the tracker's rate came from the timestamps
   bool warned_band = false;
   bool warned_no_rate = false;
   std::vector<float> spectrum;             // the best cell's spectrum as the meta stores it
@@ -474,8 +477,9 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
   divertrack::CrossingParams crossing;
   crossing.enabled = s.crossing;
   crossing.window_seconds = s.crossing_window;
-  // A measured rate is kept while it stays within tolerance, so jitter does not re-plan.
-  if (state->caps_rate == 0.0 && state->tracker.detector()) {
+  // A measured rate is kept while it stays within tolerance, so jitter does not re-plan; a
+  // plan on the fallback rate gives way to the first measurement.
+  if (state->caps_rate == 0.0 && state->tracker.detector() && state->planned_on_measured_rate) {
     const double current = state->tracker.detector()->params().sample_rate;
     if (std::fabs(params.sample_rate - current) <= kRateTolerance * current)
       params.sample_rate = current;
@@ -483,7 +487,19 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
 
   const int width = GST_VIDEO_INFO_WIDTH(&state->info),
             height = GST_VIDEO_INFO_HEIGHT(&state->info);
-  if (!state->tracker.Configure(width, height, layout, params, crossing)) {
+  bool configured;
+  try {
+    configured = state->tracker.Configure(width, height, layout, params, crossing);
+  } catch (const std::bad_alloc &) {
+    state->tracker = divertrack::FourierTracker();
+    GST_ELEMENT_ERROR(
+        self, RESOURCE, FAILED, ("Out of memory for the gait analysis"),
+        ("%dx%d frame, cells of %dx%d px (cell-fraction %.3f), overlap %.2f, "
+         "window %.2f s",
+         width, height, s.cell_width, s.cell_height, s.cell_fraction, s.overlap, s.window));
+    return GST_FLOW_ERROR;
+  }
+  if (!configured) {
     if (!state->warned_no_cells) {
       state->warned_no_cells = true;
       GST_ELEMENT_WARNING(
@@ -495,6 +511,22 @@ static GstFlowReturn gst_fourier_gait_transform_ip(GstBaseTransform *trans, GstB
     return GST_FLOW_OK;
   }
   state->warned_no_cells = false;
+  state->planned_on_measured_rate = state->rate_estimator.rate() > 0.0;
+  const divertrack::CellGrid &grid = state->tracker.grid();
+  const int asked_width = divertrack::CellExtent(width, s.cell_width, s.cell_fraction);
+  const int asked_height = divertrack::CellExtent(height, s.cell_height, s.cell_fraction);
+  const bool budgeted = grid.cell_width() != asked_width || grid.cell_height() != asked_height;
+  if (budgeted && !state->warned_budget)
+    GST_ELEMENT_WARNING(
+        self, RESOURCE, SETTINGS, ("Gait cells enlarged to fit the memory budget"),
+        ("%dx%d frame: cells of %dx%d px (overlap %.2f) would need %zu MiB, over "
+         "the %zu MiB budget: using %dx%d px",
+         width, height, asked_width, asked_height, s.overlap,
+         divertrack::CellMemoryBytes(
+             divertrack::CellGrid(width, height, asked_width, asked_height, s.overlap), params) >>
+             20,
+         divertrack::kCellMemoryBudget >> 20, grid.cell_width(), grid.cell_height()));
+  state->warned_budget = budgeted;
 
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, &state->info, buf, GST_MAP_READ)) {

@@ -39,8 +39,10 @@ int CellExtent(int frame_extent, int pixels, double fraction);
 // not depend on the cells.
 size_t CellMemoryBytes(const CellGrid &grid, const GaitParams &params);
 
-// What the cells may take. The defaults need under 1 MiB at 4K and the longest window (30 s)
-// at 120 fps about 35 MiB; a lattice of every-pixel cells needs gigabytes.
+// What the cells may take. The default cells need 0.26 MiB at 4K, and 31 MiB with the longest
+// window (30 s) at 120 fps; a fine lattice (cell-fraction 0.05, overlap 0.75, 3 s) 66 MiB.
+// 256 MiB leaves room for such choices and refuses the lattices of every-pixel cells (4x4 px,
+// overlap 0.9: 5.8 GiB at 1080p), which analyse nothing finer but exhaust the machine.
 constexpr size_t kCellMemoryBudget = size_t(256) << 20;
 
 // The lattice of cell_width x cell_height cells when their memory fits the budget, else that

@@ -1,7 +1,7 @@
 # Algorithm tests on raw arrays, no GStreamer: one folder per area of src/, the same names.
 core_tests = {
   'common' : ['frame_rate_estimator'],
-  'gait' : ['cell_grid', 'cell_sampler', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
+  'gait' : ['cell_grid', 'cell_sampler', 'fourier_tracker', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'hsv_box', 'hsv_calibration'],
   'fusion' : ['diver_tracker'],

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -334,6 +335,34 @@ GST_START_TEST(test_frame_smaller_than_a_cell_warns) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_cells_past_the_memory_budget_warn_once) {
+  // 4x4 px cells overlapping by 0.9 at 640x480 would take 867 MB: larger cells are used, with
+  // one warning naming both sizes, and the analysis runs.
+  GaitScene scene(640, 480);
+  GstHarness *h = Harness(Caps("GRAY8", 640, 480, "30/1"));
+  GstBus *bus = gst_bus_new();
+  gst_element_set_bus(h->element, bus);
+  g_object_set(h->element, "cell-width", 4, "cell-height", 4, "overlap", 0.9, NULL);
+  Frames f = Run(h, scene, "GRAY8", 35);
+  fail_unless(f.analysed > 0);
+  GstMessage *msg = gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING);
+  fail_unless(msg != NULL, "no warning for cells past the memory budget");
+  GError *err = NULL;
+  gchar *debug = NULL;
+  gst_message_parse_warning(msg, &err, &debug);
+  fail_unless(g_str_has_prefix(err->message, "Gait cells enlarged"), "%s", err->message);
+  fail_unless(strstr(debug, "cells of 4x4 px") != NULL && strstr(debug, "using ") != NULL, "%s",
+              debug);
+  g_error_free(err);
+  g_free(debug);
+  gst_message_unref(msg);
+  fail_unless(gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING) == NULL, "warn once, not per frame");
+  gst_element_set_bus(h->element, NULL);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_invalid_band_warns_and_keeps_the_last_valid) {
   GaitScene scene = KickScene();
   GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
@@ -585,6 +614,7 @@ static Suite *fouriergait_suite(void) {
   tcase_add_test(tc, test_stray_timestamp_keeps_the_window);
   tcase_add_test(tc, test_flush_and_discont_restart_the_window);
   tcase_add_test(tc, test_frame_smaller_than_a_cell_warns);
+  tcase_add_test(tc, test_cells_past_the_memory_budget_warn_once);
   tcase_add_test(tc, test_invalid_band_warns_and_keeps_the_last_valid);
   tcase_add_test(tc, test_pixels_pass_through_without_a_copy);
   tcase_add_test(tc, test_message_and_spectrum);
