@@ -559,8 +559,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   const HsvBox d = divertrack::PresetBox(kDefaultPreset);
   properties[PROP_PRESET] = g_param_spec_enum(
       "preset", "Preset",
-      "Fin colour: loads its HSV box into the hue/saturation/value properties; custom uses "
-      "them as set (setting any of them, or calibrating, selects custom)",
+      "Fin colour: loads its HSV box into the threshold properties (custom: as set)",
       GST_TYPE_COLOR_BLOB_PRESET, int(kDefaultPreset), flags);
   properties[PROP_HUE_MIN] = g_param_spec_uint(
       "hue-min", "Hue minimum",
@@ -596,14 +595,12 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       0.0, 1.0, divertrack::kDefaultGrayWorldStrength, flags);
   properties[PROP_OPEN] = g_param_spec_uint(
       "open", "Opening size",
-      "Side of the square opening element in mask pixels (the mask is half the frame "
-      "resolution): removes specks; 0 or 1 = off",
-      0, kMaxMorphology, kDefaultOpen, flags);
+      "Side of the square opening element in mask pixels, removing specks (0 or 1 = off)", 0,
+      kMaxMorphology, kDefaultOpen, flags);
   properties[PROP_CLOSE] = g_param_spec_uint(
       "close", "Closing size",
-      "Side of the square closing element in mask pixels, applied after the opening: fills "
-      "pinholes and joins fragments; 0 or 1 = off",
-      0, kMaxMorphology, kDefaultClose, flags);
+      "Side of the square closing element in mask pixels, filling pinholes (0 or 1 = off)", 0,
+      kMaxMorphology, kDefaultClose, flags);
   properties[PROP_MIN_AREA] = g_param_spec_double("min-area", "Minimum area",
                                                   "Smallest blob as a fraction of the frame area",
                                                   0.0, 1.0, kDefaultMinArea, flags);

@@ -918,9 +918,8 @@ static void gst_diver_control_sink_class_init(GstDiverControlSinkClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_TARGET_SYSTEM,
       g_param_spec_uint("target-system", "Target system",
-                        "System id of the vehicle, MANUAL_CONTROL's target (ArduSub's "
-                        "SYSID_THISMAV; MANUAL_CONTROL has no target component)",
-                        0, 255, kDefaultTargetSystem, playing));
+                        "System id of the vehicle that MANUAL_CONTROL targets (SYSID_THISMAV)", 0,
+                        255, kDefaultTargetSystem, playing));
 
   const divertrack::ServoConfig &d = kDefaultServo;
   install_double(gobject_class, PROP_YAW_KP, "yaw-kp", "Yaw Kp", "Yaw proportional gain", 0.0,

@@ -421,9 +421,8 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_GATE,
       g_param_spec_double("gate", "Gate",
-                          "Association gate in standard deviations of the predicted position: "
-                          "evidence farther away does not move the track",
-                          0.5, 20.0, kDefaultGate, flags));
+                          "Association gate in standard deviations of the predicted position", 0.5,
+                          20.0, kDefaultGate, flags));
   g_object_class_install_property(
       gobject_class, PROP_GAIT_MEMORY,
       g_param_spec_double("gait-memory", "Gait memory",

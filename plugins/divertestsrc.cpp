@@ -728,9 +728,8 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_DISTANCE_SWING,
       g_param_spec_double("distance-swing", "Distance swing",
-                          "Amplitude in metres of the diver's slow approach and recede (the "
-                          "diver grows and shrinks; never closer than 2 m)",
-                          0.0, 20.0, d.distance_swing, flags));
+                          "Amplitude in metres of the diver's slow approach and recede", 0.0, 20.0,
+                          d.distance_swing, flags));
   g_object_class_install_property(
       gobject_class, PROP_BACKDROP,
       g_param_spec_enum("backdrop", "Backdrop", "Water body and floor behind the diver",

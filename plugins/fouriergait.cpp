@@ -596,13 +596,13 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_WINDOW,
       g_param_spec_double("window", "Window",
                           "Length of the temporal window in seconds (frequency resolution is "
-                          "1/window Hz; the paper used 15 frames, 0.5 s)",
+                          "1/window Hz)",
                           0.1, 30.0, kDefaultWindow, flags));
   g_object_class_install_property(
       gobject_class, PROP_DECAY,
       g_param_spec_double("decay", "Decay",
-                          "Time constant in seconds of the causal exponential weighting of the "
-                          "window, newest sample heaviest (0 = flat window)",
+                          "Time constant in seconds of the window's exponential weighting "
+                          "(0 = flat)",
                           0.0, 60.0, kDefaultDecay, flags));
   g_object_class_install_property(
       gobject_class, PROP_MIN_FREQUENCY,
@@ -639,7 +639,7 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_MIN_AMPLITUDE,
       g_param_spec_double("min-amplitude", "Minimum amplitude",
                           "Oscillation amplitude of a cell's mean, in grey levels, that scores "
-                          "half presence; smaller ones fade out as noise",
+                          "half presence",
                           0.0, 255.0, kDefaultMinAmplitude, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_CANDIDATES,
@@ -676,18 +676,14 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_CROSSING,
       g_param_spec_boolean(
           "crossing", "Crossing swimmers",
-          "Also find swimmers crossing the view side-on, whom the cells miss: silhouettes "
-          "(against each row's water level) that travel steadily, longer than tall and at "
-          "least a tenth of the frame wide, while their outline's height beats in the band "
-          "(at twice the kick rate for a scissor kick seen side-on, which is the frequency "
-          "reported). Their candidates carry the silhouette's box, and an energy in pixels "
-          "squared of outline height",
+          "Also find swimmers crossing the view side-on: travelling silhouettes whose "
+          "outline beats in the band",
           kDefaultCrossing, flags));
   g_object_class_install_property(
       gobject_class, PROP_CROSSING_WINDOW,
       g_param_spec_double("crossing-window", "Crossing window",
                           "Seconds a crossing silhouette is followed before its beat is "
-                          "judged (several kicks: one beat of a fish's tail is no rhythm)",
+                          "judged",
                           0.5, 30.0, kDefaultCrossingWindow, flags));
 
   gst_element_class_set_static_metadata(

@@ -42,8 +42,7 @@ TEST(CellMemory, GrowsWithTheWindow) {
 TEST(BudgetedGrid, KeepsTheCellsThatFit) {
   const GaitParams params;
   const CellGrid asked(640, 480, 16, 12, 0.5);
-  const CellGrid got =
-      BudgetedGrid(640, 480, 16, 12, 0.5, params, CellMemoryBytes(asked, params));
+  const CellGrid got = BudgetedGrid(640, 480, 16, 12, 0.5, params, CellMemoryBytes(asked, params));
   EXPECT_EQ(got, asked);
 }
 
