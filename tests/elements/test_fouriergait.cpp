@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -251,6 +252,27 @@ GST_START_TEST(test_variable_framerate_uses_timestamps) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_jittered_timestamps_keep_the_window) {
+  // framerate=0/1, 300 frames at 30 fps each stamped up to ±30% or ±50% of an interval off
+  // (seeded): the window fills once (frame 29, or a few frames later when the first rate
+  // estimates re-plan it) and is never restarted after. The median of single intervals
+  // restarted it (198 and 83 frames analysed).
+  GaitScene scene = KickScene();
+  for (const double jitter : {0.3, 0.5}) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> off(-jitter, jitter);
+    std::vector<GstClockTime> pts;
+    for (int i = 0; i < 300; ++i)
+      pts.push_back(GstClockTime(std::llround((1.0 + (i + off(rng)) / 30.0) * GST_SECOND)));
+    GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "0/1"));
+    Frames f = Run(h, scene, "GRAY8", 300, 30.0, [&pts](int i) { return pts[i]; });
+    fail_unless(f.analysed >= 260, "±%.0f%%: %d frames analysed", 100 * jitter, f.analysed);
+    fail_unless_equals_int(f.analysed, 300 - f.analysed_indices.front());
+    gst_harness_teardown(h);
+  }
+}
+GST_END_TEST;
+
 GST_START_TEST(test_buffers_without_timestamps) {
   GaitScene scene = KickScene();
   GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
@@ -317,6 +339,26 @@ GST_START_TEST(test_flush_and_discont_restart_the_window) {
 }
 GST_END_TEST;
 
+// Exactly one warning was posted on `bus`, its message `text` and its debug string holding
+// `detail`; then detaches the bus and tears the harness down.
+static void ExpectOneWarningAndTearDown(GstHarness *h, GstBus *bus, const char *text,
+                                        const char *detail) {
+  GstMessage *msg = gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING);
+  fail_unless(msg != NULL, "no warning: %s", text);
+  GError *err = NULL;
+  gchar *debug = NULL;
+  gst_message_parse_warning(msg, &err, &debug);
+  fail_unless(g_strcmp0(err->message, text) == 0, "%s", err->message);
+  fail_unless(debug && strstr(debug, detail) != NULL, "%s", debug);
+  g_error_free(err);
+  g_free(debug);
+  gst_message_unref(msg);
+  fail_unless(gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING) == NULL, "warn once, not per frame");
+  gst_element_set_bus(h->element, NULL);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}
+
 GST_START_TEST(test_frame_smaller_than_a_cell_warns) {
   GaitScene scene(16, 12);
   GstHarness *h = Harness(Caps("GRAY8", 16, 12, "30/1"));
@@ -325,13 +367,7 @@ GST_START_TEST(test_frame_smaller_than_a_cell_warns) {
   g_object_set(h->element, "cell-width", 32, NULL);
   Frames f = Run(h, scene, "GRAY8", 40);
   fail_unless_equals_int(f.analysed, 0);
-  GstMessage *msg = gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING);
-  fail_unless(msg != NULL, "no warning for a frame smaller than a cell");
-  gst_message_unref(msg);
-  fail_unless(gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING) == NULL, "warn once, not per frame");
-  gst_element_set_bus(h->element, NULL);
-  gst_object_unref(bus);
-  gst_harness_teardown(h);
+  ExpectOneWarningAndTearDown(h, bus, "Frame too small for the gait cells", "must be at least");
 }
 GST_END_TEST;
 
@@ -345,21 +381,8 @@ GST_START_TEST(test_cells_past_the_memory_budget_warn_once) {
   g_object_set(h->element, "cell-width", 4, "cell-height", 4, "overlap", 0.9, NULL);
   Frames f = Run(h, scene, "GRAY8", 35);
   fail_unless(f.analysed > 0);
-  GstMessage *msg = gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING);
-  fail_unless(msg != NULL, "no warning for cells past the memory budget");
-  GError *err = NULL;
-  gchar *debug = NULL;
-  gst_message_parse_warning(msg, &err, &debug);
-  fail_unless(g_str_has_prefix(err->message, "Gait cells enlarged"), "%s", err->message);
-  fail_unless(strstr(debug, "cells of 4x4 px") != NULL && strstr(debug, "using ") != NULL, "%s",
-              debug);
-  g_error_free(err);
-  g_free(debug);
-  gst_message_unref(msg);
-  fail_unless(gst_bus_pop_filtered(bus, GST_MESSAGE_WARNING) == NULL, "warn once, not per frame");
-  gst_element_set_bus(h->element, NULL);
-  gst_object_unref(bus);
-  gst_harness_teardown(h);
+  ExpectOneWarningAndTearDown(h, bus, "Gait cells enlarged to fit the memory budget",
+                              "cells of 4x4 px (overlap 0.90) would need");
 }
 GST_END_TEST;
 
@@ -610,6 +633,7 @@ static Suite *fouriergait_suite(void) {
   tcase_add_test(tc, test_every_format_gives_the_same_best_cell);
   tcase_add_test(tc, test_interval_reproduces_the_paper);
   tcase_add_test(tc, test_variable_framerate_uses_timestamps);
+  tcase_add_test(tc, test_jittered_timestamps_keep_the_window);
   tcase_add_test(tc, test_buffers_without_timestamps);
   tcase_add_test(tc, test_stray_timestamp_keeps_the_window);
   tcase_add_test(tc, test_flush_and_discont_restart_the_window);
