@@ -304,6 +304,20 @@ static gboolean gst_color_blob_calibrate(GstColorBlob *self, gint x, gint y, gin
     GST_WARNING_OBJECT(self, "calibrate: empty region %dx%d ignored", w, h);
     return FALSE;
   }
+  // Clipped to the frame when its size is known (the caps are read from the pad: this runs in
+  // the application's thread); before caps the frame clips it.
+  GstCaps *caps = gst_pad_get_current_caps(GST_BASE_TRANSFORM_SINK_PAD(self));
+  GstVideoInfo info;
+  const bool sized = caps && gst_video_info_from_caps(&info, caps);
+  if (caps)
+    gst_caps_unref(caps);
+  if (sized &&
+      divertrack::ClipRegion(x, y, w, h, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info))
+          .empty()) {
+    GST_WARNING_OBJECT(self, "calibrate: region %dx%d at %d,%d is outside the %dx%d frame", w, h, x,
+                       y, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info));
+    return FALSE;
+  }
   GST_OBJECT_LOCK(self);
   Settings &s = self->settings;
   s.calibrate_pending = true;
@@ -504,8 +518,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   const HsvBox d = divertrack::PresetBox(kDefaultPreset);
   properties[PROP_PRESET] = g_param_spec_enum(
       "preset", "Preset",
-      "Fin colour: loads its HSV box into the hue/saturation/value properties; custom uses "
-      "them as set (setting any of them, or calibrating, selects custom)",
+      "Fin colour: loads its HSV box into the threshold properties (custom: as set)",
       GST_TYPE_COLOR_BLOB_PRESET, int(kDefaultPreset), flags);
   properties[PROP_HUE_MIN] = g_param_spec_uint(
       "hue-min", "Hue minimum",
@@ -541,14 +554,12 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       0.0, 1.0, divertrack::kDefaultGrayWorldStrength, flags);
   properties[PROP_OPEN] = g_param_spec_uint(
       "open", "Opening size",
-      "Side of the square opening element in mask pixels (the mask is half the frame "
-      "resolution): removes specks; 0 or 1 = off",
-      0, kMaxMorphology, kDefaultOpen, flags);
+      "Side of the square opening element in mask pixels, removing specks (0 or 1 = off)", 0,
+      kMaxMorphology, kDefaultOpen, flags);
   properties[PROP_CLOSE] = g_param_spec_uint(
       "close", "Closing size",
-      "Side of the square closing element in mask pixels, applied after the opening: fills "
-      "pinholes and joins fragments; 0 or 1 = off",
-      0, kMaxMorphology, kDefaultClose, flags);
+      "Side of the square closing element in mask pixels, filling pinholes (0 or 1 = off)", 0,
+      kMaxMorphology, kDefaultClose, flags);
   properties[PROP_MIN_AREA] = g_param_spec_double("min-area", "Minimum area",
                                                   "Smallest blob as a fraction of the frame area",
                                                   0.0, 1.0, kDefaultMinArea, flags);
@@ -590,7 +601,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
    * hue/saturation/value properties (notify is emitted) and a `colorblob-calibrated`
    * element message is posted.
    *
-   * Returns: TRUE when the request was accepted (a non-empty region)
+   * Returns: TRUE when the request was accepted (a region with some of it inside the frame)
    */
   signals[SIGNAL_CALIBRATE] = g_signal_new_class_handler(
       "calibrate", G_TYPE_FROM_CLASS(klass), GSignalFlags(G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION),

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
 #include <vector>
 
 #include "common/frame_rate_estimator.h"
@@ -78,6 +79,8 @@ struct State {
   TimestampOrder timestamps;
   double band_min = kDefaultMinFrequency, band_max = kDefaultMaxFrequency;  // last valid band
   bool warned_no_cells = false;
+  bool warned_budget = false;
+  bool planned_on_measured_rate = false;  // the tracker's rate came from the timestamps
   bool warned_band = false;
   bool warned_no_rate = false;
   std::vector<float> spectrum;  // the best cell's spectrum as the meta stores it
@@ -329,7 +332,7 @@ static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
   const divertrack::GaitResult &result = tracker.result();
   GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
   gst_diver_meta_begin_gait(meta);
-  for (const divertrack::GaitCandidate &c : result.candidates) {
+  for (const divertrack::GaitCandidate &c : tracker.candidates()) {
     GstDiverGaitCandidate gc = {};
     gc.box.x = c.box.x;
     gc.box.y = c.box.y;
@@ -370,10 +373,11 @@ static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Sett
   const divertrack::GaitResult &result = tracker.result();
   GstStructure *st =
       DivertrackMessageStructure("fouriergait", &GST_BASE_TRANSFORM(self)->segment, buf);
-  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(result.candidates.size()), "sample-rate",
+  const std::vector<divertrack::GaitCandidate> &candidates = tracker.candidates();
+  gst_structure_set(st, "candidates", G_TYPE_UINT, guint(candidates.size()), "sample-rate",
                     G_TYPE_DOUBLE, result.sample_rate, nullptr);
-  if (!result.candidates.empty()) {
-    const divertrack::GaitCandidate &best = result.candidates.front();
+  if (!candidates.empty()) {
+    const divertrack::GaitCandidate &best = candidates.front();
     gst_structure_set(st, "x", G_TYPE_INT, best.box.x, "y", G_TYPE_INT, best.box.y, "w", G_TYPE_INT,
                       best.box.width, "h", G_TYPE_INT, best.box.height, "score", G_TYPE_DOUBLE,
                       best.score, "frequency", G_TYPE_DOUBLE, best.frequency, "energy",
@@ -446,15 +450,28 @@ static GstFlowReturn gst_fourier_gait_analyse(GstDiverAnalyser *analyser, GstBuf
   divertrack::CrossingParams crossing;
   crossing.enabled = s.crossing;
   crossing.window_seconds = s.crossing_window;
-  // A measured rate is kept while it stays within tolerance, so jitter does not re-plan.
-  if (state->caps_rate == 0.0 && state->tracker.detector()) {
+  // A measured rate is kept while it stays within tolerance, so jitter does not re-plan; a
+  // plan on the fallback rate gives way to the first measurement.
+  if (state->caps_rate == 0.0 && state->tracker.detector() && state->planned_on_measured_rate) {
     const double current = state->tracker.detector()->params().sample_rate;
     if (std::fabs(params.sample_rate - current) <= kRateTolerance * current)
       params.sample_rate = current;
   }
 
   const int width = GST_VIDEO_FRAME_WIDTH(frame), height = GST_VIDEO_FRAME_HEIGHT(frame);
-  if (!state->tracker.Configure(width, height, layout, params, crossing)) {
+  bool configured;
+  try {
+    configured = state->tracker.Configure(width, height, layout, params, crossing);
+  } catch (const std::bad_alloc &) {
+    state->tracker = divertrack::FourierTracker();
+    GST_ELEMENT_ERROR(
+        self, RESOURCE, FAILED, ("Out of memory for the gait analysis"),
+        ("%dx%d frame, cells of %dx%d px (cell-fraction %.3f), overlap %.2f, "
+         "window %.2f s",
+         width, height, s.cell_width, s.cell_height, s.cell_fraction, s.overlap, s.window));
+    return GST_FLOW_ERROR;
+  }
+  if (!configured) {
     if (!state->warned_no_cells) {
       state->warned_no_cells = true;
       GST_ELEMENT_WARNING(
@@ -466,6 +483,22 @@ static GstFlowReturn gst_fourier_gait_analyse(GstDiverAnalyser *analyser, GstBuf
     return GST_FLOW_OK;
   }
   state->warned_no_cells = false;
+  state->planned_on_measured_rate = state->rate_estimator.rate() > 0.0;
+  const divertrack::CellGrid &grid = state->tracker.grid();
+  const int asked_width = divertrack::CellExtent(width, s.cell_width, s.cell_fraction);
+  const int asked_height = divertrack::CellExtent(height, s.cell_height, s.cell_fraction);
+  const bool budgeted = grid.cell_width() != asked_width || grid.cell_height() != asked_height;
+  if (budgeted && !state->warned_budget)
+    GST_ELEMENT_WARNING(
+        self, RESOURCE, SETTINGS, ("Gait cells enlarged to fit the memory budget"),
+        ("%dx%d frame: cells of %dx%d px (overlap %.2f) would need %zu MiB, over "
+         "the %zu MiB budget: using %dx%d px",
+         width, height, asked_width, asked_height, s.overlap,
+         divertrack::CellMemoryBytes(
+             divertrack::CellGrid(width, height, asked_width, asked_height, s.overlap), params) >>
+             20,
+         divertrack::kCellMemoryBudget >> 20, grid.cell_width(), grid.cell_height()));
+  state->warned_budget = budgeted;
 
   divertrack::GaitSelection selection;
   selection.threshold = s.threshold;
@@ -529,13 +562,13 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_WINDOW,
       g_param_spec_double("window", "Window",
                           "Length of the temporal window in seconds (frequency resolution is "
-                          "1/window Hz; the paper used 15 frames, 0.5 s)",
+                          "1/window Hz)",
                           0.1, 30.0, kDefaultWindow, flags));
   g_object_class_install_property(
       gobject_class, PROP_DECAY,
       g_param_spec_double("decay", "Decay",
-                          "Time constant in seconds of the causal exponential weighting of the "
-                          "window, newest sample heaviest (0 = flat window)",
+                          "Time constant in seconds of the window's exponential weighting "
+                          "(0 = flat)",
                           0.0, 60.0, kDefaultDecay, flags));
   g_object_class_install_property(
       gobject_class, PROP_MIN_FREQUENCY,
@@ -572,7 +605,7 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_MIN_AMPLITUDE,
       g_param_spec_double("min-amplitude", "Minimum amplitude",
                           "Oscillation amplitude of a cell's mean, in grey levels, that scores "
-                          "half presence; smaller ones fade out as noise",
+                          "half presence",
                           0.0, 255.0, kDefaultMinAmplitude, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_CANDIDATES,
@@ -609,18 +642,14 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
       gobject_class, PROP_CROSSING,
       g_param_spec_boolean(
           "crossing", "Crossing swimmers",
-          "Also find swimmers crossing the view side-on, whom the cells miss: silhouettes "
-          "(against each row's water level) that travel steadily, longer than tall and at "
-          "least a tenth of the frame wide, while their outline's height beats in the band "
-          "(at twice the kick rate for a scissor kick seen side-on, which is the frequency "
-          "reported). Their candidates carry the silhouette's box, and an energy in pixels "
-          "squared of outline height",
+          "Also find swimmers crossing the view side-on: travelling silhouettes whose "
+          "outline beats in the band",
           kDefaultCrossing, flags));
   g_object_class_install_property(
       gobject_class, PROP_CROSSING_WINDOW,
       g_param_spec_double("crossing-window", "Crossing window",
                           "Seconds a crossing silhouette is followed before its beat is "
-                          "judged (several kicks: one beat of a fish's tail is no rhythm)",
+                          "judged",
                           0.5, 30.0, kDefaultCrossingWindow, flags));
 
   gst_element_class_set_static_metadata(
