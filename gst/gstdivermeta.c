@@ -8,6 +8,13 @@
 
 #include <string.h>
 
+/**
+ * gst_diver_meta_sections_get_type:
+ *
+ * Returns: the #GType of #GstDiverMetaSections
+ *
+ * Since: 0.1
+ */
 GType gst_diver_meta_sections_get_type(void) {
   static gsize id = 0;
   static const GFlagsValue values[] = {{GST_DIVER_META_SECTION_GAIT, "Gait candidates", "gait"},
@@ -33,6 +40,18 @@ static const GEnumValue track_source_values[] = {
     {GST_DIVER_TRACK_SOURCE_COLOR, "Colour only", "color"},
     {0, NULL, NULL}};
 
+static const GEnumValue gait_kind_values[] = {
+    {GST_DIVER_GAIT_KIND_CELL, "Sampling cell", "cell"},
+    {GST_DIVER_GAIT_KIND_CROSSING, "Crossing swimmer", "crossing"},
+    {0, NULL, NULL}};
+
+/**
+ * gst_diver_track_state_get_type:
+ *
+ * Returns: the #GType of #GstDiverTrackState
+ *
+ * Since: 0.1
+ */
 GType gst_diver_track_state_get_type(void) {
   static gsize id = 0;
   if (g_once_init_enter(&id))
@@ -40,10 +59,31 @@ GType gst_diver_track_state_get_type(void) {
   return (GType)id;
 }
 
+/**
+ * gst_diver_track_source_get_type:
+ *
+ * Returns: the #GType of #GstDiverTrackSource
+ *
+ * Since: 0.1
+ */
 GType gst_diver_track_source_get_type(void) {
   static gsize id = 0;
   if (g_once_init_enter(&id))
     g_once_init_leave(&id, g_enum_register_static("GstDiverTrackSource", track_source_values));
+  return (GType)id;
+}
+
+/**
+ * gst_diver_gait_kind_get_type:
+ *
+ * Returns: the #GType of #GstDiverGaitKind
+ *
+ * Since: 0.1
+ */
+GType gst_diver_gait_kind_get_type(void) {
+  static gsize id = 0;
+  if (g_once_init_enter(&id))
+    g_once_init_leave(&id, g_enum_register_static("GstDiverGaitKind", gait_kind_values));
   return (GType)id;
 }
 
@@ -59,6 +99,8 @@ static const gchar *nick_of(const GEnumValue *values, gint value) {
  * @state: a #GstDiverTrackState
  *
  * Returns: (nullable): "searching", "tracking", "coasting" or "lost"; NULL when invalid
+ *
+ * Since: 0.1
  */
 const gchar *gst_diver_track_state_get_nick(GstDiverTrackState state) {
   return nick_of(track_state_values, state);
@@ -69,15 +111,31 @@ const gchar *gst_diver_track_state_get_nick(GstDiverTrackState state) {
  * @source: a #GstDiverTrackSource
  *
  * Returns: (nullable): "fused", "gait" or "color"; NULL when invalid
+ *
+ * Since: 0.1
  */
 const gchar *gst_diver_track_source_get_nick(GstDiverTrackSource source) {
   return nick_of(track_source_values, source);
 }
 
 /**
+ * gst_diver_gait_kind_get_nick:
+ * @kind: a #GstDiverGaitKind
+ *
+ * Returns: (nullable): "cell" or "crossing"; NULL when invalid
+ *
+ * Since: 0.1
+ */
+const gchar *gst_diver_gait_kind_get_nick(GstDiverGaitKind kind) {
+  return nick_of(gait_kind_values, kind);
+}
+
+/**
  * gst_diver_meta_api_get_type:
  *
  * Returns: the #GType of the GstDiverMeta API, for gst_buffer_get_meta() and meta queries
+ *
+ * Since: 0.1
  */
 GType gst_diver_meta_api_get_type(void) {
   static gsize type = 0;
@@ -247,6 +305,8 @@ static gboolean gst_diver_meta_transform(GstBuffer *dest, GstMeta *meta, GstBuff
  * gst_diver_meta_get_info:
  *
  * Returns: (transfer none): the registered #GstMetaInfo of #GstDiverMeta
+ *
+ * Since: 0.1
  */
 const GstMetaInfo *gst_diver_meta_get_info(void) {
   static const GstMetaInfo *info = NULL;
@@ -264,6 +324,8 @@ const GstMetaInfo *gst_diver_meta_get_info(void) {
  * @buffer: a #GstBuffer
  *
  * Returns: (transfer none) (nullable): the buffer's #GstDiverMeta, or NULL
+ *
+ * Since: 0.1
  */
 GstDiverMeta *gst_buffer_get_diver_meta(GstBuffer *buffer) {
   g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
@@ -272,21 +334,42 @@ GstDiverMeta *gst_buffer_get_diver_meta(GstBuffer *buffer) {
 
 /**
  * gst_buffer_add_diver_meta:
+ * @buffer: a writable #GstBuffer without a #GstDiverMeta
+ *
+ * Adds an empty #GstDiverMeta. A buffer carries at most one: to add a section to the meta
+ * an element upstream may have attached, use gst_buffer_get_or_add_diver_meta().
+ *
+ * Returns: (transfer none) (nullable): the new meta, or NULL when @buffer is not writable or
+ *   already has one
+ *
+ * Since: 0.1
+ */
+GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer) {
+  g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
+  g_return_val_if_fail(gst_buffer_is_writable(buffer), NULL);
+  g_return_val_if_fail(gst_buffer_get_diver_meta(buffer) == NULL, NULL);
+  return (GstDiverMeta *)gst_buffer_add_meta(buffer, GST_DIVER_META_INFO, NULL);
+}
+
+/**
+ * gst_buffer_get_or_add_diver_meta:
  * @buffer: a writable #GstBuffer
  *
  * Returns the buffer's #GstDiverMeta, adding an empty one first when it has none, so that
- * each element can add its section to the one meta a buffer carries.
+ * each element can add its section to the one meta a buffer carries. The meta is only
+ * handed out for writing when the buffer is writable.
  *
- * Returns: (transfer none): the buffer's #GstDiverMeta
+ * Returns: (transfer none) (nullable): the buffer's #GstDiverMeta, or NULL when @buffer is
+ *   not writable
+ *
+ * Since: 0.1
  */
-GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer) {
+GstDiverMeta *gst_buffer_get_or_add_diver_meta(GstBuffer *buffer) {
   GstDiverMeta *meta;
   g_return_val_if_fail(GST_IS_BUFFER(buffer), NULL);
-  meta = gst_buffer_get_diver_meta(buffer);
-  if (meta)
-    return meta;
   g_return_val_if_fail(gst_buffer_is_writable(buffer), NULL);
-  return (GstDiverMeta *)gst_buffer_add_meta(buffer, GST_DIVER_META_INFO, NULL);
+  meta = gst_buffer_get_diver_meta(buffer);
+  return meta ? meta : (GstDiverMeta *)gst_buffer_add_meta(buffer, GST_DIVER_META_INFO, NULL);
 }
 
 /**
@@ -295,6 +378,8 @@ GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer) {
  * @section: one or more #GstDiverMetaSections
  *
  * Returns: TRUE when every section in @section is present (FALSE for none)
+ *
+ * Since: 0.1
  */
 gboolean gst_diver_meta_has_section(const GstDiverMeta *meta, GstDiverMetaSections section) {
   g_return_val_if_fail(meta != NULL, FALSE);
@@ -306,6 +391,8 @@ gboolean gst_diver_meta_has_section(const GstDiverMeta *meta, GstDiverMetaSectio
  * @meta: a #GstDiverMeta
  *
  * Marks the gait section present and empties it (candidates and grid).
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_begin_gait(GstDiverMeta *meta) {
   g_return_if_fail(meta != NULL);
@@ -326,6 +413,8 @@ void gst_diver_meta_begin_gait(GstDiverMeta *meta) {
  * @n_bins: number of bins
  *
  * Sets the amplitude spectrum of the best-scoring cell (the paper's Fig. 4), for overlays.
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_set_gait_spectrum(GstDiverMeta *meta, gdouble bin_hz, const gfloat *amplitudes,
                                       guint n_bins) {
@@ -348,6 +437,8 @@ void gst_diver_meta_set_gait_spectrum(GstDiverMeta *meta, gdouble bin_hz, const 
  *
  * Returns: (transfer none) (array length=n_bins) (nullable): the best cell's amplitude
  *   spectrum, or NULL when none was attached
+ *
+ * Since: 0.1
  */
 const gfloat *gst_diver_meta_get_gait_spectrum(const GstDiverMeta *meta, gdouble *bin_hz,
                                                guint *n_bins) {
@@ -367,6 +458,8 @@ const gfloat *gst_diver_meta_get_gait_spectrum(const GstDiverMeta *meta, gdouble
  * Appends a candidate; callers add them best first. Marks the gait section present.
  *
  * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_GAIT_CANDIDATES
+ *
+ * Since: 0.1
  */
 gboolean gst_diver_meta_add_gait_candidate(GstDiverMeta *meta,
                                            const GstDiverGaitCandidate *candidate) {
@@ -383,6 +476,8 @@ gboolean gst_diver_meta_add_gait_candidate(GstDiverMeta *meta,
  * @meta: a #GstDiverMeta
  *
  * Returns: the number of gait candidates, 0 when the section is absent or empty
+ *
+ * Since: 0.1
  */
 guint gst_diver_meta_get_n_gait_candidates(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, 0);
@@ -395,6 +490,8 @@ guint gst_diver_meta_get_n_gait_candidates(const GstDiverMeta *meta) {
  * @index: 0 for the best candidate
  *
  * Returns: (transfer none) (nullable): the candidate, or NULL when @index is out of range
+ *
+ * Since: 0.1
  */
 const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate(const GstDiverMeta *meta,
                                                                guint index) {
@@ -411,6 +508,8 @@ const GstDiverGaitCandidate *gst_diver_meta_get_gait_candidate(const GstDiverMet
  * Sets the whole score grid of the gait section.
  *
  * Skipped by bindings: the length of @scores comes from @grid, which introspection cannot say.
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_set_gait_grid(GstDiverMeta *meta, const GstDiverGaitGrid *grid,
                                   const gfloat *scores) {
@@ -430,6 +529,8 @@ void gst_diver_meta_set_gait_grid(GstDiverMeta *meta, const GstDiverGaitGrid *gr
  * (gst_diver_meta_get_gait_scores()) only with its export-grid property.
  *
  * Returns: (transfer none) (nullable): the lattice geometry, or NULL when no grid was set
+ *
+ * Since: 0.1
  */
 const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, NULL);
@@ -442,6 +543,8 @@ const GstDiverGaitGrid *gst_diver_meta_get_gait_grid(const GstDiverMeta *meta) {
  * @n_scores: (out) (optional): number of scores
  *
  * Returns: (transfer none) (array length=n_scores) (nullable): the row-major score grid
+ *
+ * Since: 0.1
  */
 const gfloat *gst_diver_meta_get_gait_scores(const GstDiverMeta *meta, guint *n_scores) {
   g_return_val_if_fail(meta != NULL, NULL);
@@ -455,6 +558,8 @@ const gfloat *gst_diver_meta_get_gait_scores(const GstDiverMeta *meta, guint *n_
  * @meta: a #GstDiverMeta
  *
  * Marks the blobs section present and empties it.
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_begin_blobs(GstDiverMeta *meta) {
   g_return_if_fail(meta != NULL);
@@ -470,6 +575,8 @@ void gst_diver_meta_begin_blobs(GstDiverMeta *meta) {
  * @blob: the blob to append (copied)
  *
  * Returns: FALSE when the section already holds %GST_DIVER_META_MAX_BLOBS
+ *
+ * Since: 0.1
  */
 gboolean gst_diver_meta_add_blob(GstDiverMeta *meta, const GstDiverBlob *blob) {
   g_return_val_if_fail(meta != NULL && blob != NULL, FALSE);
@@ -485,6 +592,8 @@ gboolean gst_diver_meta_add_blob(GstDiverMeta *meta, const GstDiverBlob *blob) {
  * @meta: a #GstDiverMeta
  *
  * Returns: the number of blobs, 0 when the section is absent or empty
+ *
+ * Since: 0.1
  */
 guint gst_diver_meta_get_n_blobs(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, 0);
@@ -497,6 +606,8 @@ guint gst_diver_meta_get_n_blobs(const GstDiverMeta *meta) {
  * @index: 0 for the best blob
  *
  * Returns: (transfer none) (nullable): the blob, or NULL when @index is out of range
+ *
+ * Since: 0.1
  */
 const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta, guint index) {
   g_return_val_if_fail(meta != NULL, NULL);
@@ -518,6 +629,8 @@ const GstDiverBlob *gst_diver_meta_get_blob(const GstDiverMeta *meta, guint inde
  * It is copied with the meta and resampled (nearest neighbour) when the frame is scaled.
  *
  * Skipped by bindings (the length of @data is @stride x @height).
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height, const guint8 *data,
                                   guint stride) {
@@ -548,6 +661,8 @@ void gst_diver_meta_set_blob_mask(GstDiverMeta *meta, guint width, guint height,
  *
  * Returns: (transfer none) (nullable): the mask set with gst_diver_meta_set_blob_mask(), or
  *   NULL (sizes set to 0) when there is none
+ *
+ * Since: 0.1
  */
 const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta, guint *width, guint *height,
                                            guint *stride) {
@@ -569,6 +684,8 @@ const guint8 *gst_diver_meta_get_blob_mask(const GstDiverMeta *meta, guint *widt
  *
  * Returns: (transfer full) (nullable): a copy of the blob mask, or NULL (sizes set to 0)
  *   when there is none
+ *
+ * Since: 0.1
  */
 GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta, guint *width, guint *height) {
   guint w, h, stride, y;
@@ -595,6 +712,8 @@ GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta, guint *width, gui
  * @track: the fused track (copied)
  *
  * Sets the track section and marks it present.
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track) {
   g_return_if_fail(meta != NULL && track != NULL);
@@ -607,6 +726,8 @@ void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track) {
  * @meta: a #GstDiverMeta
  *
  * Returns: (transfer none) (nullable): the track, or NULL when the section is absent
+ *
+ * Since: 0.1
  */
 const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, NULL);
@@ -619,6 +740,8 @@ const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta) {
  * @truth: the scene's ground truth (copied)
  *
  * Sets the truth section and marks it present.
+ *
+ * Since: 0.1
  */
 void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth) {
   g_return_if_fail(meta != NULL && truth != NULL);
@@ -631,6 +754,8 @@ void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth) {
  * @meta: a #GstDiverMeta
  *
  * Returns: (transfer none) (nullable): the truth, or NULL when the section is absent
+ *
+ * Since: 0.1
  */
 const GstDiverTruth *gst_diver_meta_get_truth(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, NULL);

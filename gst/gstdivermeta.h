@@ -1,9 +1,19 @@
-/* GstDiverMeta: what gst-divertrack's elements know about the diver in one video buffer.
+/**
+ * SECTION:gstdivermeta
+ * @title: GstDiverMeta
+ * @short_description: what gst-divertrack's elements know about the diver in one video buffer
  *
- * At most one per buffer; each element adds its section in turn (fouriergait: gait,
- * colorblob: blobs, diverfuse: track, divertestsrc: truth). Coordinates are pixels of the
- * buffer the meta is attached to; the meta follows videoconvert and videoscale (COPY and
- * video SCALE transforms). */
+ * At most one #GstDiverMeta per buffer; each element adds its section in turn (fouriergait:
+ * gait, colorblob: blobs, diverfuse: track, divertestsrc: truth). The first writer adds the
+ * meta with gst_buffer_add_diver_meta(), later ones find it with
+ * gst_buffer_get_or_add_diver_meta(); both need a writable buffer. Readers use
+ * gst_buffer_get_diver_meta() and the section accessors.
+ *
+ * Coordinates are pixels of the buffer the meta is attached to; the meta follows
+ * videoconvert and videoscale (COPY and video SCALE transforms).
+ *
+ * Since: 0.1
+ */
 #ifndef __GST_DIVER_META_H__
 #define __GST_DIVER_META_H__
 
@@ -20,11 +30,39 @@ G_BEGIN_DECLS
 #endif
 #endif
 
+/**
+ * GST_DIVER_META_API_TYPE:
+ *
+ * The #GType of the #GstDiverMeta API.
+ *
+ * Since: 0.1
+ */
 #define GST_DIVER_META_API_TYPE (gst_diver_meta_api_get_type())
+/**
+ * GST_DIVER_META_INFO:
+ *
+ * The registered #GstMetaInfo of #GstDiverMeta.
+ *
+ * Since: 0.1
+ */
 #define GST_DIVER_META_INFO (gst_diver_meta_get_info())
 
 /* Capacities of the fixed sections: a meta never allocates for candidates or blobs. */
+/**
+ * GST_DIVER_META_MAX_GAIT_CANDIDATES:
+ *
+ * The most gait candidates a #GstDiverMeta holds.
+ *
+ * Since: 0.1
+ */
 #define GST_DIVER_META_MAX_GAIT_CANDIDATES 16
+/**
+ * GST_DIVER_META_MAX_BLOBS:
+ *
+ * The most colour blobs a #GstDiverMeta holds.
+ *
+ * Since: 0.1
+ */
 #define GST_DIVER_META_MAX_BLOBS 32
 
 /**
@@ -37,6 +75,8 @@ G_BEGIN_DECLS
  *
  * Which sections of a #GstDiverMeta hold data. A section that is present but empty (no
  * candidate, no blob) means "looked, found nothing"; an absent one means "not looked".
+ *
+ * Since: 0.1
  */
 typedef enum {
   GST_DIVER_META_SECTION_NONE = 0,
@@ -52,6 +92,8 @@ typedef enum {
  * @GST_DIVER_TRACK_STATE_TRACKING: the diver is seen in this frame
  * @GST_DIVER_TRACK_STATE_COASTING: no evidence; the position is predicted
  * @GST_DIVER_TRACK_STATE_LOST: coasted too long; the track is no longer valid
+ *
+ * Since: 0.1
  */
 typedef enum {
   GST_DIVER_TRACK_STATE_SEARCHING = 0,
@@ -65,6 +107,8 @@ typedef enum {
  * @GST_DIVER_TRACK_SOURCE_FUSED: gait and colour agreed
  * @GST_DIVER_TRACK_SOURCE_GAIT: gait evidence only
  * @GST_DIVER_TRACK_SOURCE_COLOR: colour evidence only
+ *
+ * Since: 0.1
  */
 typedef enum {
   GST_DIVER_TRACK_SOURCE_FUSED = 0,
@@ -73,10 +117,24 @@ typedef enum {
 } GstDiverTrackSource;
 
 /**
+ * GstDiverGaitKind:
+ * @GST_DIVER_GAIT_KIND_CELL: a sampling cell whose mean beats in the kick band
+ * @GST_DIVER_GAIT_KIND_CROSSING: the silhouette of a swimmer crossing the view, whose outline
+ *   beats in the kick band
+ *
+ * What a #GstDiverGaitCandidate is.
+ *
+ * Since: 0.1
+ */
+typedef enum {
+  GST_DIVER_GAIT_KIND_CELL = 0,
+  GST_DIVER_GAIT_KIND_CROSSING = 1,
+} GstDiverGaitKind;
+
+/**
  * GstDiverGaitCandidate:
  * @box: the candidate region: a cell-sized box centred on the peak, or the silhouette of a
- *   swimmer crossing the view (fouriergait's crossing property); a box that is not the size
- *   of the gait grid's cells (gst_diver_meta_get_gait_grid()) is a crossing swimmer's
+ *   swimmer crossing the view (fouriergait's crossing property); @kind tells which
  * @score: 0..1, kick-band purity x presence x salience (for a crossing swimmer: the outline
  *   beat's power against the rest of its changes, as a presence)
  * @frequency: dominant frequency in the kick band, Hz (for a crossing swimmer the outline's
@@ -84,7 +142,10 @@ typedef enum {
  * @energy: band power, grey levels squared (A^2/2 for a sinusoid of amplitude A); pixels
  *   squared of outline height for a crossing swimmer
  * @column: grid column of the peak cell
- * @row: grid row of the peak cell
+ * @row: grid row of the peak cell (for a crossing swimmer: the cell holding its centre)
+ * @kind: a cell's kick or a crossing swimmer's silhouette
+ *
+ * Since: 0.1
  */
 typedef struct {
   GstVideoRectangle box;
@@ -93,6 +154,7 @@ typedef struct {
   gdouble energy;
   guint column;
   guint row;
+  GstDiverGaitKind kind;
 } GstDiverGaitCandidate;
 
 /**
@@ -107,6 +169,8 @@ typedef struct {
  * @cell_height: cell height, pixels
  *
  * Geometry of the gait tracker's cell lattice, in (fractional) pixels of this buffer.
+ *
+ * Since: 0.1
  */
 typedef struct {
   guint columns;
@@ -128,6 +192,8 @@ typedef struct {
  * @r: mean colour, red 0..255
  * @g: mean colour, green
  * @b: mean colour, blue
+ *
+ * Since: 0.1
  */
 typedef struct {
   GstVideoRectangle box;
@@ -150,6 +216,8 @@ typedef struct {
  * @confidence: 0..1
  * @source: which evidence supports the track
  * @id: track id, new on each re-acquisition
+ *
+ * Since: 0.1
  */
 typedef struct {
   GstDiverTrackState state;
@@ -169,6 +237,8 @@ typedef struct {
  * @fins: the fins' box
  * @kicking: the diver is kicking in this frame
  * @visible: any part of the diver is in the frame
+ *
+ * Since: 0.1
  */
 typedef struct {
   GstVideoRectangle diver;
@@ -183,6 +253,8 @@ typedef struct {
  * @sections: which sections hold data
  *
  * Read it with the accessors; the remaining fields are private.
+ *
+ * Since: 0.1
  */
 typedef struct {
   GstMeta meta;
@@ -213,15 +285,18 @@ typedef struct {
 GST_DIVERTRACK_API GType gst_diver_meta_sections_get_type(void);
 GST_DIVERTRACK_API GType gst_diver_track_state_get_type(void);
 GST_DIVERTRACK_API GType gst_diver_track_source_get_type(void);
+GST_DIVERTRACK_API GType gst_diver_gait_kind_get_type(void);
 #define GST_TYPE_DIVER_META_SECTIONS (gst_diver_meta_sections_get_type())
 #define GST_TYPE_DIVER_TRACK_STATE (gst_diver_track_state_get_type())
 #define GST_TYPE_DIVER_TRACK_SOURCE (gst_diver_track_source_get_type())
+#define GST_TYPE_DIVER_GAIT_KIND (gst_diver_gait_kind_get_type())
 
 GST_DIVERTRACK_API GType gst_diver_meta_api_get_type(void);
 GST_DIVERTRACK_API const GstMetaInfo *gst_diver_meta_get_info(void);
 
 GST_DIVERTRACK_API GstDiverMeta *gst_buffer_get_diver_meta(GstBuffer *buffer);
 GST_DIVERTRACK_API GstDiverMeta *gst_buffer_add_diver_meta(GstBuffer *buffer);
+GST_DIVERTRACK_API GstDiverMeta *gst_buffer_get_or_add_diver_meta(GstBuffer *buffer);
 
 GST_DIVERTRACK_API gboolean gst_diver_meta_has_section(const GstDiverMeta *meta,
                                                        GstDiverMetaSections section);
@@ -268,6 +343,7 @@ GST_DIVERTRACK_API const GstDiverTruth *gst_diver_meta_get_truth(const GstDiverM
 
 GST_DIVERTRACK_API const gchar *gst_diver_track_state_get_nick(GstDiverTrackState state);
 GST_DIVERTRACK_API const gchar *gst_diver_track_source_get_nick(GstDiverTrackSource source);
+GST_DIVERTRACK_API const gchar *gst_diver_gait_kind_get_nick(GstDiverGaitKind kind);
 
 G_END_DECLS
 

@@ -11,6 +11,7 @@
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
 #include "colour/hsv_calibration.h"
+#include "diverframe.h"
 #include "elementmessage.h"
 #include "frameaccess.h"
 #include "gstdivermeta.h"
@@ -64,6 +65,7 @@ struct State {
   divertrack::ColorSegmenter segmenter;
   divertrack::BlobExtractor extractor;
   std::vector<divertrack::Blob> blobs;
+  divertrack::DiverFrame frame;  // the blobs section as the meta gets it
   std::vector<divertrack::Hsv> samples;
   // The last settings that passed validation: used while the current ones do not.
   HsvBox box = divertrack::PresetBox(kDefaultPreset);
@@ -422,29 +424,10 @@ static bool run_calibration(GstColorBlob *self, State *state, const Settings &s,
   return true;
 }
 
-static void add_blob_meta(GstBuffer *buf, const Settings &s, const State *state) {
-  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
-  gst_diver_meta_begin_blobs(meta);
-  for (const divertrack::Blob &b : state->blobs) {
-    GstDiverBlob db = {};
-    db.box.x = b.x;
-    db.box.y = b.y;
-    db.box.w = b.width;
-    db.box.h = b.height;
-    db.cx = b.cx;
-    db.cy = b.cy;
-    db.area = guint(b.area);
-    db.r = b.r;
-    db.g = b.g;
-    db.b = b.b;
-    if (!gst_diver_meta_add_blob(meta, &db))
-      break;
-  }
-  if (s.export_mask) {
-    const cv::Mat &mask = state->extractor.cleaned();
-    gst_diver_meta_set_blob_mask(meta, guint(mask.cols), guint(mask.rows), mask.data,
-                                 guint(mask.step[0]));
-  }
+static void add_blob_meta(GstBuffer *buf, const Settings &s, State *state) {
+  divertrack::FillBlobSection(state->blobs, s.export_mask ? &state->extractor.cleaned() : nullptr,
+                              &state->frame);
+  divertrack::WriteBlobSection(gst_buffer_get_or_add_diver_meta(buf), state->frame);
 }
 
 static GstMessage *blob_message(GstColorBlob *self, GstBuffer *buf, const State *state) {
@@ -453,9 +436,9 @@ static GstMessage *blob_message(GstColorBlob *self, GstBuffer *buf, const State 
   gst_structure_set(st, "blobs", G_TYPE_UINT, guint(state->blobs.size()), nullptr);
   if (!state->blobs.empty()) {
     const divertrack::Blob &b = state->blobs.front();
-    gst_structure_set(st, "x", G_TYPE_INT, b.x, "y", G_TYPE_INT, b.y, "w", G_TYPE_INT, b.width, "h",
-                      G_TYPE_INT, b.height, "cx", G_TYPE_DOUBLE, b.cx, "cy", G_TYPE_DOUBLE, b.cy,
-                      "area", G_TYPE_UINT, guint(b.area), nullptr);
+    gst_structure_set(st, "x", G_TYPE_INT, b.box.x, "y", G_TYPE_INT, b.box.y, "w", G_TYPE_INT,
+                      b.box.width, "h", G_TYPE_INT, b.box.height, "cx", G_TYPE_DOUBLE, b.cx, "cy",
+                      G_TYPE_DOUBLE, b.cy, "area", G_TYPE_UINT, guint(b.area), nullptr);
   }
   const divertrack::ChannelGains &g = state->segmenter.gains();
   gst_structure_set(st, "red-gain", G_TYPE_DOUBLE, g.r, "green-gain", G_TYPE_DOUBLE, g.g,

@@ -27,6 +27,7 @@
 #include "control/servo_controller.h"
 #include "control/track_record.h"
 #include "control/udp_sender.h"
+#include "diverframe.h"
 #include "elementmessage.h"
 #include "gstdivermeta.h"
 
@@ -85,8 +86,8 @@ struct State {
   std::atomic<bool> reset_pending{false};
 
   State() {
-    record.gait.reserve(GST_DIVER_META_MAX_GAIT_CANDIDATES);
-    record.blobs.reserve(GST_DIVER_META_MAX_BLOBS);
+    record.analysis.gait.reserve(GST_DIVER_META_MAX_GAIT_CANDIDATES);
+    record.analysis.blobs.reserve(GST_DIVER_META_MAX_BLOBS);
   }
 };
 
@@ -393,11 +394,8 @@ static const std::string &neutral_line(Outputs *o, const char *failsafe) {
   r.has_pts = false;
   r.width = o->width;
   r.height = o->height;
-  r.has_diver = false;
-  r.gait.clear();
-  r.blobs.clear();
+  r.analysis.Clear();
   r.command = divertrack::RecordCommand();
-  r.state = nullptr;
   r.failsafe = failsafe;
   return o->failsafe_writer.Write(r);
 }
@@ -703,68 +701,9 @@ static gboolean gst_diver_control_sink_event(GstBaseSink *bsink, GstEvent *event
 
 // Fills the record's buffer-dependent fields from the meta; returns the track, if any.
 static const GstDiverTrack *fill_record(State *st, GstBuffer *buf) {
-  divertrack::TrackRecord &r = st->record;
-  const GstClockTime pts = GST_BUFFER_PTS(buf);
-  r.frame = st->frame;
-  r.has_pts = GST_CLOCK_TIME_IS_VALID(pts);
-  r.pts = r.has_pts ? pts : 0;
-  r.width = st->width;
-  r.height = st->height;
-  r.has_diver = false;
-  r.gait.clear();
-  r.blobs.clear();
-  r.state = nullptr;
-  r.failsafe = nullptr;
-  r.has_truth = false;
-
+  divertrack::FillRecord(buf, st->frame, st->width, st->height, &st->record);
   const GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
-  if (!meta)
-    return nullptr;
-  if (const GstDiverTruth *truth = gst_diver_meta_get_truth(meta)) {
-    r.has_truth = true;
-    r.truth.visible = truth->visible;
-    r.truth.kicking = truth->kicking;
-    r.truth.diver = {truth->diver.x, truth->diver.y, truth->diver.w, truth->diver.h};
-    r.truth.fins = {truth->fins.x, truth->fins.y, truth->fins.w, truth->fins.h};
-  }
-  if (gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT)) {
-    const guint n = gst_diver_meta_get_n_gait_candidates(meta);
-    for (guint i = 0; i < n; ++i) {
-      const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-      divertrack::RecordGait g;
-      g.box = {c->box.x, c->box.y, c->box.w, c->box.h};
-      g.score = c->score;
-      g.frequency = c->frequency;
-      r.gait.push_back(g);
-    }
-  }
-  if (gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_BLOBS)) {
-    const guint n = gst_diver_meta_get_n_blobs(meta);
-    for (guint i = 0; i < n; ++i) {
-      const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
-      divertrack::RecordBlob rb;
-      rb.box = {b->box.x, b->box.y, b->box.w, b->box.h};
-      rb.area = b->area;
-      r.blobs.push_back(rb);
-    }
-  }
-  if (!gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_TRACK))
-    return nullptr;
-  const GstDiverTrack *t = gst_diver_meta_get_track(meta);
-  const gchar *state = gst_diver_track_state_get_nick(t->state);
-  r.state = state ? state : "lost";
-  if (t->state == GST_DIVER_TRACK_STATE_TRACKING || t->state == GST_DIVER_TRACK_STATE_COASTING) {
-    r.has_diver = true;
-    r.diver.state = r.state;
-    r.diver.box = {t->box.x, t->box.y, t->box.w, t->box.h};
-    r.diver.cx = t->cx;
-    r.diver.cy = t->cy;
-    r.diver.confidence = t->confidence;
-    const gchar *source = gst_diver_track_source_get_nick(t->source);
-    r.diver.source = source ? source : "fused";
-    r.diver.id = t->id;
-  }
-  return t;
+  return meta ? gst_diver_meta_get_track(meta) : nullptr;
 }
 
 static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer *buf) {
@@ -794,7 +733,7 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
   divertrack::TrackRecord &r = st->record;
   LostEvent lost_event = LostEvent::kNone;
   divertrack::ServoCommand cmd;
-  if (r.has_diver && st->width > 0 && st->height > 0) {
+  if (r.has_diver() && st->width > 0 && st->height > 0) {
     divertrack::ServoTarget target;
     target.cx = track->cx;
     target.cy = track->cy;
@@ -850,7 +789,7 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
     post_failsafe(self, buf, r.frame, "lost", false);
   }
   if (s.post_messages)
-    post_control(self, buf, r.frame, r.command, r.state, r.failsafe);
+    post_control(self, buf, r.frame, r.command, r.state(), r.failsafe);
   return GST_FLOW_OK;
 }
 

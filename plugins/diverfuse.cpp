@@ -6,9 +6,9 @@
 #include <gst/video/video.h>
 
 #include <atomic>
-#include <cmath>
 #include <vector>
 
+#include "diverframe.h"
 #include "elementmessage.h"
 #include "fusion/diver_tracker.h"
 #include "gstdivermeta.h"
@@ -18,7 +18,6 @@ GST_DEBUG_CATEGORY_STATIC(gst_diver_fuse_debug);
 #define GST_CAT_DEFAULT gst_diver_fuse_debug
 
 using divertrack::FusionMode;
-using divertrack::TrackState;
 
 namespace {
 
@@ -48,6 +47,7 @@ struct State {
   GstVideoInfo info;
   bool have_info = false;
   divertrack::DiverTracker tracker;
+  divertrack::DiverFrame frame;  // what the meta said about this buffer
   std::vector<divertrack::GaitEvidence> gait;
   std::vector<divertrack::BlobEvidence> blobs;
   guint64 frames = 0;  // since the last reset, for streams without timestamps
@@ -222,90 +222,6 @@ static gboolean gst_diver_fuse_stop(GstBaseTransform *trans) {
   return TRUE;
 }
 
-static divertrack::Box to_box(const GstVideoRectangle &r) {
-  return {r.x, r.y, r.w, r.h};
-}
-
-// A gait candidate is a cell-sized box or a crossing swimmer's silhouette (the meta's
-// documentation); a scaled meta rounds boxes to whole pixels, hence the tolerance.
-static bool is_crossing_candidate(const GstDiverGaitCandidate *c, const GstDiverGaitGrid *grid) {
-  constexpr double kTolerance = 1.5;
-  if (!grid || grid->cell_width <= 0.0 || grid->cell_height <= 0.0)
-    return false;
-  return std::fabs(c->box.w - grid->cell_width) > kTolerance ||
-         std::fabs(c->box.h - grid->cell_height) > kTolerance;
-}
-
-// The evidence on this buffer, in the core's terms.
-static divertrack::FrameEvidence gather_evidence(State *state, GstDiverMeta *meta, double t) {
-  divertrack::FrameEvidence f;
-  f.time = t;
-  f.width = GST_VIDEO_INFO_WIDTH(&state->info);
-  f.height = GST_VIDEO_INFO_HEIGHT(&state->info);
-  state->gait.clear();
-  state->blobs.clear();
-  if (meta && gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT)) {
-    f.gait_analysed = true;
-    const GstDiverGaitGrid *grid = gst_diver_meta_get_gait_grid(meta);
-    for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
-      const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-      state->gait.push_back({to_box(c->box), c->score, is_crossing_candidate(c, grid)});
-    }
-  }
-  if (meta && gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_BLOBS)) {
-    f.blobs_analysed = true;
-    for (guint i = 0; i < gst_diver_meta_get_n_blobs(meta); ++i) {
-      const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
-      state->blobs.push_back({to_box(b->box), b->cx, b->cy, double(b->area)});
-    }
-  }
-  f.gait = state->gait.data();
-  f.gait_count = int(state->gait.size());
-  f.blobs = state->blobs.data();
-  f.blob_count = int(state->blobs.size());
-  return f;
-}
-
-static GstDiverTrack to_meta_track(const divertrack::TrackOutput &o) {
-  GstDiverTrack t = {};
-  switch (o.state) {
-    case TrackState::kSearching:
-      t.state = GST_DIVER_TRACK_STATE_SEARCHING;
-      break;
-    case TrackState::kTracking:
-      t.state = GST_DIVER_TRACK_STATE_TRACKING;
-      break;
-    case TrackState::kCoasting:
-      t.state = GST_DIVER_TRACK_STATE_COASTING;
-      break;
-    case TrackState::kLost:
-      t.state = GST_DIVER_TRACK_STATE_LOST;
-      break;
-  }
-  switch (o.source) {
-    case divertrack::EvidenceSource::kFused:
-      t.source = GST_DIVER_TRACK_SOURCE_FUSED;
-      break;
-    case divertrack::EvidenceSource::kGait:
-      t.source = GST_DIVER_TRACK_SOURCE_GAIT;
-      break;
-    case divertrack::EvidenceSource::kColor:
-      t.source = GST_DIVER_TRACK_SOURCE_COLOR;
-      break;
-  }
-  t.box.x = o.box.x;
-  t.box.y = o.box.y;
-  t.box.w = o.box.width;
-  t.box.h = o.box.height;
-  t.cx = o.cx;
-  t.cy = o.cy;
-  t.vx = o.vx;
-  t.vy = o.vy;
-  t.confidence = o.confidence;
-  t.id = o.id;
-  return t;
-}
-
 static void add_roi(GstBuffer *buf, const GstDiverTrack &t, GQuark roi_type) {
   GstVideoRegionOfInterestMeta *roi = gst_buffer_add_video_region_of_interest_meta_id(
       buf, roi_type, guint(t.box.x), guint(t.box.y), guint(t.box.w), guint(t.box.h));
@@ -375,11 +291,15 @@ static GstFlowReturn gst_diver_fuse_transform_ip(GstBaseTransform *trans, GstBuf
   params.confirm_hits = int(s.confirm_hits);
   params.min_blob_area = s.min_blob_area;
 
-  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
-  const divertrack::TrackOutput &out =
-      state->tracker.Update(gather_evidence(state, meta, t), params);
-  const GstDiverTrack track = to_meta_track(out);
-  gst_diver_meta_set_track(meta, &track);
+  // The base class hands transform_ip a writable buffer (in place, not passthrough).
+  GstDiverMeta *meta = gst_buffer_get_or_add_diver_meta(buf);
+  divertrack::ReadDiverMeta(meta, &state->frame);
+  const divertrack::FrameEvidence evidence =
+      divertrack::GatherEvidence(state->frame, t, GST_VIDEO_INFO_WIDTH(&state->info),
+                                 GST_VIDEO_INFO_HEIGHT(&state->info), &state->gait, &state->blobs);
+  const divertrack::TrackOutput &out = state->tracker.Update(evidence, params);
+  divertrack::WriteTrack(meta, out);
+  const GstDiverTrack track = *gst_diver_meta_get_track(meta);
   if (out.valid() && track.box.w > 0 && track.box.h > 0)
     add_roi(buf, track, s.roi_type);
   GST_LOG_OBJECT(self, "%s id %u at %.1f,%.1f confidence %.2f",

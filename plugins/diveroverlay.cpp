@@ -5,6 +5,7 @@
 
 #include <gst/video/video.h>
 
+#include "diverframe.h"
 #include "gstdivermeta.h"
 #include "overlay/overlay_canvas.h"
 #include "overlay/overlay_painter.h"
@@ -27,7 +28,7 @@ struct Settings {
 struct _GstDiverOverlay {
   GstVideoFilter parent;
   Settings settings;
-  divertrack::OverlayScene *scene;  // refilled per frame; its vectors keep their storage
+  divertrack::DiverFrame *scene;  // refilled per frame; its vectors keep their storage
 };
 
 enum {
@@ -101,70 +102,6 @@ static void gst_diver_overlay_get_property(GObject *object, guint prop_id, GValu
   GST_OBJECT_UNLOCK(self);
 }
 
-static divertrack::Box to_box(const GstVideoRectangle &r) {
-  return {r.x, r.y, r.w, r.h};
-}
-
-static void read_scene(GstDiverMeta *meta, divertrack::OverlayScene &s) {
-  s.Clear();
-  if (!meta)
-    return;
-  if (const GstDiverTrack *t = gst_diver_meta_get_track(meta)) {
-    s.track.present = true;
-    s.track.state = gst_diver_track_state_get_nick(t->state);
-    s.track.source = gst_diver_track_source_get_nick(t->source);
-    if (!s.track.state)
-      s.track.state = "?";
-    if (!s.track.source)
-      s.track.source = "?";
-    s.track.box = to_box(t->box);
-    s.track.cx = t->cx;
-    s.track.cy = t->cy;
-    s.track.confidence = t->confidence;
-    s.track.id = t->id;
-  }
-  for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
-    const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-    s.gait.push_back({to_box(c->box), c->score, c->frequency});
-  }
-  for (guint i = 0; i < gst_diver_meta_get_n_blobs(meta); ++i) {
-    const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
-    s.blobs.push_back(to_box(b->box));
-    s.blob_centroids.emplace_back(b->cx, b->cy);
-  }
-  if (const GstDiverGaitGrid *g = gst_diver_meta_get_gait_grid(meta)) {
-    guint n = 0;
-    s.grid_scores = gst_diver_meta_get_gait_scores(meta, &n);
-    if (s.grid_scores && n == g->columns * g->rows) {
-      s.grid_columns = int(g->columns);
-      s.grid_rows = int(g->rows);
-      s.grid_origin_x = g->origin_x;
-      s.grid_origin_y = g->origin_y;
-      s.grid_step_x = g->step_x;
-      s.grid_step_y = g->step_y;
-      s.grid_cell_width = g->cell_width;
-      s.grid_cell_height = g->cell_height;
-    } else {
-      s.grid_scores = nullptr;
-    }
-  }
-  guint bins = 0;
-  s.spectrum = gst_diver_meta_get_gait_spectrum(meta, &s.spectrum_bin_hz, &bins);
-  s.spectrum_bins = int(bins);
-  guint mw = 0, mh = 0, ms = 0;
-  s.mask = gst_diver_meta_get_blob_mask(meta, &mw, &mh, &ms);
-  s.mask_width = int(mw);
-  s.mask_height = int(mh);
-  s.mask_stride = long(ms);
-  if (const GstDiverTruth *t = gst_diver_meta_get_truth(meta)) {
-    s.truth_present = true;
-    s.truth_visible = t->visible;
-    s.truth_kicking = t->kicking;
-    s.truth_diver = to_box(t->diver);
-    s.truth_fins = to_box(t->fins);
-  }
-}
-
 static divertrack::CanvasTarget canvas_target(GstVideoFrame *frame) {
   divertrack::CanvasTarget t;
   t.width = GST_VIDEO_FRAME_WIDTH(frame);
@@ -206,7 +143,7 @@ static GstFlowReturn gst_diver_overlay_transform_frame_ip(GstVideoFilter *filter
   GstDiverMeta *meta = gst_buffer_get_diver_meta(frame->buffer);
   if (!meta)
     return GST_FLOW_OK;
-  read_scene(meta, *self->scene);
+  divertrack::ReadDiverMeta(meta, self->scene);
   divertrack::Canvas canvas(canvas_target(frame));
   divertrack::PaintOverlay(canvas, *self->scene, s.layers, int(s.line_width));
   return GST_FLOW_OK;
@@ -296,5 +233,5 @@ static void gst_diver_overlay_class_init(GstDiverOverlayClass *klass) {
 
 static void gst_diver_overlay_init(GstDiverOverlay *self) {
   new (&self->settings) Settings();
-  self->scene = new divertrack::OverlayScene();
+  self->scene = new divertrack::DiverFrame();
 }

@@ -12,6 +12,7 @@
 
 #include <new>
 
+#include "diverframe.h"
 #include "gstdivermeta.h"
 #include "scene/dive_scene.h"
 
@@ -595,15 +596,12 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
   const divertrack::SceneTruth truth = state->scene.Render(frame_index, out);
   gst_video_frame_unmap(&frame);
 
-  GstDiverMeta *meta = gst_buffer_get_diver_meta(buffer);
-  if (!meta)
-    meta = gst_buffer_add_diver_meta(buffer);
-  GstDiverTruth t = {};
-  t.diver = {truth.diver.x, truth.diver.y, truth.diver.width, truth.diver.height};
-  t.fins = {truth.fins.x, truth.fins.y, truth.fins.width, truth.fins.height};
-  t.kicking = truth.kicking;
+  divertrack::FrameTruth t;
   t.visible = truth.visible;
-  gst_diver_meta_set_truth(meta, &t);
+  t.kicking = truth.kicking;
+  t.diver = truth.diver;
+  t.fins = truth.fins;
+  divertrack::WriteTruth(gst_buffer_get_or_add_diver_meta(buffer), t);
 
   GST_BUFFER_PTS(buffer) = pts;
   GST_BUFFER_DTS(buffer) = GST_CLOCK_TIME_NONE;

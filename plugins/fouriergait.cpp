@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/frame_rate_estimator.h"
+#include "diverframe.h"
 #include "elementmessage.h"
 #include "frameaccess.h"
 #include "gait/fourier_tracker.h"
@@ -84,6 +85,7 @@ struct State {
   bool warned_band = false;
   bool warned_no_rate = false;
   std::vector<float> spectrum;             // the best cell's spectrum as the meta stores it
+  divertrack::DiverFrame frame;            // the gait section as the meta gets it
   std::atomic<bool> reset_pending{false};  // set from event handlers, honoured per buffer
 };
 
@@ -350,44 +352,9 @@ static double analysis_rate(GstFourierGait *self, State *state, double time_seco
 }
 
 static void add_gait_meta(GstBuffer *buf, const Settings &s, State *state) {
-  const divertrack::FourierTracker &tracker = state->tracker;
-  const divertrack::GaitResult &result = tracker.result();
-  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
-  gst_diver_meta_begin_gait(meta);
-  for (const divertrack::GaitCandidate &c : result.candidates) {
-    GstDiverGaitCandidate gc = {};
-    gc.box.x = c.box.x;
-    gc.box.y = c.box.y;
-    gc.box.w = c.box.width;
-    gc.box.h = c.box.height;
-    gc.score = c.score;
-    gc.frequency = c.frequency;
-    gc.energy = c.energy;
-    gc.column = c.column;
-    gc.row = c.row;
-    if (!gst_diver_meta_add_gait_candidate(meta, &gc))
-      break;
-  }
-  {
-    // The geometry always (it tells a cell's box from a crossing swimmer's), the scores on
-    // request.
-    const divertrack::CellGrid &g = tracker.grid();
-    GstDiverGaitGrid grid = {};
-    grid.columns = g.columns();
-    grid.rows = g.rows();
-    grid.origin_x = g.origin_x();
-    grid.origin_y = g.origin_y();
-    grid.step_x = g.step_x();
-    grid.step_y = g.step_y();
-    grid.cell_width = g.cell_width();
-    grid.cell_height = g.cell_height();
-    gst_diver_meta_set_gait_grid(meta, &grid, s.export_grid ? result.score.data() : nullptr);
-  }
-  if (s.export_spectrum && result.best_cell >= 0 && result.spectrum_frequency.size() > 1) {
-    state->spectrum.assign(result.best_spectrum.begin(), result.best_spectrum.end());
-    gst_diver_meta_set_gait_spectrum(meta, result.spectrum_frequency[1], state->spectrum.data(),
-                                     guint(state->spectrum.size()));
-  }
+  divertrack::FillGaitSection(state->tracker, s.export_grid, s.export_spectrum, &state->spectrum,
+                              &state->frame);
+  divertrack::WriteGaitSection(gst_buffer_get_or_add_diver_meta(buf), state->frame);
 }
 
 static GstMessage *gait_message(GstFourierGait *self, GstBuffer *buf, const Settings &s,

@@ -1,3 +1,17 @@
+# The glue the elements share with the fuzz harness (tests/fuzz): the converter between
+# GstDiverMeta and the core's frame type, and the per-frame steps built on it.
+divertrack_glue = static_library('divertrack_glue', 'diverframe.cpp',
+  include_directories : config_inc,
+  dependencies : [gst_dep, gstdivertrack_dep, divertrack_core_dep],
+  gnu_symbol_visibility : 'hidden',
+  pic : true,
+)
+divertrack_glue_dep = declare_dependency(
+  link_with : divertrack_glue,
+  include_directories : include_directories('.'),
+  dependencies : [gst_dep, gstdivertrack_dep, divertrack_core_dep],
+)
+
 # The divertrack plugin: one .cpp/.h pair per element; thin wrappers over src/.
 plugin_sources = files(
   'colorblob.cpp',
@@ -15,7 +29,7 @@ plugin_sources = files(
 gstdivertrack_plugin = shared_library('gstdivertrack',
   plugin_sources,
   include_directories : config_inc,
-  dependencies : [gst_dep, gst_base_dep, gst_video_dep, gstdivertrack_dep, divertrack_core_dep],
+  dependencies : [gst_dep, gst_base_dep, gst_video_dep, divertrack_glue_dep],
   gnu_symbol_visibility : 'hidden',
   install : true,
   install_dir : plugins_install_dir,

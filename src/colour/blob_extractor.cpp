@@ -91,10 +91,10 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const B
     const int bx = roi.x + st[cv::CC_STAT_LEFT], by = roi.y + st[cv::CC_STAT_TOP];
     const int bw = st[cv::CC_STAT_WIDTH], bh = st[cv::CC_STAT_HEIGHT];
     Blob blob;
-    blob.x = 2 * bx;
-    blob.y = 2 * by;
-    blob.width = std::min(2 * (bx + bw), src.width) - blob.x;
-    blob.height = std::min(2 * (by + bh), src.height) - blob.y;
+    blob.box.x = 2 * bx;
+    blob.box.y = 2 * by;
+    blob.box.width = std::min(2 * (bx + bw), src.width) - blob.box.x;
+    blob.box.height = std::min(2 * (by + bh), src.height) - blob.box.y;
     // Block (bx, by) covers pixels 2bx and 2bx + 1: its centre is at 2bx + 0.5.
     blob.cx = 2.0 * (roi.x + centroids_.ptr<double>(i)[0]) + 0.5;
     blob.cy = 2.0 * (roi.y + centroids_.ptr<double>(i)[1]) + 0.5;

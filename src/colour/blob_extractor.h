@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/box.h"
 #include "common/color_source.h"
 
 namespace divertrack {
@@ -22,7 +23,7 @@ struct BlobParams {
 
 // In frame pixels (the mask's 2x2 blocks mapped back onto the frame).
 struct Blob {
-  int x = 0, y = 0, width = 0, height = 0;
+  Box box;
   double cx = 0.0, cy = 0.0;  // centroid
   int area = 0;               // pixels (4 per mask block)
   double fill = 0.0;

@@ -1,6 +1,8 @@
-# common/: the box, frame views over planes and strides, pixel loops, frame-rate estimation.
+# common/: the box, the frame type (what a GstDiverMeta says), frame views over planes and
+# strides, pixel loops, frame-rate estimation.
 divertrack_common_sources = files(
   'color_source.cpp',
+  'diver_frame.cpp',
   'frame_rate_estimator.cpp',
   'luma_source.cpp',
 )

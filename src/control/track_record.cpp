@@ -66,7 +66,7 @@ void TrackRecordWriter::Bool(bool v) {
   line_ += v ? "true" : "false";
 }
 
-void TrackRecordWriter::Box(const RecordBox &b) {
+void TrackRecordWriter::BoxFields(const Box &b) {
   Key("x");
   Int(b.x);
   line_ += ", ";
@@ -74,10 +74,10 @@ void TrackRecordWriter::Box(const RecordBox &b) {
   Int(b.y);
   line_ += ", ";
   Key("w");
-  Int(b.w);
+  Int(b.width);
   line_ += ", ";
   Key("h");
-  Int(b.h);
+  Int(b.height);
 }
 
 const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
@@ -99,14 +99,15 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
   Int(r.height);
   line_ += ", ";
 
+  const DiverFrame &a = r.analysis;
   Key("diver");
-  if (r.has_diver) {
-    const RecordDiver &d = r.diver;
+  if (r.has_diver()) {
+    const TrackOutput &d = a.track;
     line_ += '{';
     Key("state");
-    String(d.state);
+    String(TrackStateName(d.state));
     line_ += ", ";
-    Box(d.box);
+    BoxFields(d.box);
     line_ += ", ";
     Key("cx");
     Double(d.cx);
@@ -118,7 +119,7 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
     Double(d.confidence);
     line_ += ", ";
     Key("source");
-    String(d.source);
+    String(TrackSourceName(d.source));
     line_ += ", ";
     Key("id");
     Uint(d.id);
@@ -130,30 +131,33 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
 
   Key("gait");
   line_ += '[';
-  for (size_t i = 0; i < r.gait.size(); ++i) {
-    const RecordGait &g = r.gait[i];
+  for (size_t i = 0; i < a.gait.size(); ++i) {
+    const GaitCandidate &g = a.gait[i];
     if (i)
       line_ += ", ";
     line_ += '{';
-    Box(g.box);
+    BoxFields(g.box);
     line_ += ", ";
     Key("score");
     Double(g.score);
     line_ += ", ";
     Key("frequency");
     Double(g.frequency);
+    line_ += ", ";
+    Key("kind");
+    String(GaitKindName(g.kind));
     line_ += '}';
   }
   line_ += "], ";
 
   Key("blobs");
   line_ += '[';
-  for (size_t i = 0; i < r.blobs.size(); ++i) {
-    const RecordBlob &b = r.blobs[i];
+  for (size_t i = 0; i < a.blobs.size(); ++i) {
+    const FrameBlob &b = a.blobs[i];
     if (i)
       line_ += ", ";
     line_ += '{';
-    Box(b.box);
+    BoxFields(b.box);
     line_ += ", ";
     Key("area");
     Uint(b.area);
@@ -177,27 +181,27 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
   line_ += "}, ";
 
   Key("state");
-  String(r.state);
+  String(r.state());
   line_ += ", ";
   Key("failsafe");
   String(r.failsafe);
   line_ += ", ";
   Key("truth");
-  if (r.has_truth) {
+  if (a.has_truth) {
     line_ += "{";
     Key("visible");
-    Bool(r.truth.visible);
+    Bool(a.truth.visible);
     line_ += ", ";
     Key("kicking");
-    Bool(r.truth.kicking);
+    Bool(a.truth.kicking);
     line_ += ", ";
     Key("diver");
     line_ += "{";
-    Box(r.truth.diver);
+    BoxFields(a.truth.diver);
     line_ += "}, ";
     Key("fins");
     line_ += "{";
-    Box(r.truth.fins);
+    BoxFields(a.truth.fins);
     line_ += "}}";
   } else {
     line_ += "null";

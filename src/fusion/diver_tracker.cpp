@@ -150,7 +150,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
     const Box extent = fins.Grown(0.25);
     measurements_.push_back({wx / wsum, wy / wsum, double(extent.width), double(extent.height),
                              std::min(1.0, best_support * (0.5 + 0.5 * quality)),
-                             EvidenceSource::kFused, true});
+                             TrackSource::kFused, true});
   }
 
   // Gait alone: only where no colour tracker ran (or in gait-only mode). Where colour was
@@ -169,7 +169,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
         continue;  // colour sees something there: it has to agree
       measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
                                double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
-                               EvidenceSource::kGait, true, fusing ? kCrossingStartTime : 0.0});
+                               TrackSource::kGait, true, fusing ? kCrossingStartTime : 0.0});
     }
   }
   if (use_color) {
@@ -181,8 +181,8 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       const BlobEvidence &blob = f.blobs[b];
       const Box grown = blob.box.Grown(0.5);
       measurements_.push_back({blob.cx, blob.cy, double(grown.width), double(grown.height),
-                               (alone ? 1.0 : kColorOnlyWeight) * quality_[b],
-                               EvidenceSource::kColor, alone});
+                               (alone ? 1.0 : kColorOnlyWeight) * quality_[b], TrackSource::kColor,
+                               alone});
     }
   }
 }
@@ -235,7 +235,7 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     const Measurement *best = nullptr;
     for (const Measurement &m : measurements_)
       if (m.can_start &&
-          (m.source != EvidenceSource::kFused || m.strength >= kMinFusedStartStrength) &&
+          (m.source != TrackSource::kFused || m.strength >= kMinFusedStartStrength) &&
           (!best || m.strength > best->strength))
         best = &m;
     if (best && Nominate(tentative_, *best, f.time, reach, p.confirm_hits)) {
@@ -263,7 +263,7 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     if (d2 > gate2)
       continue;
     const int rank =
-        m.source == EvidenceSource::kFused ? 2 : (m.source == EvidenceSource::kColor ? 1 : 0);
+        m.source == TrackSource::kFused ? 2 : (m.source == TrackSource::kColor ? 1 : 0);
     const double value = m.strength * std::exp(-0.5 * d2 / gate2);
     if (rank > hit_rank || (rank == hit_rank && value > hit_value)) {
       hit = &m;

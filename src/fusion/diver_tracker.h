@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/box.h"
+#include "common/diver_frame.h"
 #include "fusion/blob_dynamics.h"
 #include "fusion/evidence.h"
 #include "fusion/track_filter.h"
@@ -15,8 +16,6 @@
 namespace divertrack {
 
 enum class FusionMode { kFused, kGaitOnly, kColorOnly };
-enum class TrackState { kSearching, kTracking, kCoasting, kLost };
-enum class EvidenceSource { kFused, kGait, kColor };
 
 struct DiverTrackerParams {
   FusionMode mode = FusionMode::kFused;
@@ -25,18 +24,6 @@ struct DiverTrackerParams {
   double gait_memory = 1.0;       // seconds a gait detection keeps weighting the blobs
   int confirm_hits = 3;           // consistent detections that start a track
   double min_blob_area = 0.0005;  // fraction of the frame: blobs below weigh nothing
-};
-
-struct TrackOutput {
-  TrackState state = TrackState::kSearching;
-  Box box;
-  double cx = 0.0, cy = 0.0;  // pixels
-  double vx = 0.0, vy = 0.0;  // pixels per second
-  double confidence = 0.0;    // 0..1, see diverfuse's documentation
-  EvidenceSource source = EvidenceSource::kFused;
-  unsigned id = 0;  // new for every confirmed track, 0 before the first
-  // A position worth acting on: tracking, or coasting on a recent one.
-  bool valid() const { return state == TrackState::kTracking || state == TrackState::kCoasting; }
 };
 
 class DiverTracker {
@@ -50,7 +37,7 @@ class DiverTracker {
   struct Measurement {
     double cx, cy, w, h;
     double strength;  // 0..1: how much this measurement says "diver here"
-    EvidenceSource source;
+    TrackSource source;
     bool can_start;         // may start a track (in fused mode one cue alone does not, but for a
                             // crossing swimmer where colour sees nothing)
     double min_span = 0.0;  // seconds it must have been seen for before it starts one
@@ -63,7 +50,7 @@ class DiverTracker {
     bool active = false;
     double cx = 0, cy = 0, w = 0, h = 0, first_time = 0, last_time = 0, strength = 0;
     int hits = 0;
-    EvidenceSource source = EvidenceSource::kFused;
+    TrackSource source = TrackSource::kFused;
   };
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/diver_frame.h"
 #include "gait/cell_grid.h"
 #include "gait/common_mode.h"
 #include "gait/sinusoid_fit.h"
@@ -32,14 +33,6 @@ struct GaitSelection {
   int max_candidates = 5;
   double min_amplitude = 0.25;  // grey levels: an oscillation this large gets half the presence
   int interval = 1;             // analyse every Nth frame once the window is full
-};
-
-struct GaitCandidate {
-  int column = 0, row = 0;  // the grid cell at the peak
-  CellBox box;              // a cell-sized box centred on the energy-weighted peak position
-  double score = 0.0;       // 0..1
-  double frequency = 0.0;   // dominant frequency in the band, Hz, from a least-squares fit
-  double energy = 0.0;      // band power, grey levels squared (A^2/2 for a sinusoid of amplitude A)
 };
 
 struct GaitResult {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 namespace divertrack {
 
@@ -50,26 +49,26 @@ void Label(Canvas &c, const Style &st, double x, double y, const char *text, Rgb
   c.Text(x, top + extent.height - extent.height / 5, text, color, st.text_scale, st.text_line);
 }
 
-void PaintHeatmap(Canvas &c, const OverlayScene &s) {
-  if (!s.grid_scores || s.grid_columns <= 0)
+void PaintHeatmap(Canvas &c, const DiverFrame &s) {
+  const GaitGrid &g = s.grid;
+  if (!s.grid_scores || g.columns <= 0)
     return;
   // Each cell blended with its score's colour; overlapping cells add up visually.
-  for (int r = 0; r < s.grid_rows; ++r)
-    for (int col = 0; col < s.grid_columns; ++col) {
-      const double score = s.grid_scores[r * s.grid_columns + col];
+  for (int r = 0; r < g.rows; ++r)
+    for (int col = 0; col < g.columns; ++col) {
+      const double score = s.grid_scores[r * g.columns + col];
       if (score < 0.02)
         continue;
       // Paint the cell's central step-sized tile so the heat map tiles the lattice.
-      const double cx = s.grid_origin_x + col * s.grid_step_x + 0.5 * s.grid_cell_width;
-      const double cy = s.grid_origin_y + r * s.grid_step_y + 0.5 * s.grid_cell_height;
-      const Box tile{int(std::lround(cx - 0.5 * s.grid_step_x)),
-                     int(std::lround(cy - 0.5 * s.grid_step_y)), int(std::lround(s.grid_step_x)),
-                     int(std::lround(s.grid_step_y))};
+      const double cx = g.origin_x + col * g.step_x + 0.5 * g.cell_width;
+      const double cy = g.origin_y + r * g.step_y + 0.5 * g.cell_height;
+      const Box tile{int(std::lround(cx - 0.5 * g.step_x)), int(std::lround(cy - 0.5 * g.step_y)),
+                     int(std::lround(g.step_x)), int(std::lround(g.step_y))};
       c.Fill(tile, Heat(score), 0.15 + 0.35 * std::min(1.0, score));
     }
 }
 
-void PaintSpectrum(Canvas &c, const OverlayScene &s, const Style &st) {
+void PaintSpectrum(Canvas &c, const DiverFrame &s, const Style &st) {
   if (!s.spectrum || s.spectrum_bins < 3 || s.spectrum_bin_hz <= 0)
     return;
   // Bottom-right panel, a quarter of the frame wide.
@@ -102,40 +101,25 @@ void PaintSpectrum(Canvas &c, const OverlayScene &s, const Style &st) {
 
 }  // namespace
 
-void OverlayScene::Clear() {
-  // Keep the vectors' storage: the overlay refills them every frame.
-  gait.clear();
-  blobs.clear();
-  blob_centroids.clear();
-  track = Track();
-  grid_columns = grid_rows = 0;
-  grid_scores = nullptr;
-  spectrum = nullptr;
-  spectrum_bins = 0;
-  mask = nullptr;
-  truth_present = false;
-}
-
-void PaintOverlay(Canvas &c, const OverlayScene &s, const OverlayLayers &layers, int line_width) {
+void PaintOverlay(Canvas &c, const DiverFrame &s, const OverlayLayers &layers, int line_width) {
   const Style st = StyleFor(c, line_width);
   char text[96];
   if (layers.heatmap)
     PaintHeatmap(c, s);
   if (layers.mask && s.mask)
     c.FillMask(s.mask, s.mask_width, s.mask_height, s.mask_stride, kMaskColor, 0.45);
-  if (layers.truth && s.truth_present && s.truth_visible) {
-    c.Rectangle(s.truth_diver, kTruthColor, std::max(1, st.line / 2));
-    c.Rectangle(s.truth_fins, kTruthColor, std::max(1, st.line / 2));
+  const FrameTruth &truth = s.truth;
+  if (layers.truth && s.has_truth && truth.visible) {
+    c.Rectangle(truth.diver, kTruthColor, std::max(1, st.line / 2));
+    c.Rectangle(truth.fins, kTruthColor, std::max(1, st.line / 2));
     if (layers.labels)
-      Label(c, st, s.truth_diver.x, s.truth_diver.y + s.truth_diver.height + 22 * st.text_scale,
-            s.truth_kicking ? "truth: kicking" : "truth: gliding", kTruthColor);
+      Label(c, st, truth.diver.x, truth.diver.y + truth.diver.height + 22 * st.text_scale,
+            truth.kicking ? "truth: kicking" : "truth: gliding", kTruthColor);
   }
   if (layers.blobs) {
-    for (size_t i = 0; i < s.blobs.size(); ++i) {
-      c.Rectangle(s.blobs[i], kBlobColor, std::max(1, st.line / 2));
-      if (i < s.blob_centroids.size())
-        c.Circle(s.blob_centroids[i].first, s.blob_centroids[i].second, st.line + 1, kBlobColor,
-                 -1);
+    for (const FrameBlob &b : s.blobs) {
+      c.Rectangle(b.box, kBlobColor, std::max(1, st.line / 2));
+      c.Circle(b.cx, b.cy, st.line + 1, kBlobColor, -1);
     }
   }
   if (layers.gait) {
@@ -148,21 +132,20 @@ void PaintOverlay(Canvas &c, const OverlayScene &s, const OverlayLayers &layers,
       }
     }
   }
-  if (layers.track && s.track.present &&
-      (!std::strcmp(s.track.state, "tracking") || !std::strcmp(s.track.state, "coasting"))) {
-    const bool coasting = !std::strcmp(s.track.state, "coasting");
-    const Rgb color = coasting ? kCoastColor : kTrackColor;
-    c.Rectangle(s.track.box, color, st.line);
+  const TrackOutput &track = s.track;
+  if (layers.track && s.has_track && track.valid()) {
+    const Rgb color = track.state == TrackState::kCoasting ? kCoastColor : kTrackColor;
+    c.Rectangle(track.box, color, st.line);
     const double radius = std::max(6.0, 0.02 * std::max(c.width(), c.height()));
-    c.Circle(s.track.cx, s.track.cy, radius, color, -1);
-    c.Circle(s.track.cx, s.track.cy, radius + st.line, kTruthColor, std::max(1, st.line / 2));
+    c.Circle(track.cx, track.cy, radius, color, -1);
+    c.Circle(track.cx, track.cy, radius + st.line, kTruthColor, std::max(1, st.line / 2));
     if (layers.labels) {
-      std::snprintf(text, sizeof text, "#%u %s %.2f (%s)", s.track.id, s.track.state,
-                    s.track.confidence, s.track.source);
-      Label(c, st, s.track.box.x, s.track.box.y - 4, text, color);
+      std::snprintf(text, sizeof text, "#%u %s %.2f (%s)", track.id, TrackStateName(track.state),
+                    track.confidence, TrackSourceName(track.source));
+      Label(c, st, track.box.x, track.box.y - 4, text, color);
     }
-  } else if (layers.track && layers.labels && s.track.present) {
-    Label(c, st, 8, 8 + 22 * st.text_scale, s.track.state, kCoastColor);
+  } else if (layers.track && layers.labels && s.has_track) {
+    Label(c, st, 8, 8 + 22 * st.text_scale, TrackStateName(track.state), kCoastColor);
   }
   if (layers.spectrum)
     PaintSpectrum(c, s, st);

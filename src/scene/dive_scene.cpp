@@ -11,8 +11,8 @@ namespace {
 constexpr double kHalfFov = 35.0 * M_PI / 180.0;  // 70 degrees across, a typical dive housing
 constexpr int kMinSize = 16;
 
-SceneBox ClipBox(const cv::Rect2f &r, int w, int h) {
-  SceneBox b;
+Box ClipBox(const cv::Rect2f &r, int w, int h) {
+  Box b;
   if (r.width <= 0 && r.height <= 0)
     return b;
   const int x0 = std::max(0, int(std::floor(r.x))), y0 = std::max(0, int(std::floor(r.y)));
@@ -204,8 +204,8 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   for (const cv::Rect2f &g : group_bounds_) {
     if (g.width <= 0 || g.height <= 0)
       continue;
-    const SceneBox b = ClipBox(
-        cv::Rect2f(g.x - pad, g.y - pad, g.width + 2 * pad, g.height + 2 * pad), width_, height_);
+    const Box b = ClipBox(cv::Rect2f(g.x - pad, g.y - pad, g.width + 2 * pad, g.height + 2 * pad),
+                          width_, height_);
     if (b.width < 3 || b.height < 3)
       continue;
     cv::Mat roi = canvas_(cv::Rect(b.x, b.y, b.width, b.height));

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/box.h"
 #include "scene/distractors.h"
 #include "scene/diver_model.h"
 #include "scene/pixel_output.h"
@@ -21,17 +22,12 @@
 
 namespace divertrack {
 
-struct SceneBox {
-  int x = 0, y = 0, width = 0, height = 0;
-  bool empty() const { return width <= 0 || height <= 0; }
-};
-
 // Ground truth of one frame, in pixels of the frame.
 struct SceneTruth {
   bool visible = false;   // some part of the diver is inside the frame
   bool kicking = false;   // the fins oscillate in this frame (and some fin is in the frame)
-  SceneBox diver;         // the visible diver, fins included, clipped to the frame
-  SceneBox fins;          // union of both fins, clipped (empty when no fin is in the frame)
+  Box diver;              // the visible diver, fins included, clipped to the frame
+  Box fins;               // union of both fins, clipped (empty when no fin is in the frame)
   double distance = 0.0;  // m, camera to the diver's hips
 };
 

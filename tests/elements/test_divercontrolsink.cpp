@@ -72,9 +72,7 @@ void AddEvidence(GstBuffer *buf) {
 }
 
 void AddTrack(GstBuffer *buf, GstDiverTrackState state, double cx = 500, double cy = 150) {
-  GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
-  if (!meta)
-    meta = gst_buffer_add_diver_meta(buf);
+  GstDiverMeta *meta = gst_buffer_get_or_add_diver_meta(buf);
   GstDiverTrack t = {};
   t.state = state;
   t.box = {int(cx) - 45, int(cy) - 35, 90, 70};

@@ -217,9 +217,10 @@ GST_START_TEST(test_properties_round_trip) {
 }
 GST_END_TEST;
 
-// A frame where colour ran and saw nothing, and the gait section holds one candidate of
-// the given size at a position moving 50 px/s, with the cell lattice's geometry.
-static GstBuffer *LoneGaitBuffer(int frame, int w, int h) {
+// A frame where colour ran and saw nothing, and the gait section holds one silhouette-shaped
+// candidate of the given kind at a position moving 50 px/s, with the cell lattice's geometry.
+static GstBuffer *LoneGaitBuffer(int frame, GstDiverGaitKind kind) {
+  const int w = 260, h = 60;
   GstDiverMeta *meta;
   GstBuffer *buf = FrameBuffer(frame, &meta);
   gst_diver_meta_begin_gait(meta);
@@ -227,6 +228,7 @@ static GstBuffer *LoneGaitBuffer(int frame, int w, int h) {
   const int cx = 150 + 50 * frame / 30;
   c.box = {cx - w / 2, 200 - h / 2, w, h};
   c.score = 0.9;
+  c.kind = kind;
   gst_diver_meta_add_gait_candidate(meta, &c);
   GstDiverGaitGrid grid = {};
   grid.columns = 7;
@@ -240,15 +242,16 @@ static GstBuffer *LoneGaitBuffer(int frame, int w, int h) {
   return buf;
 }
 
-// Fused: a crossing swimmer's silhouette (not cell-sized) starts a track where colour sees
-// nothing, a cell's kick does not.
+// Fused: a crossing swimmer's silhouette starts a track where colour sees nothing, a cell's
+// kick does not. The kind decides, not the box: both have the same one.
 GST_START_TEST(test_crossing_swimmer_starts_a_fused_track) {
   for (int cell = 0; cell < 2; ++cell) {
     GstHarness *h = Harness();
     gboolean tracked = FALSE;
     guint source = 0;
     for (int i = 0; i < 60; ++i) {
-      gst_harness_push(h, cell ? LoneGaitBuffer(i, 180, 120) : LoneGaitBuffer(i, 260, 60));
+      gst_harness_push(
+          h, LoneGaitBuffer(i, cell ? GST_DIVER_GAIT_KIND_CELL : GST_DIVER_GAIT_KIND_CROSSING));
       GstBuffer *out = gst_harness_pull(h);
       const GstDiverTrack *track = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
       fail_unless(track != NULL);

@@ -474,7 +474,7 @@ GST_START_TEST(test_grid_export) {
 GST_END_TEST;
 
 // A diver crossing side-on (divertestsrc scenario=lateral): the cells miss it, the crossing
-// stage finds it by its outline; with crossing=false no candidate has a silhouette's box.
+// stage finds it by its outline; with crossing=false no candidate is of the crossing kind.
 constexpr int kLateralWidth = 360, kLateralHeight = 240, kLateralFrames = 180;
 
 struct CrossingCount {
@@ -490,8 +490,8 @@ static void count_crossings(GstElement *, GstBuffer *buf, GstPad *, gpointer dat
   const GstDiverTruth *truth = gst_diver_meta_get_truth(meta);
   for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
     const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
-    if (g->box.w == kLateralWidth / 4 && g->box.h == kLateralHeight / 4)
-      continue;  // a cell (a quarter of the frame)
+    if (g->kind == GST_DIVER_GAIT_KIND_CELL)
+      continue;
     c->crossing++;
     if (truth && truth->visible &&
         Contains(truth->diver, g->box.x + g->box.w / 2, g->box.y + g->box.h / 2))

@@ -19,7 +19,8 @@ static GstDiverGaitCandidate make_candidate(gint x, gint y, gint w, gint h, gdou
 
 static void fill_all_sections(GstDiverMeta *meta) {
   GstDiverGaitCandidate a = make_candidate(270, 180, 180, 120, 0.8);
-  GstDiverGaitCandidate b = make_candidate(0, 0, 180, 120, 0.3);
+  GstDiverGaitCandidate b = make_candidate(0, 0, 260, 60, 0.3);
+  b.kind = GST_DIVER_GAIT_KIND_CROSSING;
   gst_diver_meta_begin_gait(meta);
   fail_unless(gst_diver_meta_add_gait_candidate(meta, &a));
   fail_unless(gst_diver_meta_add_gait_candidate(meta, &b));
@@ -65,7 +66,7 @@ GST_START_TEST(test_accessors) {
   fail_unless(gst_buffer_get_diver_meta(buf) == NULL);
   GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
   fail_unless(meta != NULL);
-  fail_unless(gst_buffer_add_diver_meta(buf) == meta, "one meta per buffer");
+  fail_unless(gst_buffer_get_or_add_diver_meta(buf) == meta, "one meta per buffer");
   fail_if(gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_GAIT));
   fail_unless(gst_diver_meta_get_track(meta) == NULL);
   fill_all_sections(meta);
@@ -103,6 +104,10 @@ GST_START_TEST(test_copy) {
   fail_unless(meta != NULL);
   fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(meta), 2);
   fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 0)->box.x, 270);
+  fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 0)->kind,
+                         GST_DIVER_GAIT_KIND_CELL);
+  fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 1)->kind,
+                         GST_DIVER_GAIT_KIND_CROSSING);
   guint n = 0;
   const gfloat *scores = gst_diver_meta_get_gait_scores(meta, &n);
   fail_unless_equals_int(n, 49);
@@ -149,7 +154,11 @@ GST_START_TEST(test_videoscale_scales_every_box) {
   GstDiverMeta *meta = gst_buffer_get_diver_meta(out);
   fail_unless(meta != NULL, "videoscale dropped GstDiverMeta");
   check_box(&gst_diver_meta_get_gait_candidate(meta, 0)->box, 135, 90, 90, 60);
-  check_box(&gst_diver_meta_get_gait_candidate(meta, 1)->box, 0, 0, 90, 60);
+  check_box(&gst_diver_meta_get_gait_candidate(meta, 1)->box, 0, 0, 130, 30);
+  fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 0)->kind,
+                         GST_DIVER_GAIT_KIND_CELL);
+  fail_unless_equals_int(gst_diver_meta_get_gait_candidate(meta, 1)->kind,
+                         GST_DIVER_GAIT_KIND_CROSSING);
   fail_unless_equals_float(gst_diver_meta_get_gait_candidate(meta, 0)->frequency, 1.4);
   const GstDiverGaitGrid *grid = gst_diver_meta_get_gait_grid(meta);
   fail_unless(grid != NULL);
@@ -216,6 +225,51 @@ GST_START_TEST(test_api_tags) {
                                         g_quark_from_static_string(GST_META_TAG_VIDEO_SIZE_STR)));
   fail_unless(G_TYPE_IS_ENUM(GST_TYPE_DIVER_TRACK_STATE));
   fail_unless(G_TYPE_IS_FLAGS(GST_TYPE_DIVER_META_SECTIONS));
+  fail_unless(G_TYPE_IS_ENUM(GST_TYPE_DIVER_GAIT_KIND));
+  GEnumClass *kinds = G_ENUM_CLASS(g_type_class_ref(GST_TYPE_DIVER_GAIT_KIND));
+  fail_unless_equals_int(g_enum_get_value_by_nick(kinds, "cell")->value, GST_DIVER_GAIT_KIND_CELL);
+  fail_unless_equals_int(g_enum_get_value_by_nick(kinds, "crossing")->value,
+                         GST_DIVER_GAIT_KIND_CROSSING);
+  g_type_class_unref(kinds);
+  fail_unless_equals_string(gst_diver_gait_kind_get_nick(GST_DIVER_GAIT_KIND_CROSSING), "crossing");
+}
+GST_END_TEST;
+
+// No path hands out a writable meta of a buffer that is not writable: adding fails with a
+// critical whether or not the buffer has a meta, and so does adding a second meta.
+GST_START_TEST(test_add_needs_a_writable_buffer) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, 16, NULL);
+  GstBuffer *shared = gst_buffer_ref(buf);
+  fail_if(gst_buffer_is_writable(buf));
+  ASSERT_CRITICAL(fail_unless(gst_buffer_add_diver_meta(buf) == NULL));
+  ASSERT_CRITICAL(fail_unless(gst_buffer_get_or_add_diver_meta(buf) == NULL));
+  fail_unless(gst_buffer_get_diver_meta(buf) == NULL);
+  gst_buffer_unref(shared);
+
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+  fail_unless(meta != NULL);
+  ASSERT_CRITICAL(fail_unless(gst_buffer_add_diver_meta(buf) == NULL, "a second meta"));
+  shared = gst_buffer_ref(buf);
+  ASSERT_CRITICAL(fail_unless(gst_buffer_get_or_add_diver_meta(buf) == NULL,
+                              "a writable meta of a shared buffer"));
+  fail_unless(gst_buffer_get_diver_meta(buf) == meta, "readers still get it");
+  gst_buffer_unref(shared);
+  gst_buffer_unref(buf);
+}
+GST_END_TEST;
+
+// get-or-add finds the meta an upstream element added, with its sections, and adds one to a
+// buffer without.
+GST_START_TEST(test_get_or_add_returns_the_existing_meta) {
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, 16, NULL);
+  GstDiverMeta *added = gst_buffer_get_or_add_diver_meta(buf);
+  fail_unless(added != NULL && gst_buffer_get_diver_meta(buf) == added);
+  fill_all_sections(added);
+  GstDiverMeta *again = gst_buffer_get_or_add_diver_meta(buf);
+  fail_unless(again == added);
+  fail_unless(gst_diver_meta_has_section(again, GST_DIVER_META_SECTION_TRUTH));
+  fail_unless_equals_int(gst_diver_meta_get_n_gait_candidates(again), 2);
+  gst_buffer_unref(buf);
 }
 GST_END_TEST;
 
@@ -288,6 +342,8 @@ static Suite *diver_meta_suite(void) {
   tcase_add_test(tc, test_videoscale_rounds_edges_past_the_frame);
   tcase_add_test(tc, test_videoconvert_keeps_meta);
   tcase_add_test(tc, test_api_tags);
+  tcase_add_test(tc, test_add_needs_a_writable_buffer);
+  tcase_add_test(tc, test_get_or_add_returns_the_existing_meta);
   tcase_add_test(tc, test_blob_mask);
   return s;
 }

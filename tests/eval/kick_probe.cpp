@@ -42,11 +42,11 @@
 
 namespace {
 
+using divertrack::Box;
 using divertrack::DiveScene;
 using divertrack::ImageOut;
 using divertrack::PixelFormat;
 using divertrack::Scenario;
-using divertrack::SceneBox;
 using divertrack::SceneConfig;
 using divertrack::SceneTruth;
 
@@ -74,7 +74,7 @@ struct Options {
   int link = 0;           // 0: one frame's best; K: the best path through each frame's K best
 };
 
-bool Inside(const SceneBox &b, double x, double y) {
+bool Inside(const Box &b, double x, double y) {
   return x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height;
 }
 
@@ -431,8 +431,8 @@ int Run(const Options &o, Scenario scenario) {
                   speeds[best_speed]);
     hits += Inside(truth.diver, cx, cy);
     // Within half a tile of the box: the tile overlaps the diver (a fin tip at the box's edge).
-    const SceneBox near{truth.diver.x - tw * kBlock / 2, truth.diver.y - th * kBlock / 2,
-                        truth.diver.width + tw * kBlock, truth.diver.height + th * kBlock};
+    const Box near{truth.diver.x - tw * kBlock / 2, truth.diver.y - th * kBlock / 2,
+                   truth.diver.width + tw * kBlock, truth.diver.height + th * kBlock};
     near_hits += Inside(near, cx, cy);
     fin_hits += Inside(truth.fins, cx, cy);
     speed_hits += std::isfinite(truth_speed) && std::fabs(speeds[best_speed] - truth_speed) <=

@@ -4,10 +4,16 @@
 // segmenter, calibration and blob extractor, diverfuse's tracker, divercontrolsink's servo
 // controller and diveroverlay's painter, with every setting anywhere in the range its
 // element's property allows (including contradictory ones the elements pass through).
-// The outputs are checked against what the elements and their meta rely on.
+// Between the stages the results travel in a GstDiverMeta through the elements' own glue
+// (plugins/diverframe.h: the section writers, the meta reader, diverfuse's evidence and
+// divercontrolsink's record), as in a pipeline. The outputs are checked against what the
+// elements and their meta rely on.
+#include <gst/gst.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "colour/blob_extractor.h"
@@ -15,6 +21,8 @@
 #include "colour/hsv_calibration.h"
 #include "common/frame_rate_estimator.h"
 #include "control/servo_controller.h"
+#include "control/track_record.h"
+#include "diverframe.h"
 #include "fusion/diver_tracker.h"
 #include "fuzz_check.h"
 #include "fuzz_frame.h"
@@ -197,9 +205,10 @@ void CheckBlobs(const std::vector<Blob> &blobs, int width, int height, const Blo
   FUZZ_CHECK(int(blobs.size()) <= std::max(0, p.max_blobs));
   for (size_t i = 0; i < blobs.size(); ++i) {
     const Blob &b = blobs[i];
-    FUZZ_CHECK(b.width > 0 && b.height > 0 && b.area > 0);
-    FUZZ_CHECK(b.x >= 0 && b.y >= 0 && b.x + b.width <= width && b.y + b.height <= height);
-    FUZZ_CHECK(b.cx >= b.x && b.cx <= b.x + b.width && b.cy >= b.y && b.cy <= b.y + b.height);
+    const Box &r = b.box;
+    FUZZ_CHECK(r.width > 0 && r.height > 0 && b.area > 0);
+    FUZZ_CHECK(r.x >= 0 && r.y >= 0 && r.x + r.width <= width && r.y + r.height <= height);
+    FUZZ_CHECK(b.cx >= r.x && b.cx <= r.x + r.width && b.cy >= r.y && b.cy <= r.y + r.height);
     FUZZ_CHECK(b.fill > 0.0 && b.fill <= 1.0);
     if (i > 0)
       FUZZ_CHECK(blobs[i - 1].area >= b.area);
@@ -214,6 +223,30 @@ void CheckTrack(const TrackOutput &o) {
     FUZZ_CHECK(o.id > 0);
 }
 
+// The meta carried what the analysers found (up to its capacities), kinds included, and the
+// fusion was given all of it.
+void CheckCarried(const DiverFrame &read, const GaitResult *gait, const std::vector<Blob> *blobs,
+                  const FrameEvidence &evidence) {
+  FUZZ_CHECK(read.has_gait == (gait != nullptr) && evidence.gait_analysed == read.has_gait);
+  if (gait) {
+    const size_t n = std::min<size_t>(gait->candidates.size(), GST_DIVER_META_MAX_GAIT_CANDIDATES);
+    FUZZ_CHECK(read.gait.size() == n && size_t(evidence.gait_count) == n);
+    for (size_t i = 0; i < n; ++i) {
+      const GaitCandidate &c = gait->candidates[i];
+      FUZZ_CHECK(read.gait[i].kind == c.kind && read.gait[i].score == c.score);
+      FUZZ_CHECK(evidence.gait[i].crossing == (c.kind == GaitKind::kCrossing));
+    }
+  }
+  FUZZ_CHECK(read.has_blobs == (blobs != nullptr) && evidence.blobs_analysed == read.has_blobs);
+  if (blobs) {
+    const size_t n = std::min<size_t>(blobs->size(), GST_DIVER_META_MAX_BLOBS);
+    FUZZ_CHECK(read.blobs.size() == n && size_t(evidence.blob_count) == n);
+    for (size_t i = 0; i < n; ++i)
+      FUZZ_CHECK(read.blobs[i].box.x == (*blobs)[i].box.x &&
+                 evidence.blobs[i].cx == (*blobs)[i].cx);
+  }
+}
+
 // Commands are whole steps of kCommandStep (1e-4), which binary doubles hold only to ~1e-17.
 void CheckCommand(const ServoCommand &c, const ServoConfig &config) {
   constexpr double kRounding = 1e-12;
@@ -225,6 +258,14 @@ void CheckCommand(const ServoCommand &c, const ServoConfig &config) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  // GStreamer for the meta's types only: no registry, and crashes left to the fuzzer.
+  static const bool gst_ready = [] {
+    g_setenv("GST_REGISTRY_DISABLE", "yes", TRUE);
+    gst_segtrap_set_enabled(FALSE);
+    return gst_init_check(nullptr, nullptr, nullptr);
+  }();
+  FUZZ_CHECK(gst_ready);
+
   FuzzInput in(data, size);
   const Settings s = ReadSettings(in);
   Clock clock(in);
@@ -252,7 +293,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   std::vector<GaitEvidence> gait_evidence;
   std::vector<BlobEvidence> blob_evidence;
   std::vector<float> spectrum;
-  OverlayScene scene;
+  DiverFrame found;  // each analyser's section before it goes into the meta
+  DiverFrame read;   // what the next element reads from the meta
+  TrackRecord record;
+  TrackRecordWriter writer;
   int delta_before = 0;
 
   for (int k = 0; k < frames; ++k) {
@@ -262,19 +306,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const double t = clock.Next(in, k);
     rate.Add(t);
     FUZZ_CHECK(rate.rate() >= 0.0 && std::isfinite(rate.rate()));
+    GstBuffer *buffer = gst_buffer_new();
+    GstDiverMeta *meta = gst_buffer_add_diver_meta(buffer);
+    FUZZ_CHECK(meta);
 
-    // fouriergait
-    gait_evidence.clear();
+    // fouriergait, every export on
     bool analysed = false;
     if (gait_configured && gait.Process(frame.Luma(), t, s.selection)) {
       analysed = true;
       CheckGait(gait.result(), gait.grid(), s.selection);
-      for (const GaitCandidate &c : gait.result().candidates)
-        gait_evidence.push_back({c.box, c.score});
+      FillGaitSection(gait, true, true, &spectrum, &found);
+      WriteGaitSection(meta, found);
     }
 
-    // colorblob
-    blob_evidence.clear();
+    // colorblob, with its mask
     blobs.clear();
     if (frame.has_color()) {
       const ColorSource src = frame.Color();
@@ -293,78 +338,50 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       FUZZ_CHECK(segmenter.mask().rows == BlockRows(h) && segmenter.mask().cols == BlockColumns(w));
       extractor.Extract(segmenter.mask(), src, s.blobs, &blobs);
       CheckBlobs(blobs, w, h, s.blobs);
-      for (const Blob &b : blobs)
-        blob_evidence.push_back({{b.x, b.y, b.width, b.height}, b.cx, b.cy, double(b.area)});
+      FillBlobSection(blobs, &extractor.cleaned(), &found);
+      WriteBlobSection(meta, found);
     }
 
     // diverfuse: the PTS when there is one, else frames at a nominal rate
-    FrameEvidence evidence;
-    evidence.time = std::isfinite(t) ? t : k / 30.0;
-    evidence.width = w;
-    evidence.height = h;
-    evidence.gait_analysed = analysed;
-    evidence.gait = gait_evidence.data();
-    evidence.gait_count = int(gait_evidence.size());
-    evidence.blobs_analysed = frame.has_color();
-    evidence.blobs = blob_evidence.data();
-    evidence.blob_count = int(blob_evidence.size());
+    ReadDiverMeta(meta, &read);
+    const double time = std::isfinite(t) ? t : k / 30.0;
+    const FrameEvidence evidence = GatherEvidence(read, time, w, h, &gait_evidence, &blob_evidence);
+    CheckCarried(read, analysed ? &gait.result() : nullptr, frame.has_color() ? &blobs : nullptr,
+                 evidence);
     const TrackOutput &track = tracker.Update(evidence, s.track);
     CheckTrack(track);
+    WriteTrack(meta, track);
+    // divertestsrc's section, made up: the track's box and the largest blob's
+    FrameTruth truth;
+    truth.visible = true;
+    truth.diver = track.box;
+    truth.fins = blobs.empty() ? Box{} : blobs[0].box;
+    WriteTruth(meta, truth);
 
     // divercontrolsink
-    if (track.valid()) {
+    FillRecord(buffer, uint64_t(k), w, h, &record);
+    FUZZ_CHECK(record.analysis.has_track && record.analysis.track.state == track.state);
+    FUZZ_CHECK(record.has_diver() == track.valid());
+    if (record.has_diver()) {
       const ServoTarget target{
           track.cx, track.cy, double(track.box.width), double(track.box.height), w, h};
-      CheckCommand(servo.Update(target, t, s.servo), s.servo);
+      const ServoCommand command = servo.Update(target, t, s.servo);
+      CheckCommand(command, s.servo);
+      record.command = {command.yaw, command.pitch, command.surge, command.valid};
     } else {
       FUZZ_CHECK(!servo.Neutral().valid);
+      record.command = RecordCommand();
     }
+    const std::string &line = writer.Write(record);
+    FUZZ_CHECK(!line.empty() && line.back() == '\n');
 
     // diveroverlay
-    if (!frame.has_color())
-      continue;
-    scene.Clear();
-    scene.track.present = true;
-    scene.track.box = track.box;
-    scene.track.cx = track.cx;
-    scene.track.cy = track.cy;
-    scene.track.confidence = track.confidence;
-    scene.track.id = track.id;
-    scene.track.state = track.state == TrackState::kCoasting ? "coasting" : "tracking";
-    for (const GaitEvidence &g : gait_evidence)
-      scene.gait.push_back({g.box, g.score, 1.0});
-    for (const Blob &b : blobs) {
-      scene.blobs.push_back({b.x, b.y, b.width, b.height});
-      scene.blob_centroids.emplace_back(b.cx, b.cy);
+    if (frame.has_color()) {
+      ReadDiverMeta(meta, &read);
+      Canvas canvas(frame.Canvas());
+      PaintOverlay(canvas, read, s.layers, s.line_width);
     }
-    if (analysed) {
-      const CellGrid &g = gait.grid();
-      scene.grid_columns = g.columns();
-      scene.grid_rows = g.rows();
-      scene.grid_origin_x = g.origin_x();
-      scene.grid_origin_y = g.origin_y();
-      scene.grid_step_x = g.step_x();
-      scene.grid_step_y = g.step_y();
-      scene.grid_cell_width = g.cell_width();
-      scene.grid_cell_height = g.cell_height();
-      scene.grid_scores = gait.result().score.data();
-      const GaitResult &r = gait.result();
-      spectrum.assign(r.best_spectrum.begin(), r.best_spectrum.end());
-      scene.spectrum = spectrum.data();
-      scene.spectrum_bins = int(spectrum.size());
-      scene.spectrum_bin_hz = r.spectrum_frequency.size() > 1 ? r.spectrum_frequency[1] : 0.0;
-    }
-    scene.mask = segmenter.mask().data;
-    scene.mask_width = segmenter.mask().cols;
-    scene.mask_height = segmenter.mask().rows;
-    scene.mask_stride = long(segmenter.mask().step);
-    scene.truth_present = true;
-    scene.truth_visible = true;
-    scene.truth_diver = track.box;
-    scene.truth_fins =
-        blobs.empty() ? Box{} : Box{blobs[0].x, blobs[0].y, blobs[0].width, blobs[0].height};
-    Canvas canvas(frame.Canvas());
-    PaintOverlay(canvas, scene, s.layers, s.line_width);
+    gst_buffer_unref(buffer);
   }
   return 0;
 }

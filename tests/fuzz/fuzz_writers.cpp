@@ -1,8 +1,9 @@
 // libFuzzer target over divercontrolsink's writers: the JSON-lines record
-// (src/track_record) and the MAVLink v2 framing (src/mavlink_encoder), with any field value
-// (NaN, infinities, extreme integers, strings with quotes and control characters, any list
-// length). Every line must be one strict-JSON object ending in '\n' that reads back to the
-// record; every packet must be well framed, carry the (trimmed) payload and a correct CRC.
+// (src/control/track_record) and the MAVLink v2 framing (src/control/mavlink_encoder), with
+// any field value (NaN, infinities, extreme integers, any enum, a failsafe string with quotes
+// and control characters, any list length). Every line must be one strict-JSON object ending in
+// '\n' that reads back to the record; every packet must be well framed, carry the (trimmed) payload
+// and a correct CRC.
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -21,18 +22,17 @@ using fuzz::FuzzInput;
 using fuzz::JsonValue;
 using Type = JsonValue::Type;
 
-// The writer's strings are enum nicks; any NUL-free string must still come out valid.
+// The failsafe reason is a static string; any NUL-free string must still come out valid.
 const char *PickString(FuzzInput &in, std::vector<std::string> &storage) {
-  static const char *const kNicks[] = {"searching", "tracking", "coasting", "lost", "fused",
-                                       "gait",      "color",    "timeout",  nullptr};
+  static const char *const kNicks[] = {"lost", "timeout", nullptr};
   const uint8_t pick = in.Byte();
   if (pick % 4 != 0)
-    return kNicks[pick % 9];
+    return kNicks[pick % 3];
   storage.push_back(in.String(24));
   return storage.back().c_str();
 }
 
-RecordBox ReadBox(FuzzInput &in) {
+Box ReadBox(FuzzInput &in) {
   return {int(in.U32()), int(in.U32()), int(in.U32()), int(in.U32())};
 }
 
@@ -71,12 +71,12 @@ void ExpectBool(const JsonValue *v, bool expected) {
   FUZZ_CHECK(v && v->type == Type::kBool && v->boolean == expected);
 }
 
-void ExpectBox(const JsonValue *v, const RecordBox &b) {
+void ExpectBox(const JsonValue *v, const Box &b) {
   FUZZ_CHECK(v && v->type == Type::kObject);
   ExpectInt(v->Find("x"), b.x);
   ExpectInt(v->Find("y"), b.y);
-  ExpectInt(v->Find("w"), b.w);
-  ExpectInt(v->Find("h"), b.h);
+  ExpectInt(v->Find("w"), b.width);
+  ExpectInt(v->Find("h"), b.height);
 }
 
 void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
@@ -88,25 +88,34 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
   r.pts = in.U64();
   r.width = int(in.U32());
   r.height = int(in.U32());
-  r.has_diver = in.Bool();
-  r.diver.state = PickString(in, strings);
-  r.diver.box = ReadBox(in);
-  r.diver.cx = in.MostlyIn(-1e4, 1e4);
-  r.diver.cy = in.MostlyIn(-1e4, 1e4);
-  r.diver.confidence = in.MostlyIn(0.0, 1.0);
-  r.diver.source = PickString(in, strings);
-  r.diver.id = in.U32();
-  r.gait.resize(in.Byte() % 12);
-  for (RecordGait &g : r.gait)
-    g = {ReadBox(in), in.MostlyIn(0.0, 1.0), in.MostlyIn(0.0, 100.0)};
-  r.blobs.resize(in.Byte() % 12);
-  for (RecordBlob &b : r.blobs)
-    b = {ReadBox(in), in.U32()};
+  DiverFrame &a = r.analysis;
+  a.has_track = in.Bool();
+  a.track.state = TrackState(in.Byte() % 4);
+  a.track.box = ReadBox(in);
+  a.track.cx = in.MostlyIn(-1e4, 1e4);
+  a.track.cy = in.MostlyIn(-1e4, 1e4);
+  a.track.confidence = in.MostlyIn(0.0, 1.0);
+  a.track.source = TrackSource(in.Byte() % 3);
+  a.track.id = in.U32();
+  a.gait.resize(in.Byte() % 12);
+  for (GaitCandidate &g : a.gait) {
+    g.box = ReadBox(in);
+    g.score = in.MostlyIn(0.0, 1.0);
+    g.frequency = in.MostlyIn(0.0, 100.0);
+    g.kind = in.Bool() ? GaitKind::kCrossing : GaitKind::kCell;
+  }
+  a.blobs.resize(in.Byte() % 12);
+  for (FrameBlob &b : a.blobs) {
+    b.box = ReadBox(in);
+    b.area = in.U32();
+  }
   r.command = {in.MostlyIn(-1, 1), in.MostlyIn(-1, 1), in.MostlyIn(-1, 1), in.Bool()};
-  r.state = PickString(in, strings);
   r.failsafe = PickString(in, strings);
-  r.has_truth = in.Bool();
-  r.truth = {in.Bool(), in.Bool(), ReadBox(in), ReadBox(in)};
+  a.has_truth = in.Bool();
+  a.truth.visible = in.Bool();
+  a.truth.kicking = in.Bool();
+  a.truth.diver = ReadBox(in);
+  a.truth.fins = ReadBox(in);
 
   const std::string &line = writer.Write(r);
   FUZZ_CHECK(!line.empty() && line.back() == '\n');
@@ -130,30 +139,31 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
 
   const JsonValue *diver = v.Find("diver");
   FUZZ_CHECK(diver);
-  if (r.has_diver) {
-    ExpectBox(diver, r.diver.box);
-    ExpectString(diver->Find("state"), r.diver.state);
-    ExpectDouble(diver->Find("cx"), r.diver.cx);
-    ExpectDouble(diver->Find("cy"), r.diver.cy);
-    ExpectDouble(diver->Find("confidence"), r.diver.confidence);
-    ExpectString(diver->Find("source"), r.diver.source);
-    ExpectUint(diver->Find("id"), r.diver.id);
+  if (a.has_track && a.track.valid()) {
+    ExpectBox(diver, a.track.box);
+    ExpectString(diver->Find("state"), TrackStateName(a.track.state));
+    ExpectDouble(diver->Find("cx"), a.track.cx);
+    ExpectDouble(diver->Find("cy"), a.track.cy);
+    ExpectDouble(diver->Find("confidence"), a.track.confidence);
+    ExpectString(diver->Find("source"), TrackSourceName(a.track.source));
+    ExpectUint(diver->Find("id"), a.track.id);
   } else {
     FUZZ_CHECK(diver->type == Type::kNull);
   }
 
   const JsonValue *gait = v.Find("gait");
-  FUZZ_CHECK(gait && gait->type == Type::kArray && gait->items.size() == r.gait.size());
-  for (size_t i = 0; i < r.gait.size(); ++i) {
-    ExpectBox(&gait->items[i], r.gait[i].box);
-    ExpectDouble(gait->items[i].Find("score"), r.gait[i].score);
-    ExpectDouble(gait->items[i].Find("frequency"), r.gait[i].frequency);
+  FUZZ_CHECK(gait && gait->type == Type::kArray && gait->items.size() == a.gait.size());
+  for (size_t i = 0; i < a.gait.size(); ++i) {
+    ExpectBox(&gait->items[i], a.gait[i].box);
+    ExpectDouble(gait->items[i].Find("score"), a.gait[i].score);
+    ExpectDouble(gait->items[i].Find("frequency"), a.gait[i].frequency);
+    ExpectString(gait->items[i].Find("kind"), GaitKindName(a.gait[i].kind));
   }
   const JsonValue *blobs = v.Find("blobs");
-  FUZZ_CHECK(blobs && blobs->type == Type::kArray && blobs->items.size() == r.blobs.size());
-  for (size_t i = 0; i < r.blobs.size(); ++i) {
-    ExpectBox(&blobs->items[i], r.blobs[i].box);
-    ExpectUint(blobs->items[i].Find("area"), r.blobs[i].area);
+  FUZZ_CHECK(blobs && blobs->type == Type::kArray && blobs->items.size() == a.blobs.size());
+  for (size_t i = 0; i < a.blobs.size(); ++i) {
+    ExpectBox(&blobs->items[i], a.blobs[i].box);
+    ExpectUint(blobs->items[i].Find("area"), a.blobs[i].area);
   }
 
   const JsonValue *command = v.Find("command");
@@ -162,16 +172,16 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
   ExpectDouble(command->Find("pitch"), r.command.pitch);
   ExpectDouble(command->Find("surge"), r.command.surge);
   ExpectBool(command->Find("valid"), r.command.valid);
-  ExpectString(v.Find("state"), r.state);
+  ExpectString(v.Find("state"), a.has_track ? TrackStateName(a.track.state) : nullptr);
   ExpectString(v.Find("failsafe"), r.failsafe);
 
   const JsonValue *truth = v.Find("truth");
   FUZZ_CHECK(truth);
-  if (r.has_truth) {
-    ExpectBool(truth->Find("visible"), r.truth.visible);
-    ExpectBool(truth->Find("kicking"), r.truth.kicking);
-    ExpectBox(truth->Find("diver"), r.truth.diver);
-    ExpectBox(truth->Find("fins"), r.truth.fins);
+  if (a.has_truth) {
+    ExpectBool(truth->Find("visible"), a.truth.visible);
+    ExpectBool(truth->Find("kicking"), a.truth.kicking);
+    ExpectBox(truth->Find("diver"), a.truth.diver);
+    ExpectBox(truth->Find("fins"), a.truth.fins);
   } else {
     FUZZ_CHECK(truth->type == Type::kNull);
   }

@@ -1,6 +1,7 @@
 # Fuzz targets (docs/fuzzing.md). Each target's body is also linked with replay_main.cpp into
 # a regular test (suite 'fuzz', any compiler): it replays the committed corpus, crashers
-# found so far included, then a short fixed-seed run of generated and mutated inputs.
+# found so far included, then a short fixed-seed run of generated and mutated inputs. The
+# targets call the elements' own glue (plugins/diverframe.h, the divertrack_glue library).
 # -Dfuzzing=enabled (clang) adds the libFuzzer binaries fuzz_<target>, linked against a copy
 # of libdivertrack built with coverage instrumentation, for long runs.
 fuzz_targets = {
@@ -29,14 +30,14 @@ endif
 
 foreach name, target : fuzz_targets
   replay = executable('fuzz_' + name + '_replay', target[0], 'replay_main.cpp',
-    dependencies : divertrack_core_dep)
+    dependencies : [divertrack_core_dep, divertrack_glue_dep])
   test(name, replay,
     args : ['--name', name, '--iterations', target[1], '--seed', '1', '--max-length', target[2],
             meson.current_source_dir() / 'corpus' / name],
     suite : 'fuzz', timeout : 600, workdir : meson.current_build_dir())
   if fuzzing.enabled()
     executable('fuzz_' + name, target[0],
-      dependencies : fuzz_core_dep,
+      dependencies : [fuzz_core_dep, divertrack_glue_dep],
       cpp_args : ['-fsanitize=fuzzer'],
       link_args : ['-fsanitize=fuzzer'])
   endif

@@ -176,6 +176,7 @@ void CrossingDetector::Detect(const CellGrid &grid, std::vector<GaitCandidate> *
     c.score = score;
     c.frequency = frequency;
     c.energy = explained / window_;
+    c.kind = GaitKind::kCrossing;
     if (!grid.empty()) {
       const double cx = t.box.cx() - grid.origin_x() - 0.5 * grid.cell_width();
       const double cy = t.box.cy() - grid.origin_y() - 0.5 * grid.cell_height();

@@ -27,7 +27,7 @@ bool CoreChain::Gait(const divertrack::LumaSource &luma, double time) {
   findings_.gait.clear();
   if (findings_.gait_analysed)
     for (const divertrack::GaitCandidate &c : gait_.result().candidates)
-      findings_.gait.push_back({c.box, c.score});
+      findings_.gait.push_back({c.box, c.score, c.kind == divertrack::GaitKind::kCrossing});
   return findings_.gait_analysed;
 }
 
@@ -37,7 +37,7 @@ void CoreChain::Color(const divertrack::ColorSource &color) {
   extractor_.Extract(segmenter_.mask(), color, settings_.blobs, &blobs_);
   findings_.blobs.clear();
   for (const divertrack::Blob &b : blobs_)
-    findings_.blobs.push_back({{b.x, b.y, b.width, b.height}, b.cx, b.cy, double(b.area)});
+    findings_.blobs.push_back({b.box, b.cx, b.cy, double(b.area)});
 }
 
 const divertrack::TrackOutput &CoreChain::Fuse(const FrameFindings &f, double time) {

@@ -29,10 +29,10 @@ std::vector<Blob> Find(const WaterScene &s, const HsvBox &box, const BlobParams 
 }
 
 void ExpectBoxNear(const Blob &b, const SceneBox &t, int tol = 3) {
-  EXPECT_NEAR(b.x, t.x, tol);
-  EXPECT_NEAR(b.y, t.y, tol);
-  EXPECT_NEAR(b.x + b.width, t.x + t.w, tol);
-  EXPECT_NEAR(b.y + b.height, t.y + t.h, tol);
+  EXPECT_NEAR(b.box.x, t.x, tol);
+  EXPECT_NEAR(b.box.y, t.y, tol);
+  EXPECT_NEAR(b.box.x + b.box.width, t.x + t.w, tol);
+  EXPECT_NEAR(b.box.y + b.box.height, t.y + t.h, tol);
 }
 
 }  // namespace
@@ -67,10 +67,10 @@ TEST(BlobExtractor, SameBlobsFromEveryFormat) {
     const std::vector<Blob> got = Find(s, PresetBox(ColorPreset::kYellow), {}, fmt);
     ASSERT_EQ(got.size(), ref.size()) << SceneFormatName(fmt);
     for (size_t i = 0; i < ref.size(); ++i) {
-      EXPECT_NEAR(got[i].x, ref[i].x, 2) << SceneFormatName(fmt);
-      EXPECT_NEAR(got[i].y, ref[i].y, 2);
-      EXPECT_NEAR(got[i].width, ref[i].width, 2);
-      EXPECT_NEAR(got[i].height, ref[i].height, 2);
+      EXPECT_NEAR(got[i].box.x, ref[i].box.x, 2) << SceneFormatName(fmt);
+      EXPECT_NEAR(got[i].box.y, ref[i].box.y, 2);
+      EXPECT_NEAR(got[i].box.width, ref[i].box.width, 2);
+      EXPECT_NEAR(got[i].box.height, ref[i].box.height, 2);
       EXPECT_NEAR(got[i].area, ref[i].area, 0.05 * ref[i].area);
       EXPECT_NEAR(got[i].r, ref[i].r, 6);
       EXPECT_NEAR(got[i].g, ref[i].g, 6);
@@ -165,8 +165,8 @@ TEST(BlobExtractor, StridedOddFrame) {
   const std::vector<Blob> blobs = Find(s, PresetBox(ColorPreset::kBlue));
   ASSERT_EQ(blobs.size(), 1u);
   ExpectBoxNear(blobs[0], s.boxes[0]);
-  EXPECT_LE(blobs[0].x + blobs[0].width, 333);
-  EXPECT_LE(blobs[0].y + blobs[0].height, 211);
+  EXPECT_LE(blobs[0].box.x + blobs[0].box.width, 333);
+  EXPECT_LE(blobs[0].box.y + blobs[0].box.height, 211);
 }
 
 TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
@@ -219,7 +219,7 @@ TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
                             2 * st[cv::CC_STAT_WIDTH], 2 * st[cv::CC_STAT_HEIGHT]});
         }
         for (const Blob &b : blobs)
-          got.push_back({b.x, b.y, b.width, b.height});
+          got.push_back({b.box.x, b.box.y, b.box.width, b.box.height});
         std::sort(want.begin(), want.end());
         std::sort(got.begin(), got.end());
         if (want.size() <= size_t(params.max_blobs)) {

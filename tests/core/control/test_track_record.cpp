@@ -1,5 +1,6 @@
-// The JSON-lines record: exact field names and order, nulls, number formatting independent
-// of the locale, and no allocation once the line buffer has grown.
+// The JSON-lines record: exact field names and order (the design's, and each gait entry's
+// kind), nulls, number formatting independent of the locale, and no allocation once the line
+// buffer has grown.
 #include <gtest/gtest.h>
 
 #include <clocale>
@@ -9,8 +10,14 @@
 
 #include "control/track_record.h"
 
+using divertrack::DiverFrame;
+using divertrack::FrameBlob;
+using divertrack::GaitCandidate;
+using divertrack::GaitKind;
 using divertrack::TrackRecord;
 using divertrack::TrackRecordWriter;
+using divertrack::TrackSource;
+using divertrack::TrackState;
 
 namespace {
 
@@ -21,18 +28,27 @@ TrackRecord Example() {
   r.pts = 400000000;
   r.width = 720;
   r.height = 480;
-  r.has_diver = true;
-  r.diver.state = "tracking";
-  r.diver.box = {300, 180, 90, 70};
-  r.diver.cx = 345;
-  r.diver.cy = 215;
-  r.diver.confidence = 0.93;
-  r.diver.source = "fused";
-  r.diver.id = 1;
-  r.gait.push_back({{270, 180, 180, 120}, 0.81, 1.4});
-  r.blobs.push_back({{310, 230, 40, 25}, 610});
+  DiverFrame &a = r.analysis;
+  a.has_track = true;
+  a.track.state = TrackState::kTracking;
+  a.track.box = {300, 180, 90, 70};
+  a.track.cx = 345;
+  a.track.cy = 215;
+  a.track.confidence = 0.93;
+  a.track.source = TrackSource::kFused;
+  a.track.id = 1;
+  a.has_gait = true;
+  GaitCandidate g;
+  g.box = {270, 180, 180, 120};
+  g.score = 0.81;
+  g.frequency = 1.4;
+  a.gait.push_back(g);
+  a.has_blobs = true;
+  FrameBlob b;
+  b.box = {310, 230, 40, 25};
+  b.area = 610;
+  a.blobs.push_back(b);
   r.command = {0.12, -0.05, 0.4, true};
-  r.state = "tracking";
   return r;
 }
 
@@ -41,7 +57,7 @@ const char *kExample =
     "\"diver\": {\"state\": \"tracking\", \"x\": 300, \"y\": 180, \"w\": 90, \"h\": 70, "
     "\"cx\": 345, \"cy\": 215, \"confidence\": 0.93, \"source\": \"fused\", \"id\": 1}, "
     "\"gait\": [{\"x\": 270, \"y\": 180, \"w\": 180, \"h\": 120, \"score\": 0.81, "
-    "\"frequency\": 1.4}], "
+    "\"frequency\": 1.4, \"kind\": \"cell\"}], "
     "\"blobs\": [{\"x\": 310, \"y\": 230, \"w\": 40, \"h\": 25, \"area\": 610}], "
     "\"command\": {\"yaw\": 0.12, \"pitch\": -0.05, \"surge\": 0.4, \"valid\": true}, "
     "\"state\": \"tracking\", \"failsafe\": null, \"truth\": null}\n";
@@ -67,13 +83,33 @@ TEST(TrackRecord, NullsAndEmptyArrays) {
             "\"state\": null, \"failsafe\": \"timeout\", \"truth\": null}\n");
 }
 
+TEST(TrackRecord, StateWithoutADiverWhenTheTrackIsNotValid) {
+  for (TrackState state : {TrackState::kSearching, TrackState::kLost}) {
+    TrackRecord r = Example();
+    r.analysis.track.state = state;
+    TrackRecordWriter w;
+    const std::string &line = w.Write(r);
+    EXPECT_NE(line.find("\"diver\": null"), std::string::npos) << line;
+    EXPECT_NE(line.find(std::string("\"state\": \"") + divertrack::TrackStateName(state) + "\""),
+              std::string::npos)
+        << line;
+  }
+}
+
+TEST(TrackRecord, ACrossingSwimmersKind) {
+  TrackRecord r = Example();
+  r.analysis.gait[0].kind = GaitKind::kCrossing;
+  TrackRecordWriter w;
+  EXPECT_NE(w.Write(r).find("\"frequency\": 1.4, \"kind\": \"crossing\"}"), std::string::npos);
+}
+
 TEST(TrackRecord, TruthWhenTheSourceKnewIt) {
   TrackRecord r = Example();
-  r.has_truth = true;
-  r.truth.visible = true;
-  r.truth.kicking = false;
-  r.truth.diver = {280, 160, 120, 200};
-  r.truth.fins = {290, 300, 100, 60};
+  r.analysis.has_truth = true;
+  r.analysis.truth.visible = true;
+  r.analysis.truth.kicking = false;
+  r.analysis.truth.diver = {280, 160, 120, 200};
+  r.analysis.truth.fins = {290, 300, 100, 60};
   TrackRecordWriter w;
   const std::string &line = w.Write(r);
   EXPECT_NE(line.find("\"truth\": {\"visible\": true, \"kicking\": false, \"diver\": {\"x\": 280, "
@@ -85,8 +121,8 @@ TEST(TrackRecord, TruthWhenTheSourceKnewIt) {
 
 TEST(TrackRecord, NonFiniteNumbersAreNullAndNegativeZeroIsZero) {
   TrackRecord r = Example();
-  r.diver.confidence = std::numeric_limits<double>::quiet_NaN();
-  r.diver.cx = std::numeric_limits<double>::infinity();
+  r.analysis.track.confidence = std::numeric_limits<double>::quiet_NaN();
+  r.analysis.track.cx = std::numeric_limits<double>::infinity();
   r.command.yaw = -0.0;
   TrackRecordWriter w;
   const std::string &line = w.Write(r);
@@ -111,24 +147,24 @@ TEST(TrackRecord, NumbersIgnoreTheLocale) {
 
 TEST(TrackRecord, StringsAreEscaped) {
   TrackRecord r = Example();
-  r.diver.source = "a\"b\\c\n";
+  r.failsafe = "a\"b\\c\n";
   TrackRecordWriter w;
-  EXPECT_NE(w.Write(r).find("\"source\": \"a\\\"b\\\\c\\u000a\""), std::string::npos);
+  EXPECT_NE(w.Write(r).find("\"failsafe\": \"a\\\"b\\\\c\\u000a\""), std::string::npos);
 }
 
 TEST(TrackRecord, NoAllocationOnceWarm) {
   TrackRecord r = Example();
   for (int i = 0; i < 16; ++i)
-    r.gait.push_back(r.gait.front());
+    r.analysis.gait.push_back(r.analysis.gait.front());
   for (int i = 0; i < 32; ++i)
-    r.blobs.push_back(r.blobs.front());
+    r.analysis.blobs.push_back(r.analysis.blobs.front());
   TrackRecordWriter w;
   w.Write(r);
   const char *data = w.line().data();
   const size_t capacity = w.line().capacity();
   for (int i = 0; i < 1000; ++i) {
     r.frame = 1000000000ull + i;
-    r.diver.cx = 123.456789 + i;
+    r.analysis.track.cx = 123.456789 + i;
     w.Write(r);
     ASSERT_EQ(w.line().data(), data);
     ASSERT_EQ(w.line().capacity(), capacity);

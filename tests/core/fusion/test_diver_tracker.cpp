@@ -66,7 +66,7 @@ TEST(DiverTracker, FusedPicksTheDiverWhenTheCuesDisagree) {
     t.Update(s.At(i), p);
   const TrackOutput &o = t.output();
   ASSERT_EQ(o.state, TrackState::kTracking);
-  EXPECT_EQ(o.source, EvidenceSource::kFused);
+  EXPECT_EQ(o.source, TrackSource::kFused);
   EXPECT_NEAR(o.cx, 296, 10);
   EXPECT_NEAR(o.cy, 303, 10);
   EXPECT_GT(o.confidence, 0.5);
@@ -103,7 +103,7 @@ TEST(DiverTracker, ColourHoldsTheTrackWhileTheKickingPauses) {
     ASSERT_EQ(t.output().state, TrackState::kTracking) << "frame " << i;
     EXPECT_NEAR(t.output().cx, 296, 15);
   }
-  EXPECT_EQ(t.output().source, EvidenceSource::kColor);
+  EXPECT_EQ(t.output().source, TrackSource::kColor);
   EXPECT_EQ(t.output().id, 1u);
 }
 
@@ -271,7 +271,7 @@ TEST(DiverTracker, ACrossingSwimmerStartsAFusedTrackWhereColourSeesNothing) {
   EXPECT_LT(started / kFps, 1.5);
   const TrackOutput &o = t.output();
   EXPECT_EQ(o.state, TrackState::kTracking);
-  EXPECT_EQ(o.source, EvidenceSource::kGait);
+  EXPECT_EQ(o.source, TrackSource::kGait);
   EXPECT_NEAR(o.cx, Crossing(89, 0.9).box.cx(), 20);
   EXPECT_NEAR(o.cy, 200, 10);
   EXPECT_GT(o.vx, 25.0);  // it follows the swimmer, not the plant
@@ -317,7 +317,7 @@ TEST(DiverTracker, WhereColourSeesSomethingACrossingMustAgreeWithIt) {
   }
   EXPECT_FALSE(t.output().valid());
   ASSERT_TRUE(u.output().valid());
-  EXPECT_EQ(u.output().source, EvidenceSource::kFused);
+  EXPECT_EQ(u.output().source, TrackSource::kFused);
 }
 
 TEST(DiverTracker, CellsAloneStillDoNotStartAFusedTrack) {

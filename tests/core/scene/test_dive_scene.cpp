@@ -54,7 +54,7 @@ double Dft(const std::vector<double> &x, double rate, double hz) {
   return std::abs(acc) / double(x.size());
 }
 
-bool Inside(const SceneBox &inner, const SceneBox &outer) {
+bool Inside(const Box &inner, const Box &outer) {
   return inner.x >= outer.x && inner.y >= outer.y &&
          inner.x + inner.width <= outer.x + outer.width &&
          inner.y + inner.height <= outer.y + outer.height;
@@ -126,9 +126,9 @@ TEST(DiveScene, FinLumaOscillatesAtKickFrequency) {
   DiveScene scene;
   ASSERT_TRUE(scene.Configure(c, kW, kH, kFpsN, kFpsD));
   // The window: the union of the fins' boxes over a few kicks.
-  SceneBox u = scene.Truth(0).fins;
+  Box u = scene.Truth(0).fins;
   for (int f = 1; f < 60; ++f) {
-    const SceneBox b = scene.Truth(f).fins;
+    const Box b = scene.Truth(f).fins;
     const int x1 = std::max(u.x + u.width, b.x + b.width),
               y1 = std::max(u.y + u.height, b.y + b.height);
     u.x = std::min(u.x, b.x), u.y = std::min(u.y, b.y);
@@ -139,7 +139,7 @@ TEST(DiveScene, FinLumaOscillatesAtKickFrequency) {
   // (as it does in real footage); smaller cells over one fin or one end of the stroke carry
   // it. The best cell must show the kick frequency, well above the rest of the band.
   // Paper-style cells: half the union box in each dimension, overlapping by half (3x3).
-  std::vector<SceneBox> windows;
+  std::vector<Box> windows;
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i)
       windows.push_back({u.x + i * u.width / 4, u.y + j * u.height / 4, u.width / 2, u.height / 2});
@@ -148,7 +148,7 @@ TEST(DiveScene, FinLumaOscillatesAtKickFrequency) {
   for (int f = 0; f < n; ++f) {
     const auto img = RenderI420(scene, f);
     for (size_t w = 0; w < windows.size(); ++w) {
-      const SceneBox &b = windows[w];
+      const Box &b = windows[w];
       double sum = 0;
       for (int y = b.y; y < b.y + b.height; ++y)
         for (int x = b.x; x < b.x + b.width; ++x)
@@ -314,7 +314,7 @@ TEST(DiveScene, Gallery) {
       cv::imwrite(std::string("dive_scene_") + ScenarioName(sc) + ".png", bgr);
       cv::Mat tile;
       cv::resize(bgr, tile, cv::Size(360, 240), 0, 0, cv::INTER_AREA);
-      auto box = [&](const SceneBox &b, cv::Scalar col) {
+      auto box = [&](const Box &b, cv::Scalar col) {
         if (!b.empty())
           cv::rectangle(tile, cv::Rect(b.x / 2, b.y / 2, b.width / 2, b.height / 2), col, 1);
       };

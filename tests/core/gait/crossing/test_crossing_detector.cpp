@@ -157,6 +157,7 @@ TEST(CrossingDetector, FindsASwimmerWhoseOutlineBeats) {
   Swimmer s;
   const std::vector<GaitCandidate> c = Detections(s, 3.5);
   ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, divertrack::GaitKind::kCrossing);
   // |sin(pi f t)| repeats at f: the legs reach out twice per cycle of sin(pi f t).
   EXPECT_NEAR(c[0].frequency, s.beat, 0.1);
   EXPECT_GT(c[0].score, 0.5);
