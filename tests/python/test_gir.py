@@ -70,6 +70,12 @@ class TypelibTest(unittest.TestCase):
         self.assertIsNone(meta.get_gait_candidate(meta.get_n_gait_candidates()))
         self.assertGreater(best.frequency, 0.0)
         self.assertLess(best.frequency, bin_hz * len(amplitudes))
+        # The default scene's diver kicks facing the camera: the cells find it.
+        self.assertEqual(best.kind, GstDivertrack.DiverGaitKind.CELL)
+        self.assertEqual(GstDivertrack.diver_gait_kind_get_nick(best.kind), "cell")
+        self.assertEqual(
+            GstDivertrack.diver_gait_kind_get_nick(GstDivertrack.DiverGaitKind.CROSSING),
+            "crossing")
 
     def test_blob_mask_copy(self):
         mask, width, height = self.metas()[-1].get_blob_mask()
