@@ -35,15 +35,10 @@ void ReadGait(const GstDiverMeta *meta, DiverFrame *f) {
   f->has_gait = true;
   for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
     const GstDiverGaitCandidate *c = gst_diver_meta_get_gait_candidate(meta, i);
-    GaitCandidate g;
-    g.column = int(c->column);
-    g.row = int(c->row);
-    g.box = ToBox(c->box);
-    g.score = c->score;
-    g.frequency = c->frequency;
-    g.energy = c->energy;
-    g.kind = c->kind == GST_DIVER_GAIT_KIND_CROSSING ? GaitKind::kCrossing : GaitKind::kCell;
-    f->gait.push_back(g);
+    const GaitKind kind =
+        c->kind == GST_DIVER_GAIT_KIND_CROSSING ? GaitKind::kCrossing : GaitKind::kCell;
+    f->gait.push_back(
+        {int(c->column), int(c->row), ToBox(c->box), c->score, c->frequency, c->energy, kind});
   }
   if (const GstDiverGaitGrid *g = gst_diver_meta_get_gait_grid(meta)) {
     f->grid = {int(g->columns), int(g->rows), g->origin_x,   g->origin_y,
@@ -83,36 +78,21 @@ void ReadDiverMeta(const GstDiverMeta *meta, DiverFrame *f) {
     ReadBlobs(meta, f);
   if (const GstDiverTrack *t = gst_diver_meta_get_track(meta)) {
     f->has_track = true;
-    f->track.state = ToTrackState(t->state);
-    f->track.box = ToBox(t->box);
-    f->track.cx = t->cx;
-    f->track.cy = t->cy;
-    f->track.vx = t->vx;
-    f->track.vy = t->vy;
-    f->track.confidence = t->confidence;
-    f->track.source = ToTrackSource(t->source);
-    f->track.id = t->id;
+    f->track = {ToTrackState(t->state),   ToBox(t->box), t->cx, t->cy, t->vx, t->vy, t->confidence,
+                ToTrackSource(t->source), t->id};
   }
   if (const GstDiverTruth *t = gst_diver_meta_get_truth(meta)) {
     f->has_truth = true;
-    f->truth.visible = t->visible;
-    f->truth.kicking = t->kicking;
-    f->truth.diver = ToBox(t->diver);
-    f->truth.fins = ToBox(t->fins);
+    f->truth = {bool(t->visible), bool(t->kicking), ToBox(t->diver), ToBox(t->fins)};
   }
 }
 
 void WriteGaitSection(GstDiverMeta *meta, const DiverFrame &f) {
   gst_diver_meta_begin_gait(meta);
   for (const GaitCandidate &c : f.gait) {
-    GstDiverGaitCandidate gc = {};
-    gc.box = ToRectangle(c.box);
-    gc.score = c.score;
-    gc.frequency = c.frequency;
-    gc.energy = c.energy;
-    gc.column = guint(c.column);
-    gc.row = guint(c.row);
-    gc.kind = GstDiverGaitKind(c.kind);
+    const GstDiverGaitCandidate gc = {
+        ToRectangle(c.box),      c.score, c.frequency, c.energy, guint(c.column), guint(c.row),
+        GstDiverGaitKind(c.kind)};
     if (!gst_diver_meta_add_gait_candidate(meta, &gc))
       break;
   }
@@ -127,14 +107,7 @@ void WriteGaitSection(GstDiverMeta *meta, const DiverFrame &f) {
 void WriteBlobSection(GstDiverMeta *meta, const DiverFrame &f) {
   gst_diver_meta_begin_blobs(meta);
   for (const FrameBlob &b : f.blobs) {
-    GstDiverBlob db = {};
-    db.box = ToRectangle(b.box);
-    db.cx = b.cx;
-    db.cy = b.cy;
-    db.area = b.area;
-    db.r = b.r;
-    db.g = b.g;
-    db.b = b.b;
+    const GstDiverBlob db = {ToRectangle(b.box), b.cx, b.cy, b.area, b.r, b.g, b.b};
     if (!gst_diver_meta_add_blob(meta, &db))
       break;
   }
@@ -144,25 +117,21 @@ void WriteBlobSection(GstDiverMeta *meta, const DiverFrame &f) {
 }
 
 void WriteTrack(GstDiverMeta *meta, const TrackOutput &o) {
-  GstDiverTrack t = {};
-  t.state = GstDiverTrackState(o.state);
-  t.box = ToRectangle(o.box);
-  t.cx = o.cx;
-  t.cy = o.cy;
-  t.vx = o.vx;
-  t.vy = o.vy;
-  t.confidence = o.confidence;
-  t.source = GstDiverTrackSource(o.source);
-  t.id = o.id;
+  const GstDiverTrack t = {GstDiverTrackState(o.state),
+                           ToRectangle(o.box),
+                           o.cx,
+                           o.cy,
+                           o.vx,
+                           o.vy,
+                           o.confidence,
+                           GstDiverTrackSource(o.source),
+                           o.id};
   gst_diver_meta_set_track(meta, &t);
 }
 
 void WriteTruth(GstDiverMeta *meta, const FrameTruth &truth) {
-  GstDiverTruth t = {};
-  t.diver = ToRectangle(truth.diver);
-  t.fins = ToRectangle(truth.fins);
-  t.kicking = truth.kicking;
-  t.visible = truth.visible;
+  const GstDiverTruth t = {ToRectangle(truth.diver), ToRectangle(truth.fins), truth.kicking,
+                           truth.visible};
   gst_diver_meta_set_truth(meta, &t);
 }
 
