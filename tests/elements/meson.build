@@ -19,6 +19,13 @@ foreach t : element_tests
   test(t, exe, suite : 'elements', env : env, timeout : 300, depends : gstdivertrack_plugin)
 endforeach
 
+# The plugin's glue library (the meta converter), on its own.
+test_diverframe = executable('test_diverframe', 'test_diverframe.cpp',
+  dependencies : [gst_check_dep, divertrack_glue_dep])
+test('diverframe', test_diverframe, suite : 'elements', env : environment(gst_test_env_vars + {
+  'GST_REGISTRY' : meson.current_build_dir() / 'test_diverframe.registry',
+}), timeout : 60)
+
 # divercontrolsink: the element test parses its JSON lines back with Python's json module; a
 # gst-launch pipeline test checks the same file format; the MAVLink bytes are decoded by an
 # independent implementation (node-mavlink, installed into tests/node by install-deps.sh).
