@@ -20,6 +20,7 @@ if fuzzing.enabled()
   # uninstrumented library (a coverage-instrumented .so would need libFuzzer to load).
   fuzz_core_dep = declare_dependency(
     link_with : static_library('divertrack-fuzz', divertrack_sources,
+      include_directories : divertrack_inc,
       dependencies : [fftw_dep, opencv_dep],
       cpp_args : ['-fsanitize=fuzzer-no-link', '-fsanitize-coverage-ignorelist='
                   + meson.current_source_dir() / 'coverage-ignorelist.txt'],
@@ -37,7 +38,7 @@ foreach name, target : fuzz_targets
     suite : 'fuzz', timeout : 600, workdir : meson.current_build_dir())
   if fuzzing.enabled()
     executable('fuzz_' + name, target[0],
-      dependencies : [fuzz_core_dep, divertrack_glue_dep],
+      dependencies : [fuzz_core_dep, divertrack_glue_without_core_dep],
       cpp_args : ['-fsanitize=fuzzer'],
       link_args : ['-fsanitize=fuzzer'])
   endif
