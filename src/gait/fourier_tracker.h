@@ -63,13 +63,14 @@ class FourierTracker {
                  const GaitParams &params, const CrossingParams &crossing = CrossingParams());
 
   void Reset();
-  // Samples one frame and advances the analysis; true when result() is new for this frame.
+  // Samples one frame and advances the analysis; true when candidates() and cells() are new
+  // for this frame.
   bool Process(const LumaSource &frame, double time_seconds, const GaitSelection &selection);
 
   const CellGrid &grid() const { return grid_; }
-  // The cells' analysis (scores, spectra). Its candidates are the cells' before localisation:
-  // the tracker's are candidates().
-  const GaitResult &result() const { return detector_->result(); }
+  // The cells' analysis: scores, spectra, rate. Its own candidates are the cells' before
+  // localisation and without the crossing swimmers: the tracker's are candidates().
+  const GaitResult &cells() const { return detector_->result(); }
   // The localised cell candidates and the crossing swimmers, best first.
   const std::vector<GaitCandidate> &candidates() const { return candidates_; }
   const GaitDetector *detector() const { return detector_.get(); }

@@ -1,6 +1,7 @@
 # Fuzz targets (docs/fuzzing.md). Each target's body is also linked with replay_main.cpp into
 # a regular test (suite 'fuzz', any compiler): it replays the committed corpus, crashers
-# found so far included, then a short fixed-seed run of generated and mutated inputs.
+# found so far included, then a short fixed-seed run of generated and mutated inputs. The
+# targets call the elements' own glue (plugins/diverframe.h, the divertrack_glue library).
 # -Dfuzzing=enabled (clang) adds the libFuzzer binaries fuzz_<target>, linked against a copy
 # of libdivertrack built with coverage instrumentation, for long runs.
 fuzz_targets = {
@@ -19,6 +20,7 @@ if fuzzing.enabled()
   # uninstrumented library (a coverage-instrumented .so would need libFuzzer to load).
   fuzz_core_dep = declare_dependency(
     link_with : static_library('divertrack-fuzz', divertrack_sources,
+      include_directories : divertrack_inc,
       dependencies : [fftw_dep, opencv_dep],
       cpp_args : ['-fsanitize=fuzzer-no-link', '-fsanitize-coverage-ignorelist='
                   + meson.current_source_dir() / 'coverage-ignorelist.txt'],
@@ -29,14 +31,14 @@ endif
 
 foreach name, target : fuzz_targets
   replay = executable('fuzz_' + name + '_replay', target[0], 'replay_main.cpp',
-    dependencies : divertrack_core_dep)
+    dependencies : [divertrack_core_dep, divertrack_glue_dep])
   test(name, replay,
     args : ['--name', name, '--iterations', target[1], '--seed', '1', '--max-length', target[2],
             meson.current_source_dir() / 'corpus' / name],
     suite : 'fuzz', timeout : 600, workdir : meson.current_build_dir())
   if fuzzing.enabled()
     executable('fuzz_' + name, target[0],
-      dependencies : fuzz_core_dep,
+      dependencies : [fuzz_core_dep, divertrack_glue_without_core_dep],
       cpp_args : ['-fsanitize=fuzzer'],
       link_args : ['-fsanitize=fuzzer'])
   endif

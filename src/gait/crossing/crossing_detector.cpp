@@ -179,6 +179,7 @@ void CrossingDetector::Update() {
     c.score = score;
     c.frequency = frequency;
     c.energy = explained / window_;
+    c.kind = GaitKind::kCrossing;
     swimmers_.push_back(c);
   }
 }
