@@ -14,7 +14,7 @@ ALLOWED = {
     'gait': {'common', 'gait'},
     'colour': {'common', 'colour'},
     'fusion': {'common', 'fusion'},
-    'control': {'common', 'fusion', 'control'},
+    'control': {'common', 'control'},
     'overlay': {'common', 'overlay'},
     'scene': {'common', 'scene'},
 }
