@@ -607,6 +607,7 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_PRESET, GstPluginAPIFlags(0));
   gst_type_mark_as_plugin_api(GST_TYPE_COLOR_BLOB_WHITE_BALANCE, GstPluginAPIFlags(0));
   GST_DEBUG_CATEGORY_INIT(gst_color_blob_debug, "colorblob", 0, "Colour blob tracker");
+  analyser_class->debug_category = gst_color_blob_debug;
 }
 
 static void gst_color_blob_init(GstColorBlob *self) {

@@ -17,6 +17,12 @@ struct GstDiverAnalyserPrivate {
 
 G_DEFINE_ABSTRACT_TYPE_WITH_PRIVATE(GstDiverAnalyser, gst_diver_analyser, GST_TYPE_BASE_TRANSFORM)
 
+// What the base logs goes to the element's own category.
+static GstDebugCategory *category_of(GstDiverAnalyser *self) {
+  GstDebugCategory *cat = GST_DIVER_ANALYSER_GET_CLASS(self)->debug_category;
+  return cat ? cat : gst_diver_analyser_debug;
+}
+
 static GstDiverAnalyserPrivate *private_of(GstDiverAnalyser *self) {
   return static_cast<GstDiverAnalyserPrivate *>(gst_diver_analyser_get_instance_private(self));
 }
@@ -34,7 +40,7 @@ static gboolean gst_diver_analyser_set_caps(GstBaseTransform *trans, GstCaps *in
   GstDiverAnalyserPrivate *priv = private_of(self);
   GstVideoInfo info;
   if (!gst_video_info_from_caps(&info, incaps)) {
-    GST_ERROR_OBJECT(self, "invalid caps %" GST_PTR_FORMAT, incaps);
+    GST_CAT_ERROR_OBJECT(category_of(self), self, "invalid caps %" GST_PTR_FORMAT, incaps);
     return FALSE;
   }
   const GstVideoInfo previous = priv->info;
@@ -44,7 +50,7 @@ static gboolean gst_diver_analyser_set_caps(GstBaseTransform *trans, GstCaps *in
   GstDiverAnalyserClass *klass = GST_DIVER_ANALYSER_GET_CLASS(self);
   if (klass->set_info)
     klass->set_info(self, had_info ? &previous : nullptr, &priv->info);
-  GST_DEBUG_OBJECT(self, "caps %" GST_PTR_FORMAT, incaps);
+  GST_CAT_DEBUG_OBJECT(category_of(self), self, "caps %" GST_PTR_FORMAT, incaps);
   return TRUE;
 }
 
@@ -90,11 +96,11 @@ static void pass_unmappable(GstDiverAnalyser *self, GstBuffer *buf) {
   GstDiverAnalyserPrivate *priv = private_of(self);
   priv->unmappable++;
   const GstVideoInfo &info = priv->info;
-  GST_WARNING_OBJECT(self,
-                     "cannot map %" GST_PTR_FORMAT " as a %dx%d %s frame of %" G_GSIZE_FORMAT
-                     " bytes: passed on unanalysed (%" G_GUINT64_FORMAT " so far)",
-                     buf, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info),
-                     GST_VIDEO_INFO_NAME(&info), GST_VIDEO_INFO_SIZE(&info), priv->unmappable);
+  GST_CAT_WARNING_OBJECT(category_of(self), self,
+                         "cannot map %" GST_PTR_FORMAT " as a %dx%d %s frame of %" G_GSIZE_FORMAT
+                         " bytes: passed on unanalysed (%" G_GUINT64_FORMAT " so far)",
+                         buf, GST_VIDEO_INFO_WIDTH(&info), GST_VIDEO_INFO_HEIGHT(&info),
+                         GST_VIDEO_INFO_NAME(&info), GST_VIDEO_INFO_SIZE(&info), priv->unmappable);
   if (priv->unmappable == 1) {
     GST_ELEMENT_WARNING(
         self, STREAM, FORMAT, ("Cannot read a video frame"),
@@ -124,7 +130,8 @@ static GstFlowReturn gst_diver_analyser_transform_ip(GstBaseTransform *trans, Gs
   }
   if (g_atomic_int_compare_and_exchange(&priv->reset_pending, TRUE, FALSE) ||
       GST_BUFFER_IS_DISCONT(buf)) {
-    GST_DEBUG_OBJECT(self, "reset before %" GST_TIME_FORMAT, GST_TIME_ARGS(GST_BUFFER_PTS(buf)));
+    GST_CAT_DEBUG_OBJECT(category_of(self), self, "reset before %" GST_TIME_FORMAT,
+                         GST_TIME_ARGS(GST_BUFFER_PTS(buf)));
     reset(self);
   }
   const GstFlowReturn ret = GST_DIVER_ANALYSER_GET_CLASS(self)->analyse(self, buf, &frame);

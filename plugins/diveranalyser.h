@@ -27,6 +27,10 @@ struct _GstDiverAnalyserClass {
   // One frame, mapped READ: read `frame`, write only `buffer`'s metadata (the buffer is
   // writable; `frame` holds no reference to it). Required.
   GstFlowReturn (*analyse)(GstDiverAnalyser *self, GstBuffer *buffer, const GstVideoFrame *frame);
+  // The subclass's debug category, so that what the base logs for an element (its caps,
+  // resets, unreadable buffers) shows under that element's name: GST_DEBUG=fouriergait:6.
+  // The base's own ("diveranalyser") when unset.
+  GstDebugCategory *debug_category;
 };
 
 // The video info of the current caps. Valid in set_info (the new one), reset and analyse.

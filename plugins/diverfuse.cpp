@@ -353,6 +353,7 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
 
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_FUSE_MODE, GstPluginAPIFlags(0));
   GST_DEBUG_CATEGORY_INIT(gst_diver_fuse_debug, "diverfuse", 0, "Diver track fusion");
+  analyser_class->debug_category = gst_diver_fuse_debug;
 }
 
 static void gst_diver_fuse_init(GstDiverFuse *self) {

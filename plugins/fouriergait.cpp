@@ -634,6 +634,7 @@ static void gst_fourier_gait_class_init(GstFourierGaitClass *klass) {
   analyser_class->analyse = GST_DEBUG_FUNCPTR(gst_fourier_gait_analyse);
 
   GST_DEBUG_CATEGORY_INIT(gst_fourier_gait_debug, "fouriergait", 0, "Fourier gait tracker");
+  analyser_class->debug_category = gst_fourier_gait_debug;
 }
 
 static void gst_fourier_gait_init(GstFourierGait *self) {

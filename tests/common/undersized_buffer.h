@@ -6,6 +6,7 @@
 #include <gst/check/gstcheck.h>
 #include <gst/check/gstharness.h>
 
+#include <atomic>
 #include <cstring>
 #include <functional>
 
@@ -33,6 +34,23 @@ inline int CountUnmappableWarnings(GstBus *bus) {
   return warnings;
 }
 
+// Counts the debug-log warnings about unreadable buffers in one category (the element's own:
+// GST_DEBUG=fouriergait:2 must show them, not only the base class's category).
+struct CategoryWarnings {
+  const char *category;
+  std::atomic<int> count{0};
+
+  static void Log(GstDebugCategory *cat, GstDebugLevel level, const gchar *, const gchar *, gint,
+                  GObject *, GstDebugMessage *message, gpointer data) {
+    auto *self = static_cast<CategoryWarnings *>(data);
+    const gchar *text = gst_debug_message_get(message);
+    if (level == GST_LEVEL_WARNING &&
+        std::strcmp(gst_debug_category_get_name(cat), self->category) == 0 && text &&
+        std::strstr(text, "passed on unanalysed"))
+      self->count++;
+  }
+};
+
 // Pushes a 1-byte buffer stamped `pts` and checks it comes out as it went in.
 inline void PushUndersizedBuffer(GstHarness *h, GstClockTime pts) {
   const guint8 byte = 0x5a;
@@ -58,6 +76,11 @@ inline void CheckUndersizedBuffersPassUntouched(GstHarness *h,
                                                 int warmup, GstDiverMetaSections section) {
   GstBus *bus = gst_bus_new();
   gst_element_set_bus(h->element, bus);
+  CategoryWarnings logged;
+  logged.category = GST_OBJECT_NAME(gst_element_get_factory(h->element));
+  gst_debug_set_active(TRUE);
+  gst_debug_set_threshold_for_name(logged.category, GST_LEVEL_WARNING);
+  gst_debug_add_log_function(CategoryWarnings::Log, &logged, nullptr);
   auto has_section = [section](GstBuffer *b) {
     GstDiverMeta *meta = gst_buffer_get_diver_meta(b);
     return meta && gst_diver_meta_has_section(meta, section);
@@ -82,6 +105,8 @@ inline void CheckUndersizedBuffersPassUntouched(GstHarness *h,
     gst_buffer_unref(out);
   }
   fail_unless_equals_int(CountUnmappableWarnings(bus), 1);
+  gst_debug_remove_log_function(CategoryWarnings::Log);
+  fail_unless_equals_int(logged.count.load(), 2);  // each bad buffer, with its running count
 
   // A new run (stop, start) counts again from 1, and warns again.
   GstCaps *caps = gst_pad_get_current_caps(h->srcpad);
