@@ -3,15 +3,33 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define DIVERTRACK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DIVERTRACK_ASAN 1
+#endif
+#endif
+#ifdef DIVERTRACK_ASAN
+// The sanitizer runtime's (GCC ships no header for it).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
 #include "gait/fourier_tracker.h"
 
 using namespace divertrack;
 
 namespace {
 
+// The heap in use: glibc's count, or ASan's when its allocator replaces glibc's (mallinfo2
+// then reports nothing).
 size_t BytesInUse() {
+#ifdef DIVERTRACK_ASAN
+  return __sanitizer_get_current_allocated_bytes();
+#else
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
+#endif
 }
 
 }  // namespace
