@@ -34,6 +34,10 @@ constexpr double kConfidenceTime = 0.5;
 // of the frame diagonal, to keep counting.
 constexpr double kTentativeTimeout = 0.6;
 constexpr double kTentativeReach = 0.12;
+// A coast stops being an output once the diver's centre is more likely outside the track's
+// box around the prediction than inside it: from then on the robot would more often steer
+// off the diver than onto it.
+constexpr double kMinCoastInBoxProbability = 0.5;
 
 double Diagonal(const FrameEvidence &f) {
   return std::hypot(double(f.width), double(f.height));
@@ -304,6 +308,11 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     have_track_ = false;
     out_.state = TrackState::kLost;
     out_.confidence = 0.0;
+  } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability) {
+    // Not an output any more (lost: the robot holds), but the prediction still gates for
+    // coast-time, so the diver seen again there resumes this track at once.
+    out_.state = TrackState::kLost;
+    out_.confidence = 0.0;
   } else {
     out_.state = TrackState::kCoasting;
     out_.confidence *= std::exp(-std::max(dt, 0.0) / std::max(1e-3, 0.5 * p.coast_time));
@@ -313,7 +322,7 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
 }
 
 void DiverTracker::Publish(const FrameEvidence &f) {
-  if (!have_track_) {
+  if (!out_.valid()) {
     out_.box = Box();
     out_.vx = out_.vy = 0.0;
     return;

@@ -13,6 +13,8 @@ void TrackFilter::Init(double cx, double cy, double w, double h, double frame_di
   x_[0] = cx;
   y_[0] = cy;
   x_[1] = y_[1] = 0.0;
+  measured_x_ = cx;
+  measured_y_ = cy;
   w_ = w;
   h_ = h;
   const double r = MeasurementVariance(w, h);
@@ -74,11 +76,23 @@ void TrackFilter::Update(double cx, double cy, double w, double h, double dt) {
   const double r = MeasurementVariance(w, h);
   UpdateAxis(x_, cx_cov_, cx, r);
   UpdateAxis(y_, cy_cov_, cy, r);
+  measured_x_ = x_[0];
+  measured_y_ = y_[0];
   const double alpha = params_.size_smoothing > 0.0
                            ? 1.0 - std::exp(-std::max(dt, 1e-3) / params_.size_smoothing)
                            : 1.0;
   w_ += alpha * (w - w_);
   h_ += alpha * (h - h_);
+}
+
+double TrackFilter::CentreInBoxProbability() const {
+  // P(|error| < half the box) for a zero-mean Gaussian error, per axis (independent axes).
+  const auto inside = [](double half_size, double variance, double drift) {
+    const double spread = std::sqrt(variance + drift * drift);
+    return spread > 0.0 ? std::erf(half_size / (std::sqrt(2.0) * spread)) : 1.0;
+  };
+  return inside(0.5 * w_, cx_cov_[0], x_[0] - measured_x_) *
+         inside(0.5 * h_, cy_cov_[0], y_[0] - measured_y_);
 }
 
 }  // namespace divertrack

@@ -25,6 +25,11 @@ class TrackFilter {
   double Distance2(double cx, double cy, double w, double h) const;
   // Folds in a measured centre and box (call after Predict for this frame).
   void Update(double cx, double cy, double w, double h, double dt);
+  // Probability that the diver's centre lies inside the box around the estimate. The spread
+  // per axis is the covariance plus the distance predicted since the last measurement: once
+  // evidence stops, the velocity is in doubt by its own size (a diver who stops kicking has
+  // often stopped or turned), so a fast coast loses the diver sooner than a slow one.
+  double CentreInBoxProbability() const;
 
   double cx() const { return x_[0]; }
   double cy() const { return y_[0]; }
@@ -40,6 +45,7 @@ class TrackFilter {
 
   TrackFilterParams params_;
   double x_[2] = {0, 0}, y_[2] = {0, 0};                  // position, velocity per axis
+  double measured_x_ = 0, measured_y_ = 0;                // position after the last measurement
   double cx_cov_[3] = {0, 0, 0}, cy_cov_[3] = {0, 0, 0};  // var(p), cov(p, v), var(v)
   double w_ = 0, h_ = 0;
   double accel_ = 400.0;

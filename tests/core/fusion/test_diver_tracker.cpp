@@ -110,7 +110,7 @@ TEST(DiverTracker, ColourHoldsTheTrackWhileTheKickingPauses) {
 TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
   DiverTracker t;
   DiverTrackerParams p;
-  p.coast_time = 1.0;
+  p.coast_time = 0.1;  // shorter than the box allows a still diver: coast-time bounds it
   Scene s = Disagreeing();
   int i = 0;
   for (; i < 30; ++i)
@@ -124,7 +124,7 @@ TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
     if (t.output().state == TrackState::kCoasting)
       coasting++;
   }
-  EXPECT_NEAR(coasting, 30, 2);  // one second of coasting at 30 fps
+  EXPECT_NEAR(coasting, 3, 1);  // a tenth of a second of coasting at 30 fps
   EXPECT_EQ(t.output().state, TrackState::kLost);
   EXPECT_FALSE(t.output().valid());
   // Back again: re-acquired with a new id.
@@ -132,6 +132,94 @@ TEST(DiverTracker, LeavingTheFrameCoastsThenLoses) {
     t.Update(s.At(i), p);
   EXPECT_EQ(t.output().state, TrackState::kTracking);
   EXPECT_EQ(t.output().id, 2u);
+}
+
+namespace {
+
+// A diver swimming right at `speed` px/s, seen until `last_frame`: the frames the track
+// coasted for after that, and its state once coast-time has passed.
+struct Coast {
+  int frames = 0;
+  TrackState state = TrackState::kSearching;
+};
+Coast SwimThenVanish(double speed, int last_frame) {
+  DiverTracker t;
+  DiverTrackerParams p;  // coast-time 2 s: longer than any coast here
+  Coast c;
+  for (int i = 0; i < last_frame + int(p.coast_time * kFps) + 10; ++i) {
+    const int x = int(std::lround(100 + speed * i / kFps));
+    Scene s;
+    if (i < last_frame) {
+      s.gait = {Gait(x, 290, 0.7)};
+      s.blobs = {Blob(x, 300, 40, 26)};
+      s.fins = {true};
+    }
+    t.Update(s.At(i), p);
+    if (i >= last_frame && t.output().state == TrackState::kCoasting)
+      c.frames++;
+    if (i == last_frame + int(p.coast_time * kFps) + 9)
+      c.state = t.output().state;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(DiverTracker, AFastCoastEndsSoonerThanASlowOne) {
+  // The prediction of a fast diver runs off him sooner once his evidence stops: the coast
+  // stops being an output when the centre is more likely outside the box than in it, not
+  // at coast-time.
+  const Coast slow = SwimThenVanish(30.0, 60);
+  const Coast fast = SwimThenVanish(180.0, 60);
+  EXPECT_EQ(slow.state, TrackState::kLost);
+  EXPECT_EQ(fast.state, TrackState::kLost);
+  EXPECT_GT(fast.frames, 0);
+  EXPECT_LT(fast.frames, slow.frames);
+  EXPECT_LT(slow.frames, int(DiverTrackerParams().coast_time * kFps));
+}
+
+TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
+  // The kick stops for a second: the coast stops being an output well before that (the
+  // robot holds), but the diver seen again where he was resumes the same track at once.
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  Scene empty;
+  for (; i < 60; ++i)
+    t.Update(empty.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kLost);
+  EXPECT_FALSE(t.output().valid());
+  t.Update(s.At(i), p);
+  EXPECT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, AOneFrameGapKeepsCoastingEvenWhenFast) {
+  // Every fourth frame misses the diver: the track coasts through each gap with its id,
+  // rather than flickering to lost and back.
+  for (const double speed : {30.0, 180.0}) {
+    DiverTracker t;
+    DiverTrackerParams p;
+    for (int i = 0; i < 80; ++i) {
+      const int x = int(std::lround(100 + speed * i / kFps));
+      Scene s;
+      const bool gap = i > 20 && i % 4 == 0;
+      if (!gap) {
+        s.gait = {Gait(x, 290, 0.7)};
+        s.blobs = {Blob(x, 300, 40, 26)};
+        s.fins = {true};
+      }
+      t.Update(s.At(i), p);
+      if (i > 20) {
+        ASSERT_EQ(t.output().state, gap ? TrackState::kCoasting : TrackState::kTracking)
+            << "speed " << speed << ", frame " << i;
+        ASSERT_EQ(t.output().id, 1u) << "speed " << speed << ", frame " << i;
+      }
+    }
+  }
 }
 
 TEST(DiverTracker, OneOutlierFrameDoesNotMoveTheTrack) {
