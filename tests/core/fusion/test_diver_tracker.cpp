@@ -138,6 +138,15 @@ namespace {
 
 // A diver swimming right at `speed` px/s, seen until `last_frame`: the frames the track
 // coasted for after that, and its state once coast-time has passed.
+// The diver's fins kicking at (x, 300).
+Scene KickingAt(int x) {
+  Scene s;
+  s.gait = {Gait(x, 290, 0.7)};
+  s.blobs = {Blob(x, 300, 40, 26)};
+  s.fins = {true};
+  return s;
+}
+
 struct Coast {
   int frames = 0;
   TrackState state = TrackState::kSearching;
@@ -148,12 +157,7 @@ Coast SwimThenVanish(double speed, int last_frame) {
   Coast c;
   for (int i = 0; i < last_frame + int(p.coast_time * kFps) + 10; ++i) {
     const int x = int(std::lround(100 + speed * i / kFps));
-    Scene s;
-    if (i < last_frame) {
-      s.gait = {Gait(x, 290, 0.7)};
-      s.blobs = {Blob(x, 300, 40, 26)};
-      s.fins = {true};
-    }
+    Scene s = i < last_frame ? KickingAt(x) : Scene();
     t.Update(s.At(i), p);
     if (i >= last_frame && t.output().state == TrackState::kCoasting)
       c.frames++;
@@ -182,17 +186,15 @@ TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
   // The kick stops for a second: the coast stops being an output well before that (the
   // robot holds), but the diver seen again where he was resumes the same track at once.
   DiverTracker t;
-  DiverTrackerParams p;
-  Scene s = Disagreeing();
-  int i = 0;
-  for (; i < 30; ++i)
-    t.Update(s.At(i), p);
-  Scene empty;
-  for (; i < 60; ++i)
-    t.Update(empty.At(i), p);
-  EXPECT_EQ(t.output().state, TrackState::kLost);
-  EXPECT_FALSE(t.output().valid());
-  t.Update(s.At(i), p);
+  const DiverTrackerParams p;
+  Scene diver = KickingAt(300), nothing;
+  for (int i = 0; i <= 60; ++i) {
+    t.Update((i < 30 || i == 60 ? diver : nothing).At(i), p);
+    if (i == 59) {
+      EXPECT_EQ(t.output().state, TrackState::kLost);
+      EXPECT_FALSE(t.output().valid());
+    }
+  }
   EXPECT_EQ(t.output().state, TrackState::kTracking);
   EXPECT_EQ(t.output().id, 1u);
 }
@@ -205,13 +207,8 @@ TEST(DiverTracker, AOneFrameGapKeepsCoastingEvenWhenFast) {
     DiverTrackerParams p;
     for (int i = 0; i < 80; ++i) {
       const int x = int(std::lround(100 + speed * i / kFps));
-      Scene s;
       const bool gap = i > 20 && i % 4 == 0;
-      if (!gap) {
-        s.gait = {Gait(x, 290, 0.7)};
-        s.blobs = {Blob(x, 300, 40, 26)};
-        s.fins = {true};
-      }
+      Scene s = gap ? Scene() : KickingAt(x);
       t.Update(s.At(i), p);
       if (i > 20) {
         ASSERT_EQ(t.output().state, gap ? TrackState::kCoasting : TrackState::kTracking)
