@@ -142,7 +142,8 @@ GST_END_TEST;
 
 GST_START_TEST(test_lost_after_coast_time_and_flush_resets) {
   GstHarness *h = Harness();
-  g_object_set(h->element, "coast-time", 0.5, NULL);
+  // Shorter than this still diver's box allows a coast: coast-time is what ends it.
+  g_object_set(h->element, "coast-time", 0.1, NULL);
   int i = 0;
   for (; i < 30; ++i)
     gst_buffer_unref(gst_harness_push_and_pull(h, EvidenceBuffer(i)));
@@ -155,7 +156,7 @@ GST_START_TEST(test_lost_after_coast_time_and_flush_resets) {
       coasting++;
     gst_buffer_unref(out);
   }
-  fail_unless(coasting >= 14 && coasting <= 16, "coasted %d frames", coasting);
+  fail_unless(coasting >= 2 && coasting <= 4, "coasted %d frames", coasting);
   fail_unless_equals_int(state, GST_DIVER_TRACK_STATE_LOST);
 
   for (; i < 70; ++i)
