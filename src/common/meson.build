@@ -6,11 +6,4 @@ divertrack_common_sources = files(
   'frame_rate_estimator.cpp',
   'luma_source.cpp',
 )
-divertrack_sources += divertrack_common_sources
-divertrack_common = static_library('divertrack-common', divertrack_common_sources,
-  include_directories : divertrack_inc,
-  dependencies : [],
-  override_options : ['optimization=3'],
-  pic : true,
-)
-divertrack_area_libs = [divertrack_common] + divertrack_area_libs  # dependents link first
+divertrack_areas += [['common', divertrack_common_sources, []]]

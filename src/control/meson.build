@@ -10,11 +10,5 @@ divertrack_control_sources = files(
   'udp_opener.cpp',
   'udp_sender.cpp',
 )
-divertrack_sources += divertrack_control_sources
-divertrack_control = static_library('divertrack-control', divertrack_control_sources,
-  include_directories : divertrack_inc,
-  dependencies : [thread_dep],  # udp_opener's detached lookup thread
-  override_options : ['optimization=3'],
-  pic : true,
-)
-divertrack_area_libs = [divertrack_control] + divertrack_area_libs  # dependents link first
+# thread_dep: udp_opener's detached lookup thread.
+divertrack_areas += [['control', divertrack_control_sources, [thread_dep]]]

@@ -13,11 +13,4 @@ divertrack_gait_sources = files(
   'spectrum_bank.cpp',
 )
 divertrack_gait_sources += divertrack_crossing_sources
-divertrack_sources += divertrack_gait_sources
-divertrack_gait = static_library('divertrack-gait', divertrack_gait_sources,
-  include_directories : divertrack_inc,
-  dependencies : [fftw_dep, opencv_dep],
-  override_options : ['optimization=3'],
-  pic : true,
-)
-divertrack_area_libs = [divertrack_gait] + divertrack_area_libs  # dependents link first
+divertrack_areas += [['gait', divertrack_gait_sources, [fftw_dep, opencv_dep]]]

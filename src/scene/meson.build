@@ -11,11 +11,4 @@ divertrack_scene_sources = files(
   'water_effects.cpp',
   'water_optics.cpp',
 )
-divertrack_sources += divertrack_scene_sources
-divertrack_scene = static_library('divertrack-scene', divertrack_scene_sources,
-  include_directories : divertrack_inc,
-  dependencies : [opencv_dep],
-  override_options : ['optimization=3'],
-  pic : true,
-)
-divertrack_area_libs = [divertrack_scene] + divertrack_area_libs  # dependents link first
+divertrack_areas += [['scene', divertrack_scene_sources, [opencv_dep]]]
