@@ -38,15 +38,30 @@ constexpr double kTentativeReach = 0.12;
 // box around the prediction than inside it: from then on the robot would more often steer
 // off the diver than onto it.
 constexpr double kMinCoastInBoxProbability = 0.5;
+// The reject option: evidence is ambiguous when another measurement of the same kind, beyond
+// one diver's reach (kFinClusterReach), is at least this strong relative to it. The cue
+// then cannot tell which of them is the diver (a reef of fin-coloured coral, a kelp bed
+// swaying in the kick band), and the tracker says `searching` rather than guess.
+constexpr double kAmbiguityRatio = 0.8;
 
 double Diagonal(const FrameEvidence &f) {
   return std::hypot(double(f.width), double(f.height));
 }
 
-// 0..1: how large a blob is, saturating at a few thousandths of the frame.
-double BlobQuality(double area, double frame_area, double min_fraction) {
-  const double a = area / std::max(1.0, frame_area);
+// A fin blade is about 0.6 x 0.2 m, and two fins side by side are no longer than they are
+// wide; seen from any side, foreshortened or cut by the foot pocket, one fin's or a pair's
+// box is at most about 3 times as long as it is wide. A blob this much longer than wide is a
+// kelp stalk, a rope or a sea whip of the fin colour.
+constexpr double kMaxFinElongation = 5.0;
+
+// 0..1: how large a blob is, saturating at a few thousandths of the frame; 0 for a blob no
+// fin could make.
+double BlobQuality(const BlobEvidence &blob, double frame_area, double min_fraction) {
+  const double a = blob.area / std::max(1.0, frame_area);
   if (a < min_fraction)
+    return 0.0;
+  const double w = std::max(1, blob.box.width), h = std::max(1, blob.box.height);
+  if (std::max(w, h) > kMaxFinElongation * std::min(w, h))
     return 0.0;
   return std::min(1.0, std::sqrt(a / (8.0 * min_fraction)));
 }
@@ -109,7 +124,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   if (f.blobs_analysed)
     dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_);
   for (int b = 0; b < blobs; ++b) {
-    quality_[b] = BlobQuality(f.blobs[b].area, frame_area, p.min_blob_area);
+    quality_[b] = BlobQuality(f.blobs[b], frame_area, p.min_blob_area);
     if (!fusing || quality_[b] <= 0.0)
       continue;
     for (const RememberedGait &g : memory_) {
@@ -191,6 +206,15 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   }
 }
 
+bool DiverTracker::Ambiguous(const Measurement &m, const FrameEvidence &f) const {
+  const double reach = kFinClusterReach * Diagonal(f);
+  for (const Measurement &o : measurements_)
+    if (&o != &m && o.source == m.source && o.strength >= kAmbiguityRatio * m.strength &&
+        std::hypot(o.cx - m.cx, o.cy - m.cy) > reach)
+      return true;
+  return false;
+}
+
 bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, double reach,
                             int hits_needed) {
   const bool near = t.active && std::hypot(m.cx - t.cx, m.cy - t.cy) < reach &&
@@ -242,7 +266,8 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
           (m.source != TrackSource::kFused || m.strength >= kMinFusedStartStrength) &&
           (!best || m.strength > best->strength))
         best = &m;
-    if (best && Nominate(tentative_, *best, f.time, reach, p.confirm_hits)) {
+    if (best && !Ambiguous(*best, f) &&
+        Nominate(tentative_, *best, f.time, reach, p.confirm_hits)) {
       StartTrack(tentative_, f);
       tentative_ = Tentative();
     }
@@ -301,7 +326,9 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
       last_primary_time_ = f.time;
       primary_support_ += alpha * (hit->strength - primary_support_);
     }
-    out_.state = TrackState::kTracking;
+    // Ambiguous evidence still moves the track (the gate keeps it on the same object), but
+    // is no output: the robot holds until one object stands out again.
+    out_.state = Ambiguous(*hit, f) ? TrackState::kSearching : TrackState::kTracking;
     out_.source = hit->source;
     out_.confidence += alpha * (hit->strength - out_.confidence);
   } else if (f.time - last_hit_time_ > p.coast_time) {

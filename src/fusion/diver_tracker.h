@@ -58,6 +58,8 @@ class DiverTracker {
   // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
   // sized it) lies in the region.
   bool SeesColour(const FrameEvidence &f, const Box &region) const;
+  // Whether another measurement of m's kind, beyond one diver's reach, is nearly as strong.
+  bool Ambiguous(const Measurement &m, const FrameEvidence &f) const;
   // Feeds the tentative (a not yet confirmed track): true when it is confirmed, after
   // hits_needed hits and the measurement's min_span.
   bool Nominate(Tentative &t, const Measurement &m, double time, double reach, int hits_needed);

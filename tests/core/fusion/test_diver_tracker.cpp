@@ -83,8 +83,8 @@ TEST(DiverTracker, SingleCuesAreFooledWhereFusionIsNot) {
     a.Update(s.At(i), gait_only);
     b.Update(s.At(i), color_only);
   }
-  ASSERT_TRUE(a.output().valid());
-  EXPECT_NEAR(a.output().cx, 600, 10);  // the plant: the stronger periodic signal
+  // Gait alone cannot tell the plant from the kick (scores 0.8 and 0.7): it says searching.
+  EXPECT_FALSE(a.output().valid());
   ASSERT_TRUE(b.output().valid());
   EXPECT_NEAR(b.output().cx, 100, 10);  // the sponge: the largest blob
 }
@@ -97,13 +97,39 @@ TEST(DiverTracker, ColourHoldsTheTrackWhileTheKickingPauses) {
   for (; i < 30; ++i)
     t.Update(s.At(i), p);
   Scene glide = s;
-  glide.gait = {Gait(600, 100, 0.8)};  // only the plant still "kicks"
+  glide.gait = {Gait(600, 100, 0.8)};       // only the plant still "kicks"
+  glide.blobs[0] = Blob(100, 420, 24, 20);  // a sponge clearly smaller than the fins
   for (; i < 90; ++i) {
     t.Update(glide.At(i), p);
     ASSERT_EQ(t.output().state, TrackState::kTracking) << "frame " << i;
     EXPECT_NEAR(t.output().cx, 296, 15);
   }
   EXPECT_EQ(t.output().source, TrackSource::kColor);
+  EXPECT_EQ(t.output().id, 1u);
+}
+
+TEST(DiverTracker, AGlideBesideAnEqualLookalikeIsNoOutputUntilTheKickResumes) {
+  // While the diver glides, colour alone holds the track; beside a sponge as large as the
+  // fins it cannot tell which is the diver, so the track is kept but is no output, and the
+  // same track (id 1) is an output again once the fins kick.
+  DiverTracker t;
+  DiverTrackerParams p;
+  Scene s = Disagreeing();
+  s.blobs[0] = Blob(100, 420, 40, 26);
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(s.At(i), p);
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  Scene glide = s;
+  glide.gait = {Gait(600, 100, 0.8)};
+  for (; i < 60; ++i) {
+    t.Update(glide.At(i), p);
+    ASSERT_FALSE(t.output().valid()) << "frame " << i;
+  }
+  for (; i < 75; ++i)
+    t.Update(s.At(i), p);
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_NEAR(t.output().cx, 296, 15);
   EXPECT_EQ(t.output().id, 1u);
 }
 
@@ -415,4 +441,69 @@ TEST(DiverTracker, CellsAloneStillDoNotStartAFusedTrack) {
   for (int i = 0; i < 150; ++i)
     t.Update(s.At(i), p);
   EXPECT_FALSE(t.output().valid());
+}
+
+TEST(DiverTracker, AStalkOfTheFinColourIsNotAFin) {
+  // A kelp stalk of the fin colour swaying under an in-band kick score: its blob is far
+  // longer than any fin's and its area flickers, yet it is not a diver. The same kick over a
+  // fin-shaped blob is.
+  DiverTrackerParams p;
+  Scene kelp;
+  kelp.gait = {Gait(400, 300, 0.8)};
+  kelp.blobs = {Blob(400, 300, 24, 200)};
+  kelp.fins = {true};
+  DiverTracker t;
+  for (int i = 0; i < 90; ++i)
+    t.Update(kelp.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  Scene fin = kelp;
+  fin.blobs = {Blob(400, 300, 40, 70)};
+  DiverTracker u;
+  for (int i = 0; i < 90; ++i)
+    u.Update(fin.At(i), p);
+  EXPECT_TRUE(u.output().valid());
+}
+
+TEST(DiverTracker, TwoEqualCandidatesAreAmbiguousAndNotAGuess) {
+  // The reject option: two kicking fin pairs of the same strength, far apart, cannot be
+  // told apart, so neither starts a track; when one stands out, it does.
+  DiverTrackerParams p;
+  Scene twins;
+  twins.gait = {Gait(150, 300, 0.8), Gait(570, 300, 0.8)};
+  // Blobs 0 and 2 kick in phase (Scene::At alternates the phase by index); the speck
+  // between them is below the size that counts.
+  twins.blobs = {Blob(150, 300, 40, 26), Blob(360, 100, 4, 4), Blob(570, 300, 40, 26)};
+  twins.fins = {true, false, true};
+  DiverTracker t;
+  for (int i = 0; i < 90; ++i) {
+    t.Update(twins.At(i), p);
+    ASSERT_FALSE(t.output().valid()) << "frame " << i;
+  }
+  Scene one = twins;
+  one.gait = {Gait(150, 300, 0.8), Gait(570, 300, 0.3)};
+  DiverTracker u;
+  for (int i = 0; i < 90; ++i)
+    u.Update(one.At(i), p);
+  ASSERT_TRUE(u.output().valid());
+  EXPECT_NEAR(u.output().cx, 150, 10);
+}
+
+TEST(DiverTracker, ColourAloneAmongLookalikesSaysSearching) {
+  // Colour-only on a reef of equally large fin-coloured blobs: the track it holds is no
+  // output while a lookalike is as strong, and is one again once the lookalike is gone.
+  DiverTrackerParams p;
+  p.mode = FusionMode::kColorOnly;
+  Scene reef;
+  reef.blobs = {Blob(150, 300, 50, 40), Blob(570, 300, 50, 40)};
+  DiverTracker t;
+  for (int i = 0; i < 60; ++i) {
+    t.Update(reef.At(i), p);
+    ASSERT_FALSE(t.output().valid()) << "frame " << i;
+  }
+  Scene alone = reef;
+  alone.blobs = {Blob(150, 300, 50, 40)};
+  for (int i = 60; i < 90; ++i)
+    t.Update(alone.At(i), p);
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_NEAR(t.output().cx, 150, 5);
 }
