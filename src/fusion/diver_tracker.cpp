@@ -66,6 +66,10 @@ double BlobQuality(const BlobEvidence &blob, double frame_area, double min_fract
   return std::min(1.0, std::sqrt(a / (8.0 * min_fraction)));
 }
 
+bool CutByEdge(const Box &b, const FrameEvidence &f) {
+  return b.x <= 0 || b.y <= 0 || b.x + b.width >= f.width || b.y + b.height >= f.height;
+}
+
 }  // namespace
 
 bool DiverTracker::SeesColour(const FrameEvidence &f, const Box &region) const {
@@ -167,9 +171,12 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       fins = fins.Union(blob.box);
     }
     const Box extent = fins.Grown(0.25);
+    // Fins cut by the frame's edge keep a track but do not start one: a blob sliding across
+    // the edge changes its area as a kicking fin does (a coral at the border of a surging
+    // view), so its liveliness says nothing.
     measurements_.push_back({wx / wsum, wy / wsum, double(extent.width), double(extent.height),
                              std::min(1.0, best_support * (0.5 + 0.5 * quality)),
-                             TrackSource::kFused, true});
+                             TrackSource::kFused, !CutByEdge(f.blobs[seed].box, f)});
   }
 
   // Gait alone: only where no colour tracker ran (or in gait-only mode). Where colour was
@@ -239,6 +246,7 @@ bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, dou
 void DiverTracker::StartTrack(const Tentative &t, const FrameEvidence &f) {
   filter_.Init(t.cx, t.cy, t.w, t.h, Diagonal(f), TrackFilterParams());
   have_track_ = true;
+  ambiguous_ = false;
   ever_tracked_ = true;
   last_hit_time_ = f.time;
   last_primary_time_ = f.time;
@@ -328,13 +336,17 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     }
     // Ambiguous evidence still moves the track (the gate keeps it on the same object), but
     // is no output: the robot holds until one object stands out again.
-    out_.state = Ambiguous(*hit, f) ? TrackState::kSearching : TrackState::kTracking;
+    ambiguous_ = Ambiguous(*hit, f);
+    out_.state = ambiguous_ ? TrackState::kSearching : TrackState::kTracking;
     out_.source = hit->source;
     out_.confidence += alpha * (hit->strength - out_.confidence);
   } else if (f.time - last_hit_time_ > p.coast_time) {
     have_track_ = false;
     out_.state = TrackState::kLost;
     out_.confidence = 0.0;
+  } else if (ambiguous_) {
+    // Coasting on from an ambiguous hit predicts a guess: still no output.
+    out_.state = TrackState::kSearching;
   } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability) {
     // Not an output any more (lost: the robot holds), but the prediction still gates for
     // coast-time, so the diver seen again there resumes this track at once.

@@ -76,6 +76,7 @@ class DiverTracker {
   BlobDynamics dynamics_;
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
+  bool ambiguous_ = false;  // the track's last hit was ambiguous: no output until one is not
   double last_time_ = 0.0, last_hit_time_ = 0.0;
   double last_primary_time_ = -1e9;  // last hit by evidence that may start a track
   double primary_support_ = 0.0;     // smoothed strength of those hits

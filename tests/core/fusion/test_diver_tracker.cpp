@@ -507,3 +507,53 @@ TEST(DiverTracker, ColourAloneAmongLookalikesSaysSearching) {
   ASSERT_EQ(t.output().state, TrackState::kTracking);
   EXPECT_NEAR(t.output().cx, 150, 5);
 }
+
+TEST(DiverTracker, FinsCutByTheFrameEdgeDoNotStartATrack) {
+  // A blob sliding across the frame's edge changes its area as a fin does; under a kick
+  // score it still starts no track. The same fins inside the frame do.
+  DiverTrackerParams p;
+  Scene edge;
+  edge.gait = {Gait(60, 300, 0.8)};
+  edge.blobs = {{{0, 287, 20, 26}, 10.0, 300.0, 0.8 * 20 * 26}};
+  edge.fins = {true};
+  DiverTracker t;
+  for (int i = 0; i < 90; ++i)
+    t.Update(edge.At(i), p);
+  EXPECT_FALSE(t.output().valid());
+  Scene inside = edge;
+  inside.blobs = {Blob(60, 300, 40, 26)};
+  DiverTracker u;
+  for (int i = 0; i < 90; ++i)
+    u.Update(inside.At(i), p);
+  EXPECT_TRUE(u.output().valid());
+}
+
+TEST(DiverTracker, ACoastFromAnAmbiguousHitIsNoOutput) {
+  // Colour-only among lookalikes, then a frame without blobs: the prediction from a hit
+  // that was no output is no output either.
+  DiverTrackerParams p;
+  p.mode = FusionMode::kColorOnly;
+  Scene reef;
+  reef.blobs = {Blob(150, 300, 50, 40)};
+  DiverTracker t;
+  int i = 0;
+  for (; i < 30; ++i)
+    t.Update(reef.At(i), p);
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  Scene twins = reef;
+  twins.blobs.push_back(Blob(570, 300, 50, 40));
+  for (; i < 40; ++i)
+    t.Update(twins.At(i), p);
+  ASSERT_FALSE(t.output().valid());
+  Scene nothing;
+  for (; i < 45; ++i) {
+    t.Update(nothing.At(i), p);
+    ASSERT_FALSE(t.output().valid()) << "frame " << i;
+  }
+  // Without the lookalike the same gap is coasting.
+  DiverTracker u;
+  for (i = 0; i < 30; ++i)
+    u.Update(reef.At(i), p);
+  u.Update(nothing.At(i), p);
+  EXPECT_EQ(u.output().state, TrackState::kCoasting);
+}
