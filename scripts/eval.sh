@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Runs the accuracy evaluation (issue 5) and publishes its report into docs/:
-#   meson test -C BUILD_DIR --suite eval   (one test per scenario and seed, then `report`)
+# Runs the accuracy evaluation (issue 5) and the footage suite (issue 16) and publishes their
+# reports into docs/:
+#   meson test -C BUILD_DIR --suite eval --suite footage
 #   -> BUILD_DIR/tests/eval/results/{report.md,report.json,accuracy.png,<scenario>-seed<K>.json}
-#   -> docs/accuracy.md, docs/figures/accuracy.png
+#   -> BUILD_DIR/tests/footage/results/{report.md,report.json,<clip>.json,<clip>.<mode>.jsonl}
+#   -> docs/accuracy.md (the eval's report, then the footage's, then docs/accuracy-notes.md),
+#      docs/figures/accuracy.png
 # The scenario tests fail when the trackers miss the paper's targets; the report is written
 # and published either way, and this script's exit status is the suite's.
 # BUILD_DIR defaults to build/ (configured and built first, as scripts/test.sh does).
@@ -19,9 +22,11 @@ fi
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 dirty=$(GIT_OPTIONAL_LOCKS=0 git status --porcelain --untracked-files=no 2>/dev/null |
   grep -v -e ' docs/accuracy.md$' -e ' docs/figures/accuracy.png$' | wc -l)
+footage_report="$build_dir/tests/footage/results/report.md"
+rm -f "$footage_report"
 
 start=$(date +%s)
-meson test -C "$build_dir" --suite eval --print-errorlogs --num-processes "${JOBS:-$(nproc)}" "$@"
+meson test -C "$build_dir" --suite eval --suite footage --print-errorlogs --num-processes "${JOBS:-$(nproc)}" "$@"
 status=$?
 elapsed=$(($(date +%s) - start))
 
@@ -37,6 +42,18 @@ GST_REGISTRY="$build_dir/tests/eval/eval-report.registry" \
   --markdown docs/accuracy.md --png docs/figures/accuracy.png ||
   status=1
 {
+  echo
+  echo "## Independent footage"
+  echo
+  if [ -f "$footage_report" ]; then
+    cat "$footage_report"
+  else
+    echo "Not measured: the footage suite skipped (no clips; see tests/footage/meson.build)."
+  fi
+  if [ -f docs/accuracy-notes.md ]; then
+    echo
+    cat docs/accuracy-notes.md
+  fi
   echo
   echo "---"
   echo
