@@ -34,6 +34,10 @@ constexpr double kConfidenceTime = 0.5;
 // of the frame diagonal, to keep counting.
 constexpr double kTentativeTimeout = 0.6;
 constexpr double kTentativeReach = 0.12;
+// Between two hits of a tentative swimmer (at most kTentativeTimeout apart), its silhouette
+// can change size by at most this factor in width or height: at 1 m/s from 2 m away it grows
+// by under 1.5x in 0.6 s.
+constexpr double kMaxSizeJump = 2.0;
 // A coast stops being an output once the diver's centre is more likely outside the track's
 // box around the prediction than inside it: from then on the robot would more often steer
 // off the diver than onto it.
@@ -224,8 +228,14 @@ bool DiverTracker::Ambiguous(const Measurement &m, const FrameEvidence &f) const
 
 bool DiverTracker::Nominate(Tentative &t, const Measurement &m, double time, double reach,
                             int hits_needed) {
+  // A body's silhouette grows or shrinks only as fast as the swimmer approaches: one that
+  // changes size by more than kMaxSizeJump between hits is not the same object.
+  const auto similar = [](double a, double b) {
+    return std::max(a, b) <= kMaxSizeJump * std::max(1.0, std::min(a, b));
+  };
+  const bool same_size = m.source != TrackSource::kGait || (similar(m.w, t.w) && similar(m.h, t.h));
   const bool near = t.active && std::hypot(m.cx - t.cx, m.cy - t.cy) < reach &&
-                    time - t.last_time < kTentativeTimeout;
+                    time - t.last_time < kTentativeTimeout && same_size;
   if (!near) {
     t = Tentative();
     t.active = true;

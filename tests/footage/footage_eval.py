@@ -172,8 +172,9 @@ def run_clip(args):
           f"  | tracking only:{'outputs':>8}{'error':>8}{'recall':>8}")
     for mode in MODES:
         c, r = result["modes"][mode]["counts"], rates[mode]
+        false = "" if has_diver else pct(r['false_rate'])
         print(f"  {mode:<11}{c['outputs']:>8}{pct(r['error']):>8}{pct(r['recall']):>8}"
-              f"{pct(r['false_rate']):>8}  |{'':14}{c['outputs_tracking']:>8}"
+              f"{false:>8}  |{'':14}{c['outputs_tracking']:>8}"
               f"{pct(r['error_tracking']):>8}{pct(r['recall_tracking']):>8}")
     unexpected = False
     for t in result["targets"]:

@@ -13,7 +13,7 @@ footage_known_misses = {
   'empty_reef' : ['false-rate'],
   'kelp_black' : ['recall'],
   'lateral' : ['error', 'best-cue'],
-  'surge_flicker' : ['error', 'recall', 'best-cue'],
+  'surge_flicker' : ['recall'],
 }
 footage_out = meson.current_build_dir() / 'results'
 footage_eval = files('footage_eval.py')

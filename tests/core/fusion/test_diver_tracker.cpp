@@ -557,3 +557,25 @@ TEST(DiverTracker, ACoastFromAnAmbiguousHitIsNoOutput) {
   u.Update(nothing.At(i), p);
   EXPECT_EQ(u.output().state, TrackState::kCoasting);
 }
+
+TEST(DiverTracker, ACrossingThatJumpsInSizeIsNotOneSwimmer) {
+  // In fused mode a crossing starts a track alone where colour sees nothing, once it has
+  // persisted. Outlines of the floor's texture in surge persist in place but jump in size
+  // from frame to frame; a swimmer's silhouette does not.
+  DiverTrackerParams p;
+  auto crossing = [](int frame, bool jumping) {
+    const int w = jumping && frame % 2 ? 40 : 120, h = jumping && frame % 2 ? 100 : 50;
+    GaitEvidence g{{100 + 4 * frame - w / 2, 200 - h / 2, w, h}, 0.8};
+    g.crossing = true;
+    return g;
+  };
+  for (bool jumping : {true, false}) {
+    DiverTracker t;
+    Scene s;
+    for (int i = 0; i < 60; ++i) {
+      s.gait = {crossing(i, jumping)};
+      t.Update(s.At(i), p);
+    }
+    EXPECT_EQ(t.output().valid(), !jumping) << (jumping ? "jumping" : "steady");
+  }
+}
