@@ -579,3 +579,41 @@ TEST(DiverTracker, ACrossingThatJumpsInSizeIsNotOneSwimmer) {
     EXPECT_EQ(t.output().valid(), !jumping) << (jumping ? "jumping" : "steady");
   }
 }
+
+TEST(DiverTracker, ASilhouetteCutByTheEdgeKeepsTheTrackButIsNoOutput) {
+  // A swimmer crossing out of the view: while the silhouette touches the frame's edge its
+  // centre is the visible part's, so the track is kept (same id when it comes back in) but
+  // is no output; a silhouette cut by the edge from the start starts no track.
+  DiverTrackerParams p;
+  p.mode = FusionMode::kGaitOnly;
+  auto crossing = [](int x0, int w) {
+    GaitEvidence g{{x0, 200, w, 60}, 0.8};
+    g.crossing = true;
+    return g;
+  };
+  DiverTracker t;
+  Scene s;
+  int i = 0;
+  for (; i < 50; ++i) {
+    s.gait = {crossing(400 + 4 * i, 120)};  // up to x + w = 716
+    t.Update(s.At(i), p);
+  }
+  ASSERT_EQ(t.output().state, TrackState::kTracking);
+  for (; i < 65; ++i) {
+    s.gait = {crossing(600, 120)};  // x + w = 720: at the right edge
+    t.Update(s.At(i), p);
+    ASSERT_FALSE(t.output().valid()) << "frame " << i;
+  }
+  for (; i < 70; ++i) {
+    s.gait = {crossing(580, 120)};
+    t.Update(s.At(i), p);
+  }
+  EXPECT_EQ(t.output().state, TrackState::kTracking);
+  EXPECT_EQ(t.output().id, 1u);
+  DiverTracker u;
+  for (i = 0; i < 60; ++i) {
+    s.gait = {crossing(0, 120)};
+    u.Update(s.At(i), p);
+  }
+  EXPECT_FALSE(u.output().valid());
+}
