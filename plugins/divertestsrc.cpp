@@ -5,7 +5,8 @@
 // Property precedence: setting `scenario` loads that scenario's bundle into the scene
 // properties (diver, lateral, turning, glide, exit, distance, distance-swing, backdrop, depth,
 // turbidity and the distractor switches); properties set after it override single values.
-// seed, kick-frequency, kick-jitter and fin-color are never touched by `scenario`.
+// seed, kick-frequency and kick-jitter are never touched by `scenario`; fin-color only by the
+// scenarios whose condition it is (caustic-pool, near-hue).
 #include "divertestsrc.h"
 
 #include <gst/video/video.h>
@@ -72,12 +73,17 @@ enum {
   PROP_CORAL,
   PROP_PLANT,
   PROP_PLANT_FREQUENCY,
+  PROP_PLANT_COLOR,
+  PROP_KELP,
   PROP_FISH,
+  PROP_FISH_COLOR,
   PROP_SURGE,
   PROP_SURGE_FREQUENCY,
   PROP_FLICKER,
   PROP_SNOW,
   PROP_CAUSTICS,
+  PROP_CAUSTIC_STYLE,
+  PROP_SHIMMER,
   PROP_NOISE,
   PROP_BLOCKING,
   PROP_IS_LIVE,
@@ -107,6 +113,16 @@ GType gst_diver_test_src_scenario_get_type(void) {
       {int(divertrack::Scenario::kLateral), "Diver crossing side-on", "lateral"},
       {int(divertrack::Scenario::kExit), "Diver leaves the view and comes back", "exit"},
       {int(divertrack::Scenario::kEmpty), "No diver, every distractor", "empty"},
+      {int(divertrack::Scenario::kCausticPool),
+       "Shallow sunny pool: sharp caustic network, glinting surface, navy fins (water's hue)",
+       "caustic-pool"},
+      {int(divertrack::Scenario::kNearHue),
+       "Navy fins in blue open water: the fins' hue within a few degrees of the water's",
+       "near-hue"},
+      {int(divertrack::Scenario::kReefEmpty),
+       "No diver: fin-coloured kelp bed swaying in the surge, yellow fish, fin-coloured coral, "
+       "sharp caustics",
+       "reef-empty"},
       {0, nullptr, nullptr}};
   if (g_once_init_enter(&type)) {
     GType t = g_enum_register_static("GstDiverTestSrcScenario", values);
@@ -123,6 +139,8 @@ GType gst_diver_test_src_fin_color_get_type(void) {
       {int(divertrack::FinColor::kBlue), "Blue (#1E50C8)", "blue"},
       {int(divertrack::FinColor::kBlack), "Black (#1C1C1E)", "black"},
       {int(divertrack::FinColor::kWhite), "White (#EBEBE6)", "white"},
+      {int(divertrack::FinColor::kNavy), "Navy (#1A2B6D): takes the hue of blue water", "navy"},
+      {int(divertrack::FinColor::kTeal), "Teal (#148C82): takes the hue of green water", "teal"},
       {0, nullptr, nullptr}};
   if (g_once_init_enter(&type)) {
     GType t = g_enum_register_static("GstDiverTestSrcFinColor", values);
@@ -140,6 +158,49 @@ GType gst_diver_test_src_backdrop_get_type(void) {
       {0, nullptr, nullptr}};
   if (g_once_init_enter(&type)) {
     GType t = g_enum_register_static("GstDiverTestSrcBackdrop", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+GType gst_diver_test_src_caustic_style_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::CausticStyle::kSoft), "Broad soft ripples that only brighten", "soft"},
+      {int(divertrack::CausticStyle::kSharp),
+       "The sun focused by the surface waves: thin bright lines in 0.3-1 m cells on the floor, "
+       "dark between them",
+       "sharp"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcCausticStyle", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+GType gst_diver_test_src_plant_color_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::PlantColor::kOlive), "Olive, brown or green by seed", "olive"},
+      {int(divertrack::PlantColor::kFin), "The fin colour", "fin"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcPlantColor", values);
+    g_once_init_leave(&type, t);
+  }
+  return type;
+}
+
+GType gst_diver_test_src_fish_color_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {int(divertrack::FishColor::kMixed), "Silver, grey, blue-grey, dark or yellowish by seed",
+       "mixed"},
+      {int(divertrack::FishColor::kYellow), "All yellow, the paint of yellow fins", "yellow"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) {
+    GType t = g_enum_register_static("GstDiverTestSrcFishColor", values);
     g_once_init_leave(&type, t);
   }
   return type;
@@ -211,8 +272,17 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
     case PROP_PLANT_FREQUENCY:
       c.plant_frequency = g_value_get_double(value);
       break;
+    case PROP_PLANT_COLOR:
+      c.plant_color = divertrack::PlantColor(g_value_get_enum(value));
+      break;
+    case PROP_KELP:
+      c.kelp = g_value_get_boolean(value);
+      break;
     case PROP_FISH:
       c.fish = g_value_get_boolean(value);
+      break;
+    case PROP_FISH_COLOR:
+      c.fish_color = divertrack::FishColor(g_value_get_enum(value));
       break;
     case PROP_SURGE:
       c.surge = g_value_get_boolean(value);
@@ -228,6 +298,12 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
       break;
     case PROP_CAUSTICS:
       c.caustics = g_value_get_boolean(value);
+      break;
+    case PROP_CAUSTIC_STYLE:
+      c.caustic_style = divertrack::CausticStyle(g_value_get_enum(value));
+      break;
+    case PROP_SHIMMER:
+      c.shimmer = g_value_get_boolean(value);
       break;
     case PROP_NOISE:
       c.noise = g_value_get_boolean(value);
@@ -306,8 +382,17 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
     case PROP_PLANT_FREQUENCY:
       g_value_set_double(value, c.plant_frequency);
       break;
+    case PROP_PLANT_COLOR:
+      g_value_set_enum(value, int(c.plant_color));
+      break;
+    case PROP_KELP:
+      g_value_set_boolean(value, c.kelp);
+      break;
     case PROP_FISH:
       g_value_set_boolean(value, c.fish);
+      break;
+    case PROP_FISH_COLOR:
+      g_value_set_enum(value, int(c.fish_color));
       break;
     case PROP_SURGE:
       g_value_set_boolean(value, c.surge);
@@ -323,6 +408,12 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
       break;
     case PROP_CAUSTICS:
       g_value_set_boolean(value, c.caustics);
+      break;
+    case PROP_CAUSTIC_STYLE:
+      g_value_set_enum(value, int(c.caustic_style));
+      break;
+    case PROP_SHIMMER:
+      g_value_set_boolean(value, c.shimmer);
       break;
     case PROP_NOISE:
       g_value_set_boolean(value, c.noise);
@@ -567,7 +658,8 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
 
   const double nyquist = 0.5 * double(fps_n) / fps_d;
   if (!state->warned_nyquist &&
-      (config.kick_frequency >= nyquist || (config.plant && config.plant_frequency >= nyquist))) {
+      (config.kick_frequency >= nyquist ||
+       ((config.plant || config.kelp) && config.plant_frequency >= nyquist))) {
     state->warned_nyquist = true;
     GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS, ("Scene frequency above the Nyquist frequency"),
                         ("kick-frequency %.3f Hz / plant-frequency %.3f Hz at %d/%d fps "
@@ -756,11 +848,26 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_PLANT_FREQUENCY,
       g_param_spec_double("plant-frequency", "Plant frequency",
-                          "Sway frequency of the plant in Hz (default inside the kick band)", 0.05,
-                          10.0, d.plant_frequency, flags));
+                          "Sway frequency of the plant and the kelp in Hz (default inside the kick "
+                          "band)",
+                          0.05, 10.0, d.plant_frequency, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_PLANT_COLOR,
+      g_param_spec_enum("plant-color", "Plant colour", "Colour of the plant and the kelp",
+                        GST_TYPE_DIVER_TEST_SRC_PLANT_COLOR, int(d.plant_color), flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KELP,
+      g_param_spec_boolean("kelp", "Kelp",
+                           "A kelp bed: 5-7 stalks rooted across the floor, swaying together in "
+                           "the surge at plant-frequency",
+                           d.kelp, flags));
   g_object_class_install_property(
       gobject_class, PROP_FISH,
       g_param_spec_boolean("fish", "Fish", "Fish crossing at various distances", d.fish, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FISH_COLOR,
+      g_param_spec_enum("fish-color", "Fish colour", "Colour of the fish",
+                        GST_TYPE_DIVER_TEST_SRC_FISH_COLOR, int(d.fish_color), flags));
   g_object_class_install_property(
       gobject_class, PROP_SURGE,
       g_param_spec_boolean("surge", "Surge", "Camera surge: the whole view bobs at surge-frequency",
@@ -783,6 +890,16 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
       g_param_spec_boolean("caustics", "Caustics",
                            "Moving bright ripples on lit surfaces (fade with depth)", d.caustics,
                            flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CAUSTIC_STYLE,
+      g_param_spec_enum("caustic-style", "Caustic style", "How the caustics are made",
+                        GST_TYPE_DIVER_TEST_SRC_CAUSTIC_STYLE, int(d.caustic_style), flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SHIMMER,
+      g_param_spec_boolean("shimmer", "Shimmer",
+                           "The underside of the surface, glinting with the waves, where the "
+                           "view reaches it through the water (shallow, clear water)",
+                           d.shimmer, flags));
   g_object_class_install_property(
       gobject_class, PROP_NOISE,
       g_param_spec_boolean("noise", "Noise", "Sensor noise", d.noise, flags));
@@ -817,6 +934,9 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_SCENARIO, GstPluginAPIFlags(0));
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_FIN_COLOR, GstPluginAPIFlags(0));
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_BACKDROP, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_CAUSTIC_STYLE, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_PLANT_COLOR, GstPluginAPIFlags(0));
+  gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_FISH_COLOR, GstPluginAPIFlags(0));
 
   GST_DEBUG_CATEGORY_INIT(gst_diver_test_src_debug, "divertestsrc", 0, "Diver test source");
 }

@@ -16,6 +16,12 @@ GType gst_diver_test_src_scenario_get_type(void);
 GType gst_diver_test_src_fin_color_get_type(void);
 #define GST_TYPE_DIVER_TEST_SRC_BACKDROP (gst_diver_test_src_backdrop_get_type())
 GType gst_diver_test_src_backdrop_get_type(void);
+#define GST_TYPE_DIVER_TEST_SRC_CAUSTIC_STYLE (gst_diver_test_src_caustic_style_get_type())
+GType gst_diver_test_src_caustic_style_get_type(void);
+#define GST_TYPE_DIVER_TEST_SRC_PLANT_COLOR (gst_diver_test_src_plant_color_get_type())
+GType gst_diver_test_src_plant_color_get_type(void);
+#define GST_TYPE_DIVER_TEST_SRC_FISH_COLOR (gst_diver_test_src_fish_color_get_type())
+GType gst_diver_test_src_fish_color_get_type(void);
 
 GST_ELEMENT_REGISTER_DECLARE(divertestsrc);
 

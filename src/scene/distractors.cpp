@@ -9,6 +9,7 @@ namespace divertrack {
 
 namespace {
 constexpr int kFrondSegments = 9;
+constexpr int kKelpSegments = 12;
 constexpr double kSnowNear = 0.3, kSnowFar = 7.0;  // m
 
 Drawable &NextDrawable(std::vector<Drawable> *out, size_t *used) {
@@ -46,6 +47,8 @@ void Distractors::Configure(const SceneConfig &c, const SceneLayout &l, double h
   static const Albedo kPlants[] = {
       {0.20f, 0.22f, 0.05f}, {0.26f, 0.18f, 0.06f}, {0.12f, 0.22f, 0.08f}};
   plant_albedo_ = kPlants[rng.Next() % 3];
+  if (c.plant_color == PlantColor::kFin)
+    plant_albedo_ = FinAlbedo(c.fin_color);
   fronds_.clear();
   const int n_fronds = 4 + int(rng.Uniform() * 4.0);
   for (int i = 0; i < n_fronds; ++i) {
@@ -56,8 +59,7 @@ void Distractors::Configure(const SceneConfig &c, const SceneLayout &l, double h
   plant_wander_ = SmoothSignal(rng, 0.05, 0.2);
 
   fish_.clear();
-  const int n_fish = 4;
-  for (int i = 0; i < n_fish; ++i)
+  for (int i = 0; i < kFishSlots; ++i)
     fish_.push_back({rng.Uniform(7.0, 16.0), rng.Uniform(0, 16)});
 
   // Marine snow: a few hundred specks per 720x480, in a box that wraps round the camera.
@@ -74,6 +76,49 @@ void Distractors::Configure(const SceneConfig &c, const SceneLayout &l, double h
     p.bright = float(rng.Uniform(0.5, 1.0));
     snow_.push_back(p);
   }
+
+  // The kelp bed: stalks rooted across the floor 3-7 m away, up to 90% of the way to the
+  // camera's height. Its own stream: the other distractors do not move when it is enabled.
+  kelp_.clear();
+  if (c.kelp) {
+    SceneRng kr(c.seed, 414);
+    const int n = 5 + int(kr.Uniform() * 3.0);
+    for (int i = 0; i < n && i < kMaxKelp; ++i) {
+      const double z = kr.Uniform(3.0, 7.0);
+      // Spread over the view: one stalk per slice of it, jittered.
+      const double across = -0.9 + 1.8 * (i + kr.Uniform(0.2, 0.8)) / n;
+      kelp_.push_back({Vec3{across * z * half_view, l.floor_depth, z},
+                       l.floor_depth * kr.Uniform(0.6, 0.9), kr.Uniform(0.04, 0.07),
+                       kr.Uniform(-0.12, 0.12), kr.Uniform(0.8, 1.2)});
+    }
+  }
+}
+
+double Distractors::SwayPhase(double t) const {
+  return 2.0 * M_PI * config_.plant_frequency * t + 0.6 * plant_wander_.Integral(t);
+}
+
+void Distractors::KelpJoints(const Stalk &s, double t, Vec3 *joints) const {
+  // The surge moves the water to and fro across the view: every stalk leans with it from its
+  // fixed root, more towards the tip, which lags the water a little (it is dragged).
+  const double phase = SwayPhase(t);
+  const double seg = s.length / kKelpSegments;
+  joints[0] = s.root;
+  for (int k = 0; k < kKelpSegments; ++k) {
+    const double h = double(k + 1) / kKelpSegments;
+    const double sway = 0.35 * s.gain * h;
+    const double ax = s.lean + sway * std::sin(phase - 0.6 * h);
+    const double az = 0.25 * sway * std::sin(phase - 0.6 * h + 1.1);
+    joints[k + 1] =
+        joints[k] + Vec3{std::sin(ax), -std::cos(ax) * std::cos(az), std::sin(az)} * seg;
+  }
+}
+
+void Distractors::KelpEnds(size_t i, double t, Vec3 *root, Vec3 *tip) const {
+  Vec3 joints[kKelpSegments + 1];
+  KelpJoints(kelp_[i], t, joints);
+  *root = joints[0];
+  *tip = joints[kKelpSegments];
 }
 
 void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawable> *out,
@@ -82,8 +127,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
   if (c.plant) {
     // Each frond is a chain of segments whose bend grows towards the tip and travels up it:
     // a swaying plant at plant_frequency (with a slow wander, as a real swell is not a tone).
-    const double w = 2.0 * M_PI * c.plant_frequency;
-    const double phase = w * t + 0.6 * plant_wander_.Integral(t);
+    const double phase = SwayPhase(t);
     for (const Frond &f : fronds_) {
       Vec3 p = plant_root_ + Vec3{f.dx, 0.0, f.dz};
       double ax = f.lean, az = 0.3 * f.lean;
@@ -112,6 +156,27 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
       }
     }
   }
+  Vec3 joints[kKelpSegments + 1];
+  for (size_t i = 0; i < kelp_.size(); ++i) {
+    const Stalk &s = kelp_[i];
+    KelpJoints(s, t, joints);
+    for (int k = 0; k < kKelpSegments; ++k) {
+      const Vec3 &p = joints[k], &q = joints[k + 1];
+      const double h = double(k + 1) / kKelpSegments;
+      const double width = s.width * (1.0 - 0.4 * h);
+      Drawable &d = NextDrawable(out, used);
+      for (double sgn : {-1.0, 1.0}) {
+        d.pts.push_back(p + Vec3{sgn * width, 0, 0});
+        d.pts.push_back(q + Vec3{sgn * width, 0, 0});
+      }
+      d.range = Norm(q);
+      const float tone = float(0.8 + 0.3 * h);  // the upper blades catch more light
+      d.color = optics.Shade(
+          Albedo{plant_albedo_.r * tone, plant_albedo_.g * tone, plant_albedo_.b}, d.range, 0.8);
+      d.surface = 200.0 * optics.Transmission(d.range);
+      d.group = 2 + kFishSlots + int(i);
+    }
+  }
   if (c.fish) {
     for (size_t i = 0; i < fish_.size(); ++i) {
       const FishSlot &slot = fish_[i];
@@ -138,7 +203,9 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
                                      {0.55f, 0.55f, 0.55f},
                                      {0.60f, 0.48f, 0.08f},
                                      {0.20f, 0.22f, 0.26f}};
-      const Albedo a = kFish[rng.Next() % 5];
+      Albedo a = kFish[rng.Next() % 5];
+      if (c.fish_color == FishColor::kYellow)
+        a = FinAlbedo(FinColor::kYellow);
       const double tail_hz = rng.Uniform(2.0, 4.0), tail_phase = rng.Uniform(0, 2 * M_PI);
       const double wag = 0.45 * std::sin(2 * M_PI * tail_hz * t + tail_phase);
       const double heading_z = rng.Uniform(-0.3, 0.3);

@@ -1,6 +1,6 @@
 // Things in the water that are not the diver and move: a swaying plant (periodic, inside the
-// kick band, the wrong colour), fish crossing (their tails beat too) and marine snow. Each is
-// a closed-form function of time.
+// kick band, the wrong colour), a kelp bed swaying in the surge, fish crossing (their tails
+// beat too) and marine snow. Each is a closed-form function of time.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -23,15 +23,21 @@ struct Drawable {
   bool shaded = false;
   double range = 0.0;
   double surface = 0.0;  // caustics weight 0..255
-  int group = 0;         // which object (0 diver, 1 plant, 2.. fish): blurred together
+  int group = 0;  // which object (0 diver, 1 plant, then fish, then kelp stalks): blurred together
 };
 
 class Distractors {
  public:
+  static constexpr int kFishSlots = 4, kMaxKelp = 8;
+  static constexpr int kGroups = 2 + kFishSlots + kMaxKelp;
+
   void Configure(const SceneConfig &config, const SceneLayout &layout, double half_view,
                  double aspect);
-  // Appends this frame's plant and fish solids to `out` (storage reused from `*used` on).
+  // Appends this frame's plant, kelp and fish solids to `out` (storage reused from `*used` on).
   void Build(double t, const WaterOptics &optics, std::vector<Drawable> *out, size_t *used) const;
+  // Where kelp stalk `i` has its root and its tip at time t (world), for tests.
+  size_t kelp_count() const { return kelp_.size(); }
+  void KelpEnds(size_t i, double t, Vec3 *root, Vec3 *tip) const;
   // Marine snow, drawn last (in front of everything at its range it is so small it hardly
   // matters): bright specks, the near ones big, soft and faint.
   void DrawSnow(double t, const SceneCamera &cam, const WaterOptics &optics, cv::Mat &rgb) const;
@@ -39,6 +45,10 @@ class Distractors {
  private:
   struct Frond {
     double dx, dz, length, width, lean, phase, gain;
+  };
+  struct Stalk {
+    Vec3 root;
+    double length, width, lean, gain;
   };
   struct FishSlot {
     double period, offset;
@@ -54,6 +64,10 @@ class Distractors {
   Albedo plant_albedo_{0.2f, 0.22f, 0.06f};
   std::vector<Frond> fronds_;
   SmoothSignal plant_wander_;
+  double SwayPhase(double t) const;
+  // The stalk's segment joints at time t into `joints` (kKelpSegments + 1 points).
+  void KelpJoints(const Stalk &s, double t, Vec3 *joints) const;
+  std::vector<Stalk> kelp_;
   std::vector<FishSlot> fish_;
   std::vector<Particle> snow_;
   Vec3 current_;

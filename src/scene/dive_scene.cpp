@@ -41,9 +41,11 @@ bool operator==(const SceneConfig &a, const SceneConfig &b) {
          a.turning == b.turning && a.glide == b.glide && a.exit == b.exit &&
          a.distance == b.distance && a.distance_swing == b.distance_swing &&
          a.backdrop == b.backdrop && a.depth == b.depth && a.turbidity == b.turbidity &&
-         a.coral == b.coral && a.plant == b.plant && a.plant_frequency == b.plant_frequency &&
-         a.fish == b.fish && a.surge == b.surge && a.surge_frequency == b.surge_frequency &&
-         a.flicker == b.flicker && a.snow == b.snow && a.caustics == b.caustics &&
+         a.coral == b.coral && a.plant == b.plant && a.kelp == b.kelp &&
+         a.plant_frequency == b.plant_frequency && a.plant_color == b.plant_color &&
+         a.fish == b.fish && a.fish_color == b.fish_color && a.surge == b.surge &&
+         a.surge_frequency == b.surge_frequency && a.flicker == b.flicker && a.snow == b.snow &&
+         a.caustics == b.caustics && a.caustic_style == b.caustic_style && a.shimmer == b.shimmer &&
          a.noise == b.noise && a.blocking == b.blocking;
 }
 
@@ -61,7 +63,7 @@ bool DiveScene::Configure(const SceneConfig &config, int width, int height, int 
   focal_ = 0.5 * width / std::tan(kHalfFov);
   layout_ = LayoutFor(config);
   optics_.Configure(config);
-  effects_.Configure(config, width, height);
+  effects_.Configure(config, layout_, width, height);
   diver_.Configure(config, std::tan(kHalfFov));
   distractors_.Configure(config, layout_, std::tan(kHalfFov), double(width) / height);
   SceneRng rng(config.seed, 909);
@@ -152,6 +154,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
     const int oy = std::clamp(int(std::lround(margin_ - dy)), 0, 2 * margin_);
     background_surface_(cv::Rect(ox, oy, width_, height_)).copyTo(surface_);
   }
+  effects_.ApplyShimmer(t, cam, optics_, canvas_, surface_);
 
   // This frame's solids: the diver's parts, the plant's segments, the fish.
   size_t used = 0;
@@ -172,7 +175,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
       d.highlight = optics_.Shade(p.albedo, range, 1.15 * p.light);
       d.shaded = p.kind == DiverPartKind::kBody;
       d.range = range + p.order;
-      d.surface = 180.0 * optics_.Transmission(range) * p.light;
+      d.surface = 180.0 * effects_.solid_caustics() * optics_.Transmission(range) * p.light;
       d.group = 0;
     }
   }
@@ -183,7 +186,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
     order_[i] = i;
   std::stable_sort(order_.begin(), order_.end(),
                    [&](size_t a, size_t b) { return drawables_[a].range > drawables_[b].range; });
-  group_bounds_.assign(2 + 8, cv::Rect2f());
+  group_bounds_.assign(Distractors::kGroups, cv::Rect2f());
   cv::Rect2f bounds;
   for (size_t i : order_) {
     const Drawable &d = drawables_[i];
@@ -212,7 +215,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
     cv::GaussianBlur(roi, roi, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
   }
 
-  effects_.ApplyLight(t, dx, dy, surface_, canvas_);
+  effects_.ApplyLight(t, dx, dy, cam, surface_, canvas_);
   distractors_.DrawSnow(t, cam, optics_, canvas_);
   effects_.ApplyNoise(frame, canvas_);
   effects_.ApplyBlocking(frame, canvas_);

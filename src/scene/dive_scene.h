@@ -49,6 +49,7 @@ class DiveScene {
   // The truth alone, without drawing.
   SceneTruth Truth(int64_t frame);
   DiverPose Pose(int64_t frame) const { return diver_.Pose(TimeOf(frame)); }
+  const Distractors &distractors() const { return distractors_; }
 
  private:
   void SurgeAt(double t, double *dx, double *dy, double *dz) const;

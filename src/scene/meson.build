@@ -8,6 +8,7 @@ divertrack_scene_sources = files(
   'scene_geometry.cpp',
   'scene_random.cpp',
   'seafloor.cpp',
+  'surface_waves.cpp',
   'water_effects.cpp',
   'water_optics.cpp',
 )

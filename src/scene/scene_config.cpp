@@ -27,6 +27,10 @@ Albedo FinAlbedo(FinColor color) {
       return FromSrgb(28, 28, 30);
     case FinColor::kWhite:
       return FromSrgb(235, 235, 230);
+    case FinColor::kNavy:
+      return FromSrgb(26, 43, 109);
+    case FinColor::kTeal:
+      return FromSrgb(20, 140, 130);
   }
   return FromSrgb(242, 210, 30);
 }
@@ -45,13 +49,18 @@ void ApplyScenario(Scenario scenario, SceneConfig *c) {
   c->turbidity = d.turbidity;
   c->coral = d.coral;
   c->plant = d.plant;
+  c->kelp = d.kelp;
   c->plant_frequency = d.plant_frequency;
+  c->plant_color = d.plant_color;
   c->fish = d.fish;
+  c->fish_color = d.fish_color;
   c->surge = d.surge;
   c->surge_frequency = d.surge_frequency;
   c->flicker = d.flicker;
   c->snow = d.snow;
   c->caustics = d.caustics;
+  c->caustic_style = d.caustic_style;
+  c->shimmer = d.shimmer;
   c->noise = d.noise;
   c->blocking = d.blocking;
 
@@ -106,6 +115,40 @@ void ApplyScenario(Scenario scenario, SceneConfig *c) {
       c->surge = true;
       c->flicker = true;
       break;
+    case Scenario::kCausticPool:
+      // A shallow pool on a sunny day with a light chop, as in real pool footage: the waves
+      // focus the sun into a sharp, bright network on the tiles (fainter on the diver), the
+      // surface's underside glints at the top of the view, and the navy fins take the
+      // water's hue.
+      c->backdrop = Backdrop::kPool;
+      c->depth = 1.5;
+      c->turbidity = 0.05;
+      c->fish = false;
+      c->snow = false;
+      c->distance_swing = 1.5;
+      c->caustic_style = CausticStyle::kSharp;
+      c->shimmer = true;
+      c->fin_color = FinColor::kNavy;
+      break;
+    case Scenario::kNearHue:
+      // Navy fins in blue open water: seen through the water, the fins' hue is within a few
+      // degrees of the water's (they are darker water, not another colour).
+      c->fin_color = FinColor::kNavy;
+      break;
+    case Scenario::kReefEmpty:
+      // No diver, as a shallow reef clip: a kelp bed of the fin colour swaying together in
+      // the surge at 1.2 Hz, yellow fish, fin-coloured coral, a sharp caustic network.
+      c->diver = false;
+      c->backdrop = Backdrop::kReef;
+      c->depth = 6.0;
+      c->turbidity = 0.3;
+      c->coral = true;
+      c->kelp = true;
+      c->plant_frequency = 1.2;
+      c->plant_color = PlantColor::kFin;
+      c->fish_color = FishColor::kYellow;
+      c->caustic_style = CausticStyle::kSharp;
+      break;
   }
 }
 
@@ -133,6 +176,12 @@ const char *ScenarioName(Scenario scenario) {
       return "exit";
     case Scenario::kEmpty:
       return "empty";
+    case Scenario::kCausticPool:
+      return "caustic-pool";
+    case Scenario::kNearHue:
+      return "near-hue";
+    case Scenario::kReefEmpty:
+      return "reef-empty";
   }
   return "?";
 }

@@ -6,12 +6,39 @@
 
 namespace divertrack {
 
-enum class Scenario { kOpenWater, kPool, kReef, kSurge, kGlide, kLateral, kExit, kEmpty };
+enum class Scenario {
+  kOpenWater,
+  kPool,
+  kReef,
+  kSurge,
+  kGlide,
+  kLateral,
+  kExit,
+  kEmpty,
+  kCausticPool,
+  kNearHue,
+  kReefEmpty,
+};
 
 // What lies behind the diver: the optics and the floor.
 enum class Backdrop { kOpenWater, kPool, kReef };
 
-enum class FinColor { kYellow, kOrange, kBlue, kBlack, kWhite };
+// Navy and teal are the fins that disappear into their water: seen through it, their hue is
+// that of the water around them (navy in a pool or blue water, teal in green water).
+enum class FinColor { kYellow, kOrange, kBlue, kBlack, kWhite, kNavy, kTeal };
+
+// How the caustic network on lit surfaces is made. kSoft: broad screen-space ripples (the
+// original look). kSharp: the focusing of sunlight by a wave field on the surface, projected
+// on the floor: thin, bright, high-contrast lines in 0.3-1 m cells that move with the waves.
+enum class CausticStyle { kSoft, kSharp };
+
+// What colour the plant and the kelp are: kOlive, the seed's olive/brown/green; kFin, the
+// fin colour (golden kelp and weed can read as yellow fins).
+enum class PlantColor { kOlive, kFin };
+
+// kMixed: silver, grey, blue-grey, dark and yellowish fish by seed; kYellow: every fish the
+// yellow of yellow fin paint (yellow tangs, butterflyfish).
+enum class FishColor { kMixed, kYellow };
 
 // Linear reflectance 0..1 per channel.
 struct Albedo {
@@ -19,7 +46,8 @@ struct Albedo {
 };
 
 // The fin colours as painted (above water, 8-bit sRGB-ish) and their reflectance.
-// yellow #F2D21E, orange #F0641E, blue #1E50C8, black #1C1C1E, white #EBEBE6.
+// yellow #F2D21E, orange #F0641E, blue #1E50C8, black #1C1C1E, white #EBEBE6,
+// navy #1A2B6D, teal #148C82.
 Albedo FinAlbedo(FinColor color);
 
 struct SceneConfig {
@@ -43,20 +71,26 @@ struct SceneConfig {
   double turbidity = 0.35;  // 0 (pool clear) .. 1 (murky harbour): contrast loss and blur
 
   // Effects and distractors.
-  bool coral = false;             // static sponges/corals of the fin colour on the floor
-  bool plant = false;             // a swaying plant (olive/brown) at plant_frequency
-  double plant_frequency = 1.6;   // Hz, inside the kick band on purpose
-  bool fish = true;               // fish crossing at various distances
+  bool coral = false;            // static sponges/corals of the fin colour on the floor
+  bool plant = false;            // a swaying plant (olive/brown) at plant_frequency
+  bool kelp = false;             // a kelp bed across the floor swaying in the surge
+  double plant_frequency = 1.6;  // Hz, inside the kick band on purpose (plant and kelp)
+  PlantColor plant_color = PlantColor::kOlive;
+  bool fish = true;  // fish crossing at various distances
+  FishColor fish_color = FishColor::kMixed;
   bool surge = false;             // the whole view bobs (camera surge) at surge_frequency
   double surge_frequency = 0.35;  // Hz, 0.2..0.6 is typical of swell
   bool flicker = false;           // global lighting flicker (sun through waves)
   bool snow = true;               // marine snow particles
   bool caustics = true;           // moving bright ripples on lit surfaces (fade with depth)
-  bool noise = true;              // sensor noise
-  bool blocking = false;          // codec-like 8x8 blocking
+  CausticStyle caustic_style = CausticStyle::kSoft;
+  bool shimmer = false;   // the underside of the surface, glinting, where the view reaches it
+  bool noise = true;      // sensor noise
+  bool blocking = false;  // codec-like 8x8 blocking
 };
 
-// Loads `scenario`'s bundle into `config`, leaving seed, kick frequency/jitter and fin colour.
+// Loads `scenario`'s bundle into `config`, leaving seed and kick frequency/jitter. The fin
+// colour is left too, except by the scenarios whose condition it is (caustic-pool, near-hue).
 void ApplyScenario(Scenario scenario, SceneConfig *config);
 
 SceneConfig ScenarioConfig(Scenario scenario);

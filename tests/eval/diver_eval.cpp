@@ -39,8 +39,14 @@
 
 namespace {
 
-const char *const kScenarios[] = {"open-water", "pool",    "reef", "surge",
-                                  "glide",      "lateral", "exit", "empty"};
+const char *const kScenarios[] = {"open-water",   "pool",     "reef",      "surge",
+                                  "glide",        "lateral",  "exit",      "empty",
+                                  "caustic-pool", "near-hue", "reef-empty"};
+// Scenarios without a diver: scored on false outputs.
+const char *const kDiverFreeScenarios[] = {"empty", "reef-empty"};
+// The colorblob preset a user would pick for the scenario's fins (navy fins: blue); the
+// others have the default (yellow) fins and preset.
+const char *const kBlueFinScenarios[] = {"caustic-pool", "near-hue"};
 const char *const kModes[] = {"gait-only", "color-only", "fused"};
 constexpr int kNumModes = 3;
 constexpr int kPaperInterval = 15;           // the paper: one output every N = 15 frames
@@ -48,6 +54,20 @@ constexpr double kFusedMaxError = 0.022;     // Table II
 constexpr double kGaitMaxError = 0.20;       // Table I
 constexpr double kEmptyMaxFalseRate = 0.02;  // issue 5
 const char *const kGaitTargetScenarios[] = {"open-water", "pool", "lateral"};
+
+bool DiverFree(const std::string &scenario) {
+  for (const char *s : kDiverFreeScenarios)
+    if (scenario == s)
+      return true;
+  return false;
+}
+
+std::string ColorblobPreset(const std::string &scenario) {
+  for (const char *s : kBlueFinScenarios)
+    if (scenario == s)
+      return " preset=blue";
+  return "";
+}
 
 const char *const kDefinitions =
     "- **Tracker output**: a frame whose `diverfuse` track state is `tracking`. Coasting "
@@ -426,7 +446,8 @@ std::string SourceDesc(const Options &o) {
 std::string PipelineDesc(const Options &o, const std::vector<int> &modes) {
   std::string d = SourceDesc(o) +
                   " ! queue max-size-buffers=8 ! fouriergait post-messages=false"
-                  " ! colorblob post-messages=false";
+                  " ! colorblob post-messages=false" +
+                  ColorblobPreset(o.scenario);
   auto branch = [](int m) {
     return std::string("diverfuse mode=") + kModes[m] +
            " post-messages=false ! fakesink name=sink" + std::to_string(m) +
@@ -514,7 +535,7 @@ std::vector<Target> TargetsFor(const std::string &scenario, const Counts every[k
   auto add = [&](const std::string &d, double v, double limit) {
     t.push_back({d, v, limit, !std::isnan(v) && v <= limit});
   };
-  if (scenario == "empty") {
+  if (DiverFree(scenario)) {
     add("fused false-output rate <= 2%", RatesOf(every[2]).false_rate, kEmptyMaxFalseRate);
     return t;
   }
@@ -776,7 +797,7 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
   const int n = int(main_results.size());
   auto value_of = [](const ScenarioResult &r, int m) {
     const Rates rt = RatesOf(r.every[m]);
-    return r.scenario == "empty" ? rt.false_rate : rt.error;
+    return DiverFree(r.scenario) ? rt.false_rate : rt.error;
   };
   double vmax = 0.25;
   for (const auto *set : {&main_results, &check_results})
@@ -827,7 +848,7 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
         }
       }
     }
-    const std::string label = r.scenario == "empty" ? "empty*" : r.scenario;
+    const std::string label = DiverFree(r.scenario) ? r.scenario + "*" : r.scenario;
     int base = 0;
     const cv::Size ts = cv::getTextSize(label, font, 0.5, 1, &base);
     cv::putText(img, label, {int(left + group * (i + 0.5)) - ts.width / 2, top + plot_h + 22}, font,
@@ -945,7 +966,7 @@ int RunReport(const Options &o) {
     std::string check = "–";
     for (const ScenarioResult &k : check_results)
       if (k.scenario == r.scenario)
-        check = r.scenario == "empty" ? Pct(RatesOf(k.every[2]).false_rate) + " (false)"
+        check = DiverFree(r.scenario) ? Pct(RatesOf(k.every[2]).false_rate) + " (false)"
                                       : Pct(RatesOf(k.every[2]).error);
     std::string targets;
     for (const Json &t : r.json["targets"].a)

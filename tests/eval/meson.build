@@ -8,7 +8,8 @@
 # regression that only shows on an unseen layout pass. The last test (priority -100, alone)
 # combines them into eval/report.md, report.json and accuracy.png; scripts/eval.sh copies those
 # into docs/.
-eval_scenarios = ['open-water', 'pool', 'reef', 'surge', 'glide', 'lateral', 'exit', 'empty']
+eval_scenarios = ['open-water', 'pool', 'reef', 'surge', 'glide', 'lateral', 'exit', 'empty',
+  'caustic-pool', 'near-hue', 'reef-empty']
 eval_seed = '1'
 eval_check_seed = '2'
 eval_frames = '1800' # 60 s at 30000/1001

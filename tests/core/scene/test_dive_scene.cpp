@@ -291,7 +291,7 @@ TEST(DiveScene, ScenarioPresetsDiffer) {
 // Not a check: a picture per scenario for review (and the timing), into the build dir.
 TEST(DiveScene, Gallery) {
   std::vector<cv::Mat> tiles;
-  for (int s = 0; s <= int(Scenario::kEmpty); ++s) {
+  for (int s = 0; s <= int(Scenario::kReefEmpty); ++s) {
     const Scenario sc = Scenario(s);
     for (int size = 0; size < 2; ++size) {
       const int w = size == 0 ? 720 : 1920, h = size == 0 ? 480 : 1080;
@@ -325,9 +325,16 @@ TEST(DiveScene, Gallery) {
       tiles.push_back(tile);
     }
   }
-  cv::Mat top, bottom, sheet;
-  cv::hconcat(std::vector<cv::Mat>(tiles.begin(), tiles.begin() + 4), top);
-  cv::hconcat(std::vector<cv::Mat>(tiles.begin() + 4, tiles.end()), bottom);
-  cv::vconcat(top, bottom, sheet);
+  // Rows of four, the last one padded with black tiles.
+  constexpr size_t kPerRow = 4;
+  while (tiles.size() % kPerRow != 0)
+    tiles.push_back(cv::Mat::zeros(tiles[0].size(), tiles[0].type()));
+  std::vector<cv::Mat> rows;
+  for (size_t i = 0; i < tiles.size(); i += kPerRow) {
+    rows.emplace_back();
+    cv::hconcat(std::vector<cv::Mat>(tiles.begin() + i, tiles.begin() + i + kPerRow), rows.back());
+  }
+  cv::Mat sheet;
+  cv::vconcat(rows, sheet);
   cv::imwrite("dive_scene_sheet.png", sheet, {cv::IMWRITE_PNG_COMPRESSION, 9});
 }
