@@ -139,7 +139,7 @@ GType gst_diver_test_src_fin_color_get_type(void) {
       {int(divertrack::FinColor::kBlue), "Blue (#1E50C8)", "blue"},
       {int(divertrack::FinColor::kBlack), "Black (#1C1C1E)", "black"},
       {int(divertrack::FinColor::kWhite), "White (#EBEBE6)", "white"},
-      {int(divertrack::FinColor::kNavy), "Navy (#1A2B6D): takes the hue of blue water", "navy"},
+      {int(divertrack::FinColor::kNavy), "Navy (#145C6E): takes the hue of blue water", "navy"},
       {int(divertrack::FinColor::kTeal), "Teal (#148C82): takes the hue of green water", "teal"},
       {0, nullptr, nullptr}};
   if (g_once_init_enter(&type)) {

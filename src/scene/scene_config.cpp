@@ -28,7 +28,7 @@ Albedo FinAlbedo(FinColor color) {
     case FinColor::kWhite:
       return FromSrgb(235, 235, 230);
     case FinColor::kNavy:
-      return FromSrgb(26, 43, 109);
+      return FromSrgb(20, 92, 110);
     case FinColor::kTeal:
       return FromSrgb(20, 140, 130);
   }

@@ -47,7 +47,7 @@ struct Albedo {
 
 // The fin colours as painted (above water, 8-bit sRGB-ish) and their reflectance.
 // yellow #F2D21E, orange #F0641E, blue #1E50C8, black #1C1C1E, white #EBEBE6,
-// navy #1A2B6D, teal #148C82.
+// navy #145C6E, teal #148C82.
 Albedo FinAlbedo(FinColor color);
 
 struct SceneConfig {

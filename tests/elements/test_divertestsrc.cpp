@@ -185,12 +185,43 @@ GST_START_TEST(test_scenario_loads_bundle_and_later_properties_override) {
   // Every scenario nick is registered.
   GEnumClass *klass = G_ENUM_CLASS(g_type_class_ref(
       G_PARAM_SPEC_VALUE_TYPE(g_object_class_find_property(G_OBJECT_GET_CLASS(e), "scenario"))));
-  const char *nicks[] = {"open-water", "pool",    "reef", "surge",
-                         "glide",      "lateral", "exit", "empty"};
+  const char *nicks[] = {"open-water", "pool",         "reef",     "surge",      "glide", "lateral",
+                         "exit",       "caustic-pool", "near-hue", "reef-empty", "empty"};
   for (const char *n : nicks)
     fail_unless(g_enum_get_value_by_nick(klass, n) != NULL, "%s", n);
-  fail_unless_equals_int(klass->n_values, 8);
+  fail_unless_equals_int(klass->n_values, 11);
   g_type_class_unref(klass);
+  gst_object_unref(e);
+}
+GST_END_TEST;
+
+// The scenarios of the new conditions load them; the fin colour is loaded only by those whose
+// condition it is, and a later property still overrides.
+GST_START_TEST(test_condition_scenarios_load_their_conditions) {
+  GstElement *e = gst_element_factory_make("divertestsrc", NULL);
+  gint fin, style, plant_color, fish_color;
+  gboolean shimmer, kelp, diver, coral;
+  gst_util_set_object_arg(G_OBJECT(e), "fin-color", "orange");
+  gst_util_set_object_arg(G_OBJECT(e), "scenario", "caustic-pool");
+  g_object_get(e, "fin-color", &fin, "caustic-style", &style, "shimmer", &shimmer, NULL);
+  fail_unless_equals_int(fin, 5);    // navy
+  fail_unless_equals_int(style, 1);  // sharp
+  fail_unless(shimmer);
+  gst_util_set_object_arg(G_OBJECT(e), "fin-color", "yellow");
+  gst_util_set_object_arg(G_OBJECT(e), "scenario", "reef-empty");
+  g_object_get(e, "fin-color", &fin, "kelp", &kelp, "diver", &diver, "coral", &coral, "plant-color",
+               &plant_color, "fish-color", &fish_color, "shimmer", &shimmer, NULL);
+  fail_unless_equals_int(fin, 0);  // reef-empty leaves the fin colour
+  fail_unless(kelp && !diver && coral && !shimmer);
+  fail_unless_equals_int(plant_color, 1);  // fin
+  fail_unless_equals_int(fish_color, 1);   // yellow
+  gst_util_set_object_arg(G_OBJECT(e), "scenario", "open-water");
+  g_object_get(e, "kelp", &kelp, "caustic-style", &style, "plant-color", &plant_color, "fish-color",
+               &fish_color, NULL);
+  fail_unless(!kelp);
+  fail_unless_equals_int(style, 0);
+  fail_unless_equals_int(plant_color, 0);
+  fail_unless_equals_int(fish_color, 0);
   gst_object_unref(e);
 }
 GST_END_TEST;
@@ -205,6 +236,18 @@ GST_START_TEST(test_properties_round_trip) {
                NULL);
   gst_util_set_object_arg(G_OBJECT(e), "fin-color", "orange");
   gst_util_set_object_arg(G_OBJECT(e), "backdrop", "pool");
+  g_object_set(e, "shimmer", TRUE, "kelp", TRUE, NULL);
+  gst_util_set_object_arg(G_OBJECT(e), "caustic-style", "sharp");
+  gst_util_set_object_arg(G_OBJECT(e), "plant-color", "fin");
+  gst_util_set_object_arg(G_OBJECT(e), "fish-color", "yellow");
+  gboolean shimmer, kelp;
+  gint style, plant_color, fish_color;
+  g_object_get(e, "shimmer", &shimmer, "kelp", &kelp, "caustic-style", &style, "plant-color",
+               &plant_color, "fish-color", &fish_color, NULL);
+  fail_unless(shimmer && kelp);
+  fail_unless_equals_int(style, 1);
+  fail_unless_equals_int(plant_color, 1);
+  fail_unless_equals_int(fish_color, 1);
   guint seed;
   gdouble kf, kj, dist, swing, depth, tur, pf, sf;
   gboolean lat, turn, glide, exit_, coral, plant, fish, surge, flicker, snow, caus, noise, blk,
@@ -256,6 +299,32 @@ GST_START_TEST(test_properties_change_the_picture) {
 }
 GST_END_TEST;
 
+// Each new switch changes what is rendered where it applies (frame for frame: same index).
+GST_START_TEST(test_condition_properties_change_the_picture) {
+  struct Case {
+    const char *base, *change;
+  } cases[] = {
+      {"scenario=pool noise=false", "caustic-style=sharp"},
+      {"scenario=caustic-pool noise=false", "shimmer=false"},
+      {"scenario=reef noise=false", "kelp=true"},
+      {"scenario=reef noise=false", "plant-color=fin"},
+  };
+  for (const Case &c : cases) {
+    std::vector<guint8> frames[2];
+    for (int i = 0; i < 2; ++i) {
+      const std::string launch = std::string("divertestsrc num-buffers=1 ") + c.base +
+                                 (i ? std::string(" ") + c.change : std::string());
+      GstHarness *h = NewSource(launch.c_str(), "video/x-raw,format=RGB,width=320,height=240");
+      GstBuffer *b = gst_harness_pull(h);
+      frames[i] = Bytes(b);
+      gst_buffer_unref(b);
+      gst_harness_teardown(h);
+    }
+    fail_unless(frames[0] != frames[1], "%s: %s changes nothing", c.base, c.change);
+  }
+}
+GST_END_TEST;
+
 GST_START_TEST(test_live_source_reports_latency) {
   GstHarness *h = gst_harness_new_parse("divertestsrc is-live=true");
   gst_harness_set_sink_caps_str(h, "video/x-raw,width=160,height=120,framerate=25/1");
@@ -288,7 +357,9 @@ static Suite *divertestsrc_suite(void) {
   tcase_add_test(tc, test_same_seed_same_frames);
   tcase_add_test(tc, test_empty_scenario_has_no_diver);
   tcase_add_test(tc, test_scenario_loads_bundle_and_later_properties_override);
+  tcase_add_test(tc, test_condition_scenarios_load_their_conditions);
   tcase_add_test(tc, test_properties_round_trip);
+  tcase_add_test(tc, test_condition_properties_change_the_picture);
   tcase_add_test(tc, test_properties_change_the_picture);
   tcase_add_test(tc, test_live_source_reports_latency);
   return s;

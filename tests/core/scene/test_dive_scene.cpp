@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -286,6 +287,337 @@ TEST(DiveScene, ScenarioPresetsDiffer) {
   EXPECT_EQ(c.kick_frequency, 1.9);
   EXPECT_EQ(c.fin_color, FinColor::kBlue);
   EXPECT_FALSE(c.blocking);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The conditions of real footage the trackers were not tuned on (issue 16).
+
+namespace {
+
+// A still pool floor: nothing moves but the light.
+SceneConfig StillPool(CausticStyle style) {
+  SceneConfig c = ScenarioConfig(Scenario::kCausticPool);
+  c.diver = false;
+  c.noise = false;
+  c.shimmer = false;
+  c.caustic_style = style;
+  return c;
+}
+
+// Red channel of `frame` over the same scene without caustics (the light alone), in rows
+// [y0, h) where the floor is lit. Red: the darkest channel in a pool, so the lines do not
+// clip it.
+cv::Mat LightRatio(const SceneConfig &config, int w, int h, int64_t frame, int y0) {
+  SceneConfig flat = config;
+  flat.caustics = false;
+  DiveScene lit, unlit;
+  EXPECT_TRUE(lit.Configure(config, w, h, kFpsN, kFpsD));
+  EXPECT_TRUE(unlit.Configure(flat, w, h, kFpsN, kFpsD));
+  cv::Mat a, b;
+  cv::extractChannel(lit.RenderRgb(frame, nullptr), a, 0);
+  cv::extractChannel(unlit.RenderRgb(frame, nullptr), b, 0);
+  cv::Mat ratio;
+  cv::divide(a(cv::Rect(0, y0, w, h - y0)), b(cv::Rect(0, y0, w, h - y0)), ratio, 1.0, CV_32F);
+  return ratio;
+}
+
+float Percentile(const cv::Mat &m, double q) {
+  std::vector<float> v(m.begin<float>(), m.end<float>());
+  std::nth_element(v.begin(), v.begin() + size_t(q * (v.size() - 1)), v.end());
+  return v[size_t(q * (v.size() - 1))];
+}
+
+// Lengths of the runs above `level` along the rows (the width of bright lines crossing them)
+// and the distances between the centres of successive runs.
+void Runs(const cv::Mat &m, float level, std::vector<int> *lengths, std::vector<double> *gaps) {
+  for (int y = 0; y < m.rows; ++y) {
+    const float *r = m.ptr<float>(y);
+    int start = -1;
+    double last_centre = -1;
+    for (int x = 0; x <= m.cols; ++x) {
+      const bool on = x < m.cols && r[x] > level;
+      if (on && start < 0)
+        start = x;
+      if (!on && start >= 0) {
+        if (start > 0 && x < m.cols) {  // runs cut by the frame edge have no width
+          lengths->push_back(x - start);
+          const double centre = 0.5 * (start + x);
+          if (last_centre >= 0)
+            gaps->push_back(centre - last_centre);
+          last_centre = centre;
+        }
+        start = -1;
+      }
+    }
+  }
+}
+
+template <typename T>
+T Median(std::vector<T> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Hue in degrees (0-360) of a linear-ish RGB triple, as OpenCV computes it.
+double HueDeg(cv::Vec3d rgb) {
+  cv::Mat px(1, 1, CV_32FC3, cv::Scalar(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0));
+  cv::Mat hsv;
+  cv::cvtColor(px, hsv, cv::COLOR_RGB2HSV);
+  return hsv.at<cv::Vec3f>(0, 0)[0];
+}
+
+double HueDistance(double a, double b) {
+  const double d = std::fabs(a - b);
+  return std::min(d, 360.0 - d);
+}
+
+}  // namespace
+
+TEST(Conditions, SharpCausticsAreThinBrightHighContrastLines) {
+  constexpr int w = 720, h = 480, y0 = 300;  // the near floor
+  const cv::Mat sharp = LightRatio(StillPool(CausticStyle::kSharp), w, h, 40, y0);
+  const cv::Mat soft = LightRatio(StillPool(CausticStyle::kSoft), w, h, 40, y0);
+  // Bright lines, dark cells between them: the light is redistributed, not added.
+  EXPECT_GT(Percentile(sharp, 0.97), 1.7);
+  EXPECT_LT(Percentile(sharp, 0.30), 0.85);
+  EXPECT_GT(Percentile(soft, 0.30), 0.99);  // the soft style only brightens
+  const double bright = cv::countNonZero(sharp > 1.5) / double(sharp.total());
+  EXPECT_GT(bright, 0.02);
+  EXPECT_LT(bright, 0.25);  // lines, not blobs
+  // Thin lines: a bright run along a row is a small part of the distance to the next one.
+  std::vector<int> widths;
+  std::vector<double> gaps;
+  Runs(sharp, 1.5, &widths, &gaps);
+  ASSERT_GT(widths.size(), 50u);
+  EXPECT_LT(Median(widths), 0.3 * Median(gaps));
+  // Cells 0.3-1 m across on the floor: a row crosses their walls every 0.1-1 m.
+  const SceneLayout layout = LayoutFor(StillPool(CausticStyle::kSharp));
+  SceneCamera cam;
+  cam.f = 0.5 * w / std::tan(35.0 * M_PI / 180.0);
+  cam.cx = 0.5 * w;
+  cam.cy = 0.5 * h;
+  cam.SetPitch(layout.pitch);
+  const Vec3 ray = cam.Ray(0.5 * w, y0 + 0.5 * (h - y0));
+  const double metres_per_px = layout.floor_depth / ray.y * Norm(ray) / cam.f;
+  const double gap = Median(gaps) * metres_per_px;
+  EXPECT_GT(gap, 0.1) << "m";
+  EXPECT_LT(gap, 1.0) << "m";
+}
+
+TEST(Conditions, SharpCausticsDriftWithTheirEnergyInTheKickBand) {
+  constexpr int w = 320, h = 240, y0 = 150, n = 256;
+  SceneConfig c = StillPool(CausticStyle::kSharp);
+  SceneConfig flat = c;
+  flat.caustics = false;
+  DiveScene lit, unlit;
+  ASSERT_TRUE(lit.Configure(c, w, h, kFpsN, kFpsD));
+  ASSERT_TRUE(unlit.Configure(flat, w, h, kFpsN, kFpsD));
+  cv::Mat base;
+  cv::extractChannel(unlit.RenderRgb(0, nullptr), base, 1);  // nothing else moves
+  std::vector<cv::Point> probes;
+  for (int y = y0; y < h; y += 9)
+    for (int x = 4; x < w; x += 11)
+      probes.emplace_back(x, y);
+  std::vector<std::vector<double>> series(probes.size());
+  cv::Mat first, later, base_f;
+  base(cv::Rect(0, y0, w, h - y0)).convertTo(base_f, CV_32F);
+  for (int f = 0; f < n; ++f) {
+    cv::Mat g;
+    cv::extractChannel(lit.RenderRgb(f, nullptr), g, 1);
+    for (size_t i = 0; i < probes.size(); ++i)
+      series[i].push_back(double(g.at<uint8_t>(probes[i])) / base.at<uint8_t>(probes[i]));
+    cv::Mat light;
+    g(cv::Rect(0, y0, w, h - y0)).convertTo(light, CV_32F);
+    if (f == 0)
+      first = light / base_f;
+    if (f == kFpsN / 2)
+      later = light / base_f;
+  }
+  // The network moves: half a second later much of it is another pattern (the far rows,
+  // faded to their mean, stay alike).
+  cv::Mat corr;
+  cv::matchTemplate(first, later, corr, cv::TM_CCOEFF_NORMED);
+  EXPECT_LT(corr.at<float>(0, 0), 0.6);
+  // Most of the flicker of a floor point lies in 0.5-3 Hz (the waves run at 1.2-2.3 Hz).
+  double in_band = 0, total = 0;
+  for (const auto &x : series) {
+    for (int k = 1; k <= n / 2; ++k) {
+      const double hz = double(k) * kFpsN / n;
+      const double p = std::pow(Dft(x, kFpsN, hz), 2.0);
+      total += p;
+      if (hz >= 0.5 && hz <= 3.0)
+        in_band += p;
+    }
+  }
+  EXPECT_GT(in_band / total, 0.6);
+}
+
+TEST(Conditions, ShimmerIsABandAtTheTopThatMovesInTheKickBand) {
+  constexpr int w = 320, h = 240;
+  SceneConfig on = ScenarioConfig(Scenario::kCausticPool);
+  on.diver = false;
+  on.noise = false;
+  SceneConfig off = on;
+  off.shimmer = false;
+  DiveScene a, b;
+  ASSERT_TRUE(a.Configure(on, w, h, kFpsN, kFpsD));
+  ASSERT_TRUE(b.Configure(off, w, h, kFpsN, kFpsD));
+  cv::Mat diff;
+  cv::absdiff(a.RenderRgb(20, nullptr), b.RenderRgb(20, nullptr), diff);
+  cv::cvtColor(diff, diff, cv::COLOR_RGB2GRAY);
+  const cv::Mat changed = diff > 6;
+  int lowest = -1;
+  for (int y = 0; y < h; ++y)
+    if (cv::countNonZero(changed.row(y)) > 0)
+      lowest = y;
+  ASSERT_GE(lowest, 0) << "no shimmer at all";
+  EXPECT_LT(lowest, h / 5) << "the surface is seen only near the top";
+  EXPECT_GT(cv::countNonZero(changed(cv::Rect(0, 0, w, h / 20))), w * (h / 20) / 3);
+  // It ripples: the top rows' light changes over time, mostly in 0.5-3 Hz.
+  const int n = 128;
+  std::vector<std::vector<double>> series(w / 8);
+  for (int f = 0; f < n; ++f) {
+    cv::Mat g;
+    cv::extractChannel(a.RenderRgb(f, nullptr), g, 1);
+    for (size_t i = 0; i < series.size(); ++i)
+      series[i].push_back(g.at<uint8_t>(3, int(i) * 8 + 4));
+  }
+  double in_band = 0, total = 0;
+  for (const auto &x : series) {
+    for (int k = 1; k <= n / 2; ++k) {
+      const double hz = double(k) * kFpsN / n;
+      const double p = std::pow(Dft(x, kFpsN, hz), 2.0);
+      total += p;
+      in_band += hz >= 0.5 && hz <= 3.0 ? p : 0.0;
+    }
+  }
+  EXPECT_GT(total, 1.0) << "the band does not move";
+  EXPECT_GT(in_band / total, 0.5);
+  // In deep open water the surface is too far to be seen through the water: no band.
+  SceneConfig deep = ScenarioConfig(Scenario::kOpenWater);
+  deep.shimmer = true;
+  DiveScene d, e;
+  ASSERT_TRUE(d.Configure(deep, w, h, kFpsN, kFpsD));
+  deep.shimmer = false;
+  ASSERT_TRUE(e.Configure(deep, w, h, kFpsN, kFpsD));
+  EXPECT_EQ(cv::norm(d.RenderRgb(5, nullptr), e.RenderRgb(5, nullptr), cv::NORM_INF), 0.0);
+}
+
+TEST(Conditions, NavyFinsAreWithinTenDegreesOfTheWatersHue) {
+  // Fin pixels: where the picture changes when only the fins are repainted. The water: the
+  // same pixels with no diver. Hue of the mean colour of each, as OpenCV measures it.
+  constexpr int w = 720, h = 480;
+  auto hue_gap = [&](SceneConfig c, int64_t frame) {
+    c.noise = false;
+    SceneConfig repainted = c, empty = c;
+    repainted.fin_color = c.fin_color == FinColor::kWhite ? FinColor::kBlack : FinColor::kWhite;
+    empty.diver = false;
+    DiveScene a, b, water;
+    EXPECT_TRUE(a.Configure(c, w, h, kFpsN, kFpsD));
+    EXPECT_TRUE(b.Configure(repainted, w, h, kFpsN, kFpsD));
+    EXPECT_TRUE(water.Configure(empty, w, h, kFpsN, kFpsD));
+    const cv::Mat fins = a.RenderRgb(frame, nullptr).clone();
+    cv::Mat diff;
+    cv::absdiff(fins, b.RenderRgb(frame, nullptr), diff);
+    cv::Mat channel[3];
+    cv::split(diff, channel);
+    const cv::Mat mask = cv::max(channel[0], cv::max(channel[1], channel[2])) > 40;
+    EXPECT_GT(cv::countNonZero(mask), 200) << "fin pixels";
+    const cv::Scalar fin = cv::mean(fins, mask),
+                     bg = cv::mean(water.RenderRgb(frame, nullptr), mask);
+    const double gap = HueDistance(HueDeg({fin[0], fin[1], fin[2]}), HueDeg({bg[0], bg[1], bg[2]}));
+    std::printf("fin hue %.1f water hue %.1f\n", HueDeg({fin[0], fin[1], fin[2]}),
+                HueDeg({bg[0], bg[1], bg[2]}));
+    return gap;
+  };
+  for (Scenario s : {Scenario::kCausticPool, Scenario::kNearHue}) {
+    for (int64_t frame : {30, 400, 900}) {
+      const double gap = hue_gap(ScenarioConfig(s), frame);
+      EXPECT_LE(gap, 10.0) << ScenarioName(s) << " frame " << frame;
+    }
+  }
+  // The measure can tell: yellow fins in the same pool are far from the water's hue.
+  SceneConfig yellow = ScenarioConfig(Scenario::kCausticPool);
+  yellow.fin_color = FinColor::kYellow;
+  EXPECT_GT(hue_gap(yellow, 30), 60.0);
+}
+
+TEST(Conditions, KelpIsAnchoredAndSwaysAsAWholeAtPlantFrequency) {
+  const SceneConfig c = ScenarioConfig(Scenario::kReefEmpty);
+  DiveScene scene;
+  ASSERT_TRUE(scene.Configure(c, kW, kH, kFpsN, kFpsD));
+  const Distractors &d = scene.distractors();
+  ASSERT_GE(d.kelp_count(), 5u);
+  const int n = 150;  // 5 s
+  std::vector<std::vector<double>> tips(d.kelp_count());
+  for (size_t i = 0; i < d.kelp_count(); ++i) {
+    Vec3 root0, tip;
+    d.KelpEnds(i, 0.0, &root0, &tip);
+    double lo = 1e9, hi = -1e9;
+    for (int f = 0; f < n; ++f) {
+      Vec3 root;
+      d.KelpEnds(i, scene.TimeOf(f), &root, &tip);
+      EXPECT_EQ(root.x, root0.x);
+      EXPECT_EQ(root.y, root0.y);
+      EXPECT_EQ(root.z, root0.z);
+      tips[i].push_back(tip.x);
+      lo = std::min(lo, tip.x), hi = std::max(hi, tip.x);
+    }
+    EXPECT_GT(hi - lo, 0.15) << "stalk " << i << ": the tip sways (m)";
+    EXPECT_GT(root0.y - tip.y, 0.5) << "stalk " << i << " stands up from the floor (m)";
+  }
+  // Together: the water moves every stalk the same way at once.
+  auto correlation = [](const std::vector<double> &a, const std::vector<double> &b) {
+    double ma = 0, mb = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+      ma += a[i], mb += b[i];
+    ma /= a.size(), mb /= b.size();
+    double ab = 0, aa = 0, bb = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      ab += (a[i] - ma) * (b[i] - mb);
+      aa += (a[i] - ma) * (a[i] - ma);
+      bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return ab / std::sqrt(aa * bb);
+  };
+  for (size_t i = 1; i < tips.size(); ++i)
+    EXPECT_GT(correlation(tips[0], tips[i]), 0.9) << "stalk " << i;
+  // At the plant frequency.
+  const double at = Dft(tips[0], kFpsN, c.plant_frequency);
+  for (double hz : {0.4, 0.6, 2.4, 3.0})
+    EXPECT_GT(at, 4.0 * Dft(tips[0], kFpsN, hz)) << hz << " Hz";
+}
+
+TEST(Conditions, ReefEmptyHasFinColouredKelpAndYellowFish) {
+  const SceneConfig c = ScenarioConfig(Scenario::kReefEmpty);
+  EXPECT_FALSE(c.diver);
+  EXPECT_TRUE(c.kelp && c.coral && c.fish);
+  EXPECT_EQ(c.plant_color, PlantColor::kFin);
+  EXPECT_EQ(c.fish_color, FishColor::kYellow);
+  EXPECT_EQ(c.caustic_style, CausticStyle::kSharp);
+  // Recoloured kelp and fish show in the picture, with the fin colour's yellow: more
+  // yellow-ish pixels (red and green well above blue) than with olive kelp and mixed fish.
+  SceneConfig plain = c;
+  plain.plant_color = PlantColor::kOlive;
+  plain.fish_color = FishColor::kMixed;
+  auto hsv_in = [](const cv::Mat &hsv) {
+    cv::Mat m;
+    cv::inRange(hsv, cv::Scalar(15, 60, 40), cv::Scalar(74, 255, 255), m);
+    return m;
+  };
+  auto yellowish = [&](const SceneConfig &config) {
+    DiveScene s;
+    EXPECT_TRUE(s.Configure(config, kW, kH, kFpsN, kFpsD));
+    long n = 0;
+    for (int64_t f : {0, 90, 180, 270}) {
+      cv::Mat hsv;
+      cv::cvtColor(s.RenderRgb(f, nullptr), hsv, cv::COLOR_RGB2HSV);
+      // Warmer than the blue-green water (OpenCV hue below 75: yellow to green), coloured.
+      n += cv::countNonZero(hsv_in(hsv));
+    }
+    return n;
+  };
+  EXPECT_GT(yellowish(c), yellowish(plain) + 500);
 }
 
 // Not a check: a picture per scenario for review (and the timing), into the build dir.
