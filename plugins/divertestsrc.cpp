@@ -101,8 +101,14 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
                     ", width = (int) [ 16, 32767 ], height = (int) [ 16, 32767 ], "
                     "framerate = (fraction) [ 1/1000, 1000/1 ]"));
 
+// Registers an enum type on first use, thread-safely.
+static GType RegisterEnumOnce(GType *type, const char *name, const GEnumValue *values) {
+  if (g_once_init_enter(type))
+    g_once_init_leave(type, g_enum_register_static(name, values));
+  return *type;
+}
+
 GType gst_diver_test_src_scenario_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::Scenario::kOpenWater), "Open water, diver swimming away", "open-water"},
       {int(divertrack::Scenario::kPool), "Clear pool over tiles, strong caustics", "pool"},
@@ -124,15 +130,11 @@ GType gst_diver_test_src_scenario_get_type(void) {
        "sharp caustics",
        "reef-empty"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcScenario", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcScenario", values);
 }
 
 GType gst_diver_test_src_fin_color_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::FinColor::kYellow), "Yellow (#F2D21E)", "yellow"},
       {int(divertrack::FinColor::kOrange), "Orange (#F0641E)", "orange"},
@@ -140,31 +142,23 @@ GType gst_diver_test_src_fin_color_get_type(void) {
       {int(divertrack::FinColor::kBlack), "Black (#1C1C1E)", "black"},
       {int(divertrack::FinColor::kWhite), "White (#EBEBE6)", "white"},
       {int(divertrack::FinColor::kNavy), "Navy (#145C6E): takes the hue of blue water", "navy"},
-      {int(divertrack::FinColor::kTeal), "Teal (#148C82): takes the hue of green water", "teal"},
+      {int(divertrack::FinColor::kTeal), "Teal (#148C82): takes the hue of greener water", "teal"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcFinColor", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcFinColor", values);
 }
 
 GType gst_diver_test_src_backdrop_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::Backdrop::kOpenWater), "Blue water over a sandy floor", "open-water"},
       {int(divertrack::Backdrop::kPool), "Tiled pool with lane lines", "pool"},
       {int(divertrack::Backdrop::kReef), "Reef rubble, rocks and corals", "reef"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcBackdrop", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcBackdrop", values);
 }
 
 GType gst_diver_test_src_caustic_style_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::CausticStyle::kSoft), "Broad soft ripples that only brighten", "soft"},
       {int(divertrack::CausticStyle::kSharp),
@@ -172,38 +166,27 @@ GType gst_diver_test_src_caustic_style_get_type(void) {
        "dark between them",
        "sharp"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcCausticStyle", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcCausticStyle", values);
 }
 
 GType gst_diver_test_src_plant_color_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::PlantColor::kOlive), "Olive, brown or green by seed", "olive"},
       {int(divertrack::PlantColor::kFin), "The fin colour", "fin"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcPlantColor", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcPlantColor", values);
 }
 
 GType gst_diver_test_src_fish_color_get_type(void) {
-  static GType type = 0;
   static const GEnumValue values[] = {
       {int(divertrack::FishColor::kMixed), "Silver, grey, blue-grey, dark or yellowish by seed",
        "mixed"},
       {int(divertrack::FishColor::kYellow), "All yellow, the paint of yellow fins", "yellow"},
       {0, nullptr, nullptr}};
-  if (g_once_init_enter(&type)) {
-    GType t = g_enum_register_static("GstDiverTestSrcFishColor", values);
-    g_once_init_leave(&type, t);
-  }
-  return type;
+  static GType type = 0;
+  return RegisterEnumOnce(&type, "GstDiverTestSrcFishColor", values);
 }
 
 static void gst_diver_test_src_set_property(GObject *object, guint prop_id, const GValue *value,

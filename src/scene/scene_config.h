@@ -23,8 +23,8 @@ enum class Scenario {
 // What lies behind the diver: the optics and the floor.
 enum class Backdrop { kOpenWater, kPool, kReef };
 
-// Navy and teal are the fins that disappear into their water: seen through it, their hue is
-// that of the water around them (navy in a pool or blue water, teal in green water).
+// Navy (a dark blue-cyan) is the fin that disappears into a pool or blue water: seen through
+// it, its hue is within 10 degrees of the water's around it; teal does so in greener water.
 enum class FinColor { kYellow, kOrange, kBlue, kBlack, kWhite, kNavy, kTeal };
 
 // How the caustic network on lit surfaces is made. kSoft: broad screen-space ripples (the

@@ -16,9 +16,17 @@ eval_frames = '1800' # 60 s at 30000/1001
 eval_out = meson.current_build_dir() / 'results'
 # Targets the trackers do not meet yet: test name ('reef', or 'reef-seed2' for the check seed)
 # : [modes]. A miss listed here is measured and reported but does not fail the suite; meeting
-# the target does, so an entry must go as soon as the shortfall is fixed. Empty since the
-# side-on diver (`lateral`) is found by fused too (docs/lateral.md).
-eval_known_misses = {}
+# the target does, so an entry must go as soon as the shortfall is fixed. The side-on diver
+# (`lateral`) has been off it since fused found it too (docs/lateral.md). Measured at the
+# scenarios' introduction (issue 16): caustic-pool, fused 100% error on 8 outputs (seed 1) and
+# no output (seed 2), the gait candidates on the caustics (gait-only 61% / 72% error) and
+# blue finding no navy fin; reef-empty, fused false outputs 26.5% / 21.7%.
+eval_known_misses = {
+  'caustic-pool' : ['fused'],
+  'caustic-pool-seed2' : ['fused'],
+  'reef-empty' : ['fused'],
+  'reef-empty-seed2' : ['fused'],
+}
 
 diver_eval = executable('diver_eval', 'diver_eval.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],

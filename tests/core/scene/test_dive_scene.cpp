@@ -358,6 +358,23 @@ T Median(std::vector<T> v) {
   return v[v.size() / 2];
 }
 
+// The share of the signals' power (DC left out) that lies in the kick band, 0.5-3 Hz, and in
+// `total` all of it (grey levels squared).
+double KickBandShare(const std::vector<std::vector<double>> &signals, double *total) {
+  double in_band = 0;
+  *total = 0;
+  for (const auto &x : signals) {
+    const int n = int(x.size());
+    for (int k = 1; k <= n / 2; ++k) {
+      const double hz = double(k) * kFpsN / n;
+      const double p = std::pow(Dft(x, kFpsN, hz), 2.0);
+      *total += p;
+      in_band += hz >= 0.5 && hz <= 3.0 ? p : 0.0;
+    }
+  }
+  return in_band / *total;
+}
+
 // Hue in degrees (0-360) of a linear-ish RGB triple, as OpenCV computes it.
 double HueDeg(cv::Vec3d rgb) {
   cv::Mat px(1, 1, CV_32FC3, cv::Scalar(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0));
@@ -439,17 +456,8 @@ TEST(Conditions, SharpCausticsDriftWithTheirEnergyInTheKickBand) {
   cv::matchTemplate(first, later, corr, cv::TM_CCOEFF_NORMED);
   EXPECT_LT(corr.at<float>(0, 0), 0.6);
   // Most of the flicker of a floor point lies in 0.5-3 Hz (the waves run at 1.2-2.3 Hz).
-  double in_band = 0, total = 0;
-  for (const auto &x : series) {
-    for (int k = 1; k <= n / 2; ++k) {
-      const double hz = double(k) * kFpsN / n;
-      const double p = std::pow(Dft(x, kFpsN, hz), 2.0);
-      total += p;
-      if (hz >= 0.5 && hz <= 3.0)
-        in_band += p;
-    }
-  }
-  EXPECT_GT(in_band / total, 0.6);
+  double total = 0;
+  EXPECT_GT(KickBandShare(series, &total), 0.6);
 }
 
 TEST(Conditions, ShimmerIsABandAtTheTopThatMovesInTheKickBand) {
@@ -482,17 +490,10 @@ TEST(Conditions, ShimmerIsABandAtTheTopThatMovesInTheKickBand) {
     for (size_t i = 0; i < series.size(); ++i)
       series[i].push_back(g.at<uint8_t>(3, int(i) * 8 + 4));
   }
-  double in_band = 0, total = 0;
-  for (const auto &x : series) {
-    for (int k = 1; k <= n / 2; ++k) {
-      const double hz = double(k) * kFpsN / n;
-      const double p = std::pow(Dft(x, kFpsN, hz), 2.0);
-      total += p;
-      in_band += hz >= 0.5 && hz <= 3.0 ? p : 0.0;
-    }
-  }
+  double total = 0;
+  const double share = KickBandShare(series, &total);
   EXPECT_GT(total, 1.0) << "the band does not move";
-  EXPECT_GT(in_band / total, 0.5);
+  EXPECT_GT(share, 0.5);
   // In deep open water the surface is too far to be seen through the water: no band.
   SceneConfig deep = ScenarioConfig(Scenario::kOpenWater);
   deep.shimmer = true;
@@ -503,7 +504,7 @@ TEST(Conditions, ShimmerIsABandAtTheTopThatMovesInTheKickBand) {
   EXPECT_EQ(cv::norm(d.RenderRgb(5, nullptr), e.RenderRgb(5, nullptr), cv::NORM_INF), 0.0);
 }
 
-TEST(Conditions, NavyFinsAreWithinTenDegreesOfTheWatersHue) {
+TEST(Conditions, NavyAndTealFinsAreWithinTenDegreesOfTheWatersHue) {
   // Fin pixels: where the picture changes when only the fins are repainted. The water: the
   // same pixels with no diver. Hue of the mean colour of each, as OpenCV measures it.
   constexpr int w = 720, h = 480;
@@ -536,6 +537,11 @@ TEST(Conditions, NavyFinsAreWithinTenDegreesOfTheWatersHue) {
       EXPECT_LE(gap, 10.0) << ScenarioName(s) << " frame " << frame;
     }
   }
+  // Teal fins on the greener reef water (no coral: it would take the fins' paint).
+  SceneConfig reef = ScenarioConfig(Scenario::kReef);
+  reef.fin_color = FinColor::kTeal;
+  reef.coral = false;
+  EXPECT_LE(hue_gap(reef, 30), 10.0) << "teal on the reef";
   // The measure can tell: yellow fins in the same pool are far from the water's hue.
   SceneConfig yellow = ScenarioConfig(Scenario::kCausticPool);
   yellow.fin_color = FinColor::kYellow;
