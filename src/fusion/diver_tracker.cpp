@@ -197,10 +197,9 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
         continue;  // fresh detections only
       if (fusing && SeesColour(f, g.gait.box.Grown(0.25)))
         continue;  // colour sees something there: it has to agree
-      const bool cut = g.gait.crossing && CutByEdge(g.gait.box, f);
       measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
                                double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,
-                               TrackSource::kGait, !cut, fusing ? kCrossingStartTime : 0.0, cut});
+                               TrackSource::kGait, true, fusing ? kCrossingStartTime : 0.0});
     }
   }
   if (use_color) {
@@ -347,7 +346,7 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     }
     // Ambiguous evidence still moves the track (the gate keeps it on the same object), but
     // is no output: the robot holds until one object stands out again.
-    ambiguous_ = hit->cut || Ambiguous(*hit, f);
+    ambiguous_ = Ambiguous(*hit, f);
     out_.state = ambiguous_ ? TrackState::kSearching : TrackState::kTracking;
     out_.source = hit->source;
     out_.confidence += alpha * (hit->strength - out_.confidence);

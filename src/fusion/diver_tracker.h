@@ -41,9 +41,6 @@ class DiverTracker {
     bool can_start;         // may start a track (in fused mode one cue alone does not, but for a
                             // crossing swimmer where colour sees nothing)
     double min_span = 0.0;  // seconds it must have been seen for before it starts one
-    // A swimmer's silhouette cut by the frame's edge: its centre is that of the part in view,
-    // not the diver's (whose fins are out of view), so it keeps a track but is no output.
-    bool cut = false;
   };
   struct RememberedGait {
     GaitEvidence gait;
@@ -79,7 +76,7 @@ class DiverTracker {
   BlobDynamics dynamics_;
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
-  bool ambiguous_ = false;  // the track's last hit was ambiguous or cut: no output until one is not
+  bool ambiguous_ = false;  // the track's last hit was ambiguous: no output until one is not
   double last_time_ = 0.0, last_hit_time_ = 0.0;
   double last_primary_time_ = -1e9;  // last hit by evidence that may start a track
   double primary_support_ = 0.0;     // smoothed strength of those hits

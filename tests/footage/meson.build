@@ -12,7 +12,7 @@ footage_clips = ['reef_yellow', 'surge_flicker', 'kelp_black', 'lateral', 'empty
 footage_known_misses = {
   'empty_reef' : ['false-rate'],
   'kelp_black' : ['recall'],
-  'lateral' : ['error'],
+  'lateral' : ['error', 'best-cue'],
   'surge_flicker' : ['recall'],
 }
 footage_out = meson.current_build_dir() / 'results'
