@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "random_dives.h"
 #include "run_pipeline.h"
 
 namespace {
@@ -376,6 +377,7 @@ struct Options {
   std::string scenario = "open-water";
   guint seed = 1;
   int frames = 1800;
+  int fps_n = 30000, fps_d = 1001;  // divertestsrc's default rate
   std::string out_dir = ".";
   bool assert_targets = true;
   // Modes ("fused", "gait-only") whose targets on this scenario are known to be missed: still
@@ -387,7 +389,19 @@ struct Options {
   guint check_seed = 2;
   std::string markdown, json, png;
   std::string csv;
+  // Randomised dives (random_dives.h): the master seed, how many, and which one to run.
+  uint64_t random_seed = 0;
+  int random_configs = 0;
+  int random_index = -1;
+  bool random_list = false;
+  std::string random_summary_dir;
 };
+
+std::string RandomName(int index) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "random-%02d", index);
+  return buf;
+}
 
 void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
   auto *records = static_cast<std::vector<FrameRecord> *>(user_data);
@@ -416,6 +430,11 @@ void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
 }
 
 std::string SourceDesc(const Options &o) {
+  if (o.random_index >= 0) {
+    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
+    return "divertestsrc " + d.Properties() + " num-buffers=" + std::to_string(o.frames) + " ! " +
+           d.Caps() + " ! videoconvert";
+  }
   char buf[256];
   snprintf(buf, sizeof buf, "divertestsrc scenario=%s seed=%u num-buffers=%d ! videoconvert",
            o.scenario.c_str(), o.seed, o.frames);
@@ -618,10 +637,14 @@ int RunScenario(const Options &o) {
         paper[m].Add(records[m][i]);
     }
   }
+  const double frame_seconds = double(o.fps_d) / o.fps_n;
   const double seconds = records[0].back().pts != GST_CLOCK_TIME_NONE
-                             ? double(records[0].back().pts) / GST_SECOND + 1001.0 / 30000.0
-                             : o.frames * 1001.0 / 30000.0;
-  const std::vector<Target> targets = TargetsFor(o.scenario, every);
+                             ? double(records[0].back().pts) / GST_SECOND + frame_seconds
+                             : o.frames * frame_seconds;
+  // A random dive has no targets of its own: the random-p90 test judges their distribution.
+  const bool random = o.random_index >= 0;
+  const std::vector<Target> targets =
+      random ? std::vector<Target>() : TargetsFor(o.scenario, every);
   bool pass = true, unexpected_pass = false;
   auto known_miss = [&](const Target &t) {
     for (const std::string &m : o.known_misses)
@@ -636,8 +659,10 @@ int RunScenario(const Options &o) {
       pass = pass && t.pass;
   }
 
-  printf("%s, seed %u: %d frames (%.1f s of video), %.1f s wall (%.1f ms/frame)\n",
-         o.scenario.c_str(), o.seed, o.frames, seconds, wall, 1000.0 * wall / o.frames);
+  const std::string name =
+      random ? RandomName(o.random_index) : o.scenario + "-seed" + std::to_string(o.seed);
+  printf("%s: %d frames (%.1f s of video), %.1f s wall (%.1f ms/frame)\n", name.c_str(), o.frames,
+         seconds, wall, 1000.0 * wall / o.frames);
   printf("%s\n", desc.c_str());
   printf(" every frame:\n");
   PrintTable(stdout, every, false);
@@ -648,11 +673,16 @@ int RunScenario(const Options &o) {
            t.pass ? "pass" : "MISSED", known_miss(t) ? " (known miss)" : "");
 
   g_mkdir_with_parents(o.out_dir.c_str(), 0755);
-  const std::string path =
-      o.out_dir + "/" + o.scenario + "-seed" + std::to_string(o.seed) + ".json";
+  const std::string path = o.out_dir + "/" + name + ".json";
   std::ofstream js(path);
-  js << "{\n  \"scenario\": " << JStr(o.scenario) << ",\n  \"seed\": " << o.seed
-     << ",\n  \"frames\": " << o.frames << ",\n  \"video_seconds\": " << JNum(seconds)
+  js << "{\n  \"scenario\": " << JStr(random ? name : o.scenario) << ",\n  \"seed\": " << o.seed;
+  if (random) {
+    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
+    js << ",\n  \"random\": {\"master_seed\": " << o.random_seed
+       << ", \"index\": " << o.random_index << ", \"configs\": " << o.random_configs
+       << ", \"properties\": " << JStr(d.Properties()) << ", \"caps\": " << JStr(d.Caps()) << "}";
+  }
+  js << ",\n  \"frames\": " << o.frames << ",\n  \"video_seconds\": " << JNum(seconds)
      << ",\n  \"wall_seconds\": " << JNum(wall) << ",\n  \"pipeline\": " << JStr(desc)
      << ",\n  \"paper_interval\": " << kPaperInterval << ",\n  \"modes\": {";
   for (int m = 0; m < kNumModes; m++) {
@@ -676,14 +706,14 @@ int RunScenario(const Options &o) {
   }
   printf(" wrote %s\n", path.c_str());
   if (!pass && o.assert_targets) {
-    printf("FAIL: %s (seed %u) misses its targets\n", o.scenario.c_str(), o.seed);
+    printf("FAIL: %s misses its targets\n", name.c_str());
     return 1;
   }
   if (unexpected_pass && o.assert_targets) {
     printf(
-        "FAIL: %s (seed %u): a known miss now meets its target; take it off the "
-        "known-miss list in tests/eval/meson.build\n",
-        o.scenario.c_str(), o.seed);
+        "FAIL: %s: a known miss now meets its target; take it off the known-miss list in "
+        "tests/eval/meson.build\n",
+        name.c_str());
     return 1;
   }
   return 0;
@@ -883,6 +913,208 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
     fprintf(stderr, "diver_eval: cannot write %s\n", path.c_str());
 }
 
+// ---------------------------------------------------------------------------------------------
+// Randomised dives (random_dives.h): the distribution of their scores
+
+constexpr double kRandomP90MaxError = 0.05;  // issue 16: p90 of the fused error (with coasting)
+
+struct RandomRun {
+  random_dives::Dive dive;
+  ScenarioResult result;
+};
+
+// DIR/random-NN.json for every index. A file drawn from another master seed or by another
+// version of the generator counts as missing: its scores are not those of this draw.
+std::vector<RandomRun> LoadRandomRuns(const std::string &dir, uint64_t master_seed, int configs,
+                                      std::vector<std::string> *missing) {
+  std::vector<RandomRun> runs;
+  for (int i = 0; i < configs; i++) {
+    RandomRun run;
+    run.dive = random_dives::Draw(master_seed, i);
+    const std::string path = dir + "/" + RandomName(i) + ".json";
+    const bool ok = LoadResult(path, &run.result);
+    const Json &drawn = run.result.json["random"];
+    if (ok && drawn["master_seed"].Num() == double(master_seed) &&
+        drawn["properties"].s == run.dive.Properties() && drawn["caps"].s == run.dive.Caps())
+      runs.push_back(std::move(run));
+    else
+      missing->push_back(path);
+  }
+  return runs;
+}
+
+// Which dives a rate is taken over, and which end of it is bad.
+enum class RateKind {
+  kError,  // dives with a diver; an undefined error (no output at all) ranks worst
+  kFalse,  // dives with frames without a visible diver
+  kRecall  // dives with kicking frames; low is bad
+};
+
+struct RandomRate {
+  const char *label;
+  double Rates::*rate;
+  RateKind kind;
+};
+const RandomRate kRandomRates[] = {
+    {"error", &Rates::error, RateKind::kError},
+    {"error w/ coasting", &Rates::error_coast, RateKind::kError},
+    {"false-output rate", &Rates::false_rate, RateKind::kFalse},
+    {"false-output rate w/ coasting", &Rates::false_rate_coast, RateKind::kFalse},
+    {"recall", &Rates::recall, RateKind::kRecall},
+    {"recall w/ coasting", &Rates::recall_coast, RateKind::kRecall},
+};
+
+// Nearest-rank percentiles, "p90" and "worst" taken at the bad end (for recall: the value 90%
+// of the dives reach, and the lowest).
+struct Spread {
+  int n = 0, undefined = 0;
+  double median = NAN, p90 = NAN, worst = NAN;
+};
+
+Spread SpreadOf(const std::vector<RandomRun> &runs, int mode, const RandomRate &r) {
+  std::vector<double> badness;  // ascending = better to worse; NaN = undefined, worst
+  Spread s;
+  for (const RandomRun &run : runs) {
+    const Counts &c = run.result.every[mode];
+    const bool applies = r.kind == RateKind::kError   ? run.dive.HasDiver()
+                         : r.kind == RateKind::kFalse ? c.absent > 0
+                                                      : c.kicking > 0;
+    if (!applies)
+      continue;
+    const double v = RatesOf(c).*r.rate;
+    s.undefined += std::isnan(v);
+    badness.push_back(r.kind == RateKind::kRecall ? -v : v);
+  }
+  s.n = int(badness.size());
+  if (badness.empty())
+    return s;
+  std::sort(badness.begin(), badness.end(), [](double a, double b) {
+    return std::isnan(b) ? !std::isnan(a) : (!std::isnan(a) && a < b);
+  });
+  auto rank = [&](double p) {
+    const int k = std::clamp(int(std::ceil(p * s.n - 1e-9)), 1, s.n);
+    const double v = badness[k - 1];
+    return r.kind == RateKind::kRecall ? -v : v;
+  };
+  s.median = rank(0.5);
+  s.p90 = rank(0.9);
+  s.worst = rank(1.0);
+  return s;
+}
+
+bool RandomTargetMet(const std::vector<RandomRun> &runs) {
+  const double p90 = SpreadOf(runs, 2, kRandomRates[1]).p90;
+  return !std::isnan(p90) && p90 <= kRandomP90MaxError;
+}
+
+void PrintSpreads(FILE *f, const std::vector<RandomRun> &runs) {
+  fprintf(f,
+          "| mode | rate | dives | median | 90th percentile | worst | undefined |\n"
+          "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n");
+  for (int m = kNumModes - 1; m >= 0; m--) {
+    for (const RandomRate &r : kRandomRates) {
+      const Spread s = SpreadOf(runs, m, r);
+      fprintf(f, "| %s | %s | %d | %s | %s | %s | %d |\n", kModes[m], r.label, s.n,
+              Pct(s.median).c_str(), Pct(s.p90).c_str(), Pct(s.worst).c_str(), s.undefined);
+    }
+  }
+}
+
+void PrintRandomRuns(FILE *f, const std::vector<RandomRun> &runs) {
+  fprintf(f,
+          "| dive | size, fps | divertestsrc properties | fused error | fused error w/ coasting "
+          "| gait-only error | color-only error | fused recall | fused recall w/ coasting | fused "
+          "false-output rate | w/ coasting |\n"
+          "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (const RandomRun &run : runs) {
+    const random_dives::Dive &d = run.dive;
+    const Rates g = RatesOf(run.result.every[0]), c = RatesOf(run.result.every[1]),
+                f_ = RatesOf(run.result.every[2]);
+    fprintf(f, "| %02d | %dx%d, %.2f fps | `%s` | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+            d.index, d.width, d.height, double(d.fps_n) / d.fps_d, d.Properties().c_str(),
+            Pct(f_.error).c_str(), Pct(f_.error_coast).c_str(), Pct(g.error).c_str(),
+            Pct(c.error).c_str(), Pct(f_.recall).c_str(), Pct(f_.recall_coast).c_str(),
+            Pct(f_.false_rate).c_str(), Pct(f_.false_rate_coast).c_str());
+  }
+}
+
+void PrintRandomSection(FILE *md, const std::vector<RandomRun> &runs,
+                        const std::vector<std::string> &missing, uint64_t master_seed,
+                        int configs) {
+  const Spread target = SpreadOf(runs, 2, kRandomRates[1]);
+  fprintf(md,
+          "\n## Randomised dives\n\n"
+          "%d `divertestsrc` configurations drawn by `tests/eval/random_dives.cpp` from master "
+          "seed %llu (fixed, with the generator, before any result was run), each %.0f s of video "
+          "at its drawn size and rate through the pipeline above, with a capsfilter after the "
+          "source:\n\n"
+          "```\ndivertestsrc <drawn properties> num-buffers=<%.0f s> ! "
+          "video/x-raw,width=W,height=H,framerate=F ! videoconvert ! ...\n```\n\n"
+          "Each dimension is drawn from its own stream (master seed, dive, dimension name), "
+          "from ranges a real dive has; no draw is excluded because a tracker fails on it:\n\n"
+          "| dimension | drawn from |\n| --- | --- |\n",
+          configs, (unsigned long long)master_seed, random_dives::kSeconds, random_dives::kSeconds);
+  for (const random_dives::Dimension &dim : random_dives::Dimensions())
+    fprintf(md, "| %s | %s |\n", dim.name, dim.range);
+  fprintf(md,
+          "\nRates are taken over the dives they apply to: errors over dives with a diver (a "
+          "mode that never outputs on one has an undefined error, which ranks worst), "
+          "false-output rates over dives with frames without a visible diver, recall over "
+          "dives with kicking frames. Percentiles are nearest-rank (the p-quantile of n values "
+          "is the ceil(p n)-th from the good end); for recall the 90th percentile is the value "
+          "90%% of the dives reach.\n\n"
+          "**Target** (the `random-p90` test): 90th percentile of the fused error with "
+          "coasting <= %.0f%% (a robot steers on coasting too). Measured: %s: %s.\n\n",
+          100 * kRandomP90MaxError, Pct(target.p90).c_str(),
+          RandomTargetMet(runs) ? "pass" : "**MISSED**");
+  PrintSpreads(md, runs);
+  fprintf(md, "\nEvery dive (every frame scored):\n\n");
+  PrintRandomRuns(md, runs);
+  for (const std::string &p : missing)
+    fprintf(md, "\nMissing: `%s` (that dive's test did not run, or ran another draw).\n",
+            p.c_str());
+}
+
+// The random-p90 test: the distribution over every dive, and the target on it.
+int RunRandomSummary(const Options &o) {
+  std::vector<std::string> missing;
+  const std::vector<RandomRun> runs =
+      LoadRandomRuns(o.random_summary_dir, o.random_seed, o.random_configs, &missing);
+  PrintRandomRuns(stdout, runs);
+  printf("\n");
+  PrintSpreads(stdout, runs);
+  for (const std::string &p : missing)
+    fprintf(stderr, "diver_eval: missing %s\n", p.c_str());
+  if (!missing.empty())
+    return 2;
+  const bool met = RandomTargetMet(runs);
+  const bool known =
+      std::find(o.known_misses.begin(), o.known_misses.end(), "fused") != o.known_misses.end();
+  printf("\ntarget: p90 of the fused error with coasting over %d dives <= %.0f%%: %s: %s%s\n",
+         SpreadOf(runs, 2, kRandomRates[1]).n, 100 * kRandomP90MaxError,
+         Pct(SpreadOf(runs, 2, kRandomRates[1]).p90, 2).c_str(), met ? "pass" : "MISSED",
+         known ? " (known miss)" : "");
+  if (!met && !known)
+    return 1;
+  if (met && known) {
+    printf(
+        "FAIL: a known miss now meets its target; take it off the known-miss list in "
+        "tests/eval/meson.build\n");
+    return 1;
+  }
+  return 0;
+}
+
+// --random-list: the draws, without running anything.
+int ListRandomDives(const Options &o) {
+  for (int i = 0; i < o.random_configs; i++) {
+    const random_dives::Dive d = random_dives::Draw(o.random_seed, i);
+    printf("%s %s frames=%d %s\n", RandomName(i).c_str(), d.Caps().c_str(), d.frames,
+           d.Properties().c_str());
+  }
+  return 0;
+}
+
 int RunReport(const Options &o) {
   std::vector<ScenarioResult> main_results, check_results;
   std::vector<std::string> missing;
@@ -975,6 +1207,23 @@ int RunReport(const Options &o) {
     for (const ScenarioResult &r : check_results)
       scenario_section(r);
   }
+  // The randomised dives: as many as asked for, or (scripts/eval.sh) as the first one says.
+  uint64_t random_seed = o.random_seed;
+  int random_configs = o.random_configs;
+  ScenarioResult first_random;
+  if (random_configs == 0 &&
+      LoadResult(o.report_dir + "/" + RandomName(0) + ".json", &first_random)) {
+    random_seed = uint64_t(first_random.json["random"]["master_seed"].Num(0));
+    random_configs = int(first_random.json["random"]["configs"].Num(0));
+  }
+  std::vector<RandomRun> random_runs;
+  if (random_configs > 0) {
+    const size_t before = missing.size();
+    random_runs = LoadRandomRuns(o.report_dir, random_seed, random_configs, &missing);
+    PrintRandomSection(md, random_runs,
+                       std::vector<std::string>(missing.begin() + before, missing.end()),
+                       random_seed, random_configs);
+  }
   fclose(md);
 
   // report.json: the scenario files, in order
@@ -995,12 +1244,23 @@ int RunReport(const Options &o) {
       first = false;
     }
   }
+  js << "\n  ],\n  \"random_dives\": [";
+  for (size_t i = 0; i < random_runs.size(); i++) {
+    std::ifstream in(o.report_dir + "/" + RandomName(random_runs[i].dive.index) + ".json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    while (!text.empty() && isspace((unsigned char)text.back()))
+      text.pop_back();
+    js << (i ? ",\n" : "\n") << text;
+  }
   js << "\n  ]\n}\n";
   js.close();
 
   DrawPlot(png_path, main_results, check_results, o.check_seed);
-  printf("wrote %s, %s, %s (%zu scenarios, %zu check runs)\n", md_path.c_str(), json_path.c_str(),
-         png_path.c_str(), main_results.size(), check_results.size());
+  printf("wrote %s, %s, %s (%zu scenarios, %zu check runs, %zu random dives)\n", md_path.c_str(),
+         json_path.c_str(), png_path.c_str(), main_results.size(), check_results.size(),
+         random_runs.size());
   if (!missing.empty()) {
     for (const std::string &p : missing)
       fprintf(stderr, "diver_eval: missing %s\n", p.c_str());
@@ -1015,7 +1275,12 @@ void Usage() {
           "                  [--known-miss MODE]... [--csv F]\n"
           "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
           "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
-          " [--png F]\n");
+          " [--png F]\n"
+          "                  [--random-seed S --random-dives N]\n"
+          "       diver_eval --random-dive I --random-seed S --random-dives N [--out DIR]\n"
+          "       diver_eval --random-summary DIR --random-seed S --random-dives N"
+          " [--known-miss fused]\n"
+          "       diver_eval --random-list --random-seed S --random-dives N\n");
 }
 
 }  // namespace
@@ -1058,6 +1323,16 @@ int main(int argc, char **argv) {
       o.png = next();
     else if (a == "--csv")
       o.csv = next();
+    else if (a == "--random-seed")
+      o.random_seed = std::stoull(next());
+    else if (a == "--random-dives")
+      o.random_configs = std::stoi(next());
+    else if (a == "--random-dive")
+      o.random_index = std::stoi(next());
+    else if (a == "--random-list")
+      o.random_list = true;
+    else if (a == "--random-summary")
+      o.random_summary_dir = next();
     else {
       Usage();
       return 2;
@@ -1065,6 +1340,22 @@ int main(int argc, char **argv) {
   }
   if (!o.report_dir.empty())
     return RunReport(o);
+  const bool random_mode = o.random_list || !o.random_summary_dir.empty() || o.random_index >= 0;
+  if (random_mode && (o.random_configs < 1 || o.random_index >= o.random_configs)) {
+    Usage();
+    return 2;
+  }
+  if (o.random_list)
+    return ListRandomDives(o);
+  if (!o.random_summary_dir.empty())
+    return RunRandomSummary(o);
+  if (o.random_index >= 0) {
+    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
+    o.frames = d.frames;
+    o.fps_n = d.fps_n;
+    o.fps_d = d.fps_d;
+    o.seed = guint(std::stoul(d.Get("seed")));
+  }
   if (o.frames < 1) {
     Usage();
     return 2;

@@ -18,8 +18,17 @@ eval_out = meson.current_build_dir() / 'results'
 # the target does, so an entry must go as soon as the shortfall is fixed. Empty since the
 # side-on diver (`lateral`) is found by fused too (docs/lateral.md).
 eval_known_misses = {}
+# Randomised dives (issue 16): eval_random_dives configurations drawn by random_dives.cpp from
+# this master seed, fixed with the generator before any of them was run. One test per dive
+# (random-NN, writing results/random-NN.json, asserting only that the harness scored every
+# frame), then random-p90 asserts the 90th percentile of the fused error with coasting over
+# all of them; its known miss is eval_known_misses['random-p90'] = ['fused'].
+eval_random_seed = '20261217'
+eval_random_dives = 36
+eval_random_args = ['--random-seed', eval_random_seed, '--random-dives',
+  eval_random_dives.to_string()]
 
-diver_eval = executable('diver_eval', 'diver_eval.cpp',
+diver_eval = executable('diver_eval', 'diver_eval.cpp', 'random_dives.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep],
   include_directories : test_common_inc)
 
@@ -43,6 +52,23 @@ foreach s : eval_scenarios
   endforeach
 endforeach
 
+foreach i : range(eval_random_dives)
+  name = 'random-' + (i < 10 ? '0' : '') + i.to_string()
+  test(name, diver_eval, args : ['--random-dive', i.to_string(), '--out', eval_out] + eval_random_args,
+    suite : 'eval', timeout : 900, is_parallel : true, depends : gstdivertrack_plugin,
+    env : environment(eval_env + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'eval-' + name + '.registry'}))
+endforeach
+
+random_p90_args = ['--random-summary', eval_out] + eval_random_args
+foreach m : eval_known_misses.get('random-p90', [])
+  random_p90_args += ['--known-miss', m]
+endforeach
+test('random-p90', diver_eval, args : random_p90_args,
+  suite : 'eval', priority : -90, is_parallel : false, timeout : 60,
+  env : environment(eval_env + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'eval-random-p90.registry'}))
+
 # The tee'd branches behave as three separate pipelines (each diverfuse owns its meta copy).
 test('tee-check', diver_eval,
   args : ['--tee-check', '--scenario', 'reef', '--seed', eval_seed, '--frames', '450'],
@@ -51,7 +77,8 @@ test('tee-check', diver_eval,
     'GST_REGISTRY' : meson.current_build_dir() / 'eval-tee-check.registry'}))
 
 test('report', diver_eval,
-  args : ['--report', eval_out, '--seed', eval_seed, '--check-seed', eval_check_seed],
+  args : ['--report', eval_out, '--seed', eval_seed, '--check-seed', eval_check_seed]
+    + eval_random_args,
   suite : 'eval', priority : -100, is_parallel : false, timeout : 60,
   env : environment(eval_env + {
     'GST_REGISTRY' : meson.current_build_dir() / 'eval-report.registry'}))
