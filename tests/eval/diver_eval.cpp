@@ -393,6 +393,7 @@ struct Options {
   uint64_t random_seed = 0;
   int random_configs = 0;
   int random_index = -1;
+  random_dives::Dive dive;  // the drawn dive, when random_index >= 0
   bool random_list = false;
   std::string random_summary_dir;
 };
@@ -430,15 +431,24 @@ void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
 }
 
 std::string SourceDesc(const Options &o) {
-  if (o.random_index >= 0) {
-    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
-    return "divertestsrc " + d.Properties() + " num-buffers=" + std::to_string(o.frames) + " ! " +
-           d.Caps() + " ! videoconvert";
-  }
+  if (o.random_index >= 0)
+    return "divertestsrc " + o.dive.Properties() + " num-buffers=" + std::to_string(o.frames) +
+           " ! " + o.dive.Caps() + " ! videoconvert";
   char buf[256];
   snprintf(buf, sizeof buf, "divertestsrc scenario=%s seed=%u num-buffers=%d ! videoconvert",
            o.scenario.c_str(), o.seed, o.frames);
   return buf;
+}
+
+// Runs dive `index` of `master_seed`'s draw: its frames, rate and seed.
+void SetRandomDive(uint64_t master_seed, int index, Options *o) {
+  o->random_seed = master_seed;
+  o->random_index = index;
+  o->dive = random_dives::Draw(master_seed, index);
+  o->frames = o->dive.frames;
+  o->fps_n = o->dive.fps_n;
+  o->fps_d = o->dive.fps_d;
+  o->seed = guint(std::stoul(o->dive.Get("seed")));
 }
 
 // The analysers once, then one diverfuse per mode (modes: indexes into kModes).
@@ -446,6 +456,10 @@ std::string PipelineDesc(const Options &o, const std::vector<int> &modes) {
   std::string d = SourceDesc(o) +
                   " ! queue max-size-buffers=8 ! fouriergait post-messages=false"
                   " ! colorblob post-messages=false";
+  // The operator sets colorblob to the diver's fins (the scenarios' yellow fins are its
+  // default preset); every fin colour divertestsrc paints has a preset of that name.
+  if (o.random_index >= 0)
+    d += " preset=" + o.dive.Get("fin-color");
   auto branch = [](int m) {
     return std::string("diverfuse mode=") + kModes[m] +
            " post-messages=false ! fakesink name=sink" + std::to_string(m) +
@@ -676,12 +690,11 @@ int RunScenario(const Options &o) {
   const std::string path = o.out_dir + "/" + name + ".json";
   std::ofstream js(path);
   js << "{\n  \"scenario\": " << JStr(random ? name : o.scenario) << ",\n  \"seed\": " << o.seed;
-  if (random) {
-    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
+  if (random)
     js << ",\n  \"random\": {\"master_seed\": " << o.random_seed
        << ", \"index\": " << o.random_index << ", \"configs\": " << o.random_configs
-       << ", \"properties\": " << JStr(d.Properties()) << ", \"caps\": " << JStr(d.Caps()) << "}";
-  }
+       << ", \"properties\": " << JStr(o.dive.Properties()) << ", \"caps\": " << JStr(o.dive.Caps())
+       << "}";
   js << ",\n  \"frames\": " << o.frames << ",\n  \"video_seconds\": " << JNum(seconds)
      << ",\n  \"wall_seconds\": " << JNum(wall) << ",\n  \"pipeline\": " << JStr(desc)
      << ",\n  \"paper_interval\": " << kPaperInterval << ",\n  \"modes\": {";
@@ -923,19 +936,19 @@ struct RandomRun {
   ScenarioResult result;
 };
 
-// DIR/random-NN.json for every index. A file drawn from another master seed or by another
-// version of the generator counts as missing: its scores are not those of this draw.
+// DIR/random-NN.json for every index. A file run with another pipeline (another master seed,
+// generator or harness) counts as missing: its scores are not those of this draw.
 std::vector<RandomRun> LoadRandomRuns(const std::string &dir, uint64_t master_seed, int configs,
                                       std::vector<std::string> *missing) {
   std::vector<RandomRun> runs;
   for (int i = 0; i < configs; i++) {
+    Options dive;
+    SetRandomDive(master_seed, i, &dive);
     RandomRun run;
-    run.dive = random_dives::Draw(master_seed, i);
+    run.dive = dive.dive;
     const std::string path = dir + "/" + RandomName(i) + ".json";
-    const bool ok = LoadResult(path, &run.result);
-    const Json &drawn = run.result.json["random"];
-    if (ok && drawn["master_seed"].Num() == double(master_seed) &&
-        drawn["properties"].s == run.dive.Properties() && drawn["caps"].s == run.dive.Caps())
+    if (LoadResult(path, &run.result) &&
+        run.result.json["pipeline"].s == PipelineDesc(dive, {0, 1, 2}))
       runs.push_back(std::move(run));
     else
       missing->push_back(path);
@@ -1349,13 +1362,8 @@ int main(int argc, char **argv) {
     return ListRandomDives(o);
   if (!o.random_summary_dir.empty())
     return RunRandomSummary(o);
-  if (o.random_index >= 0) {
-    const random_dives::Dive d = random_dives::Draw(o.random_seed, o.random_index);
-    o.frames = d.frames;
-    o.fps_n = d.fps_n;
-    o.fps_d = d.fps_d;
-    o.seed = guint(std::stoul(d.Get("seed")));
-  }
+  if (o.random_index >= 0)
+    SetRandomDive(o.random_seed, o.random_index, &o);
   if (o.frames < 1) {
     Usage();
     return 2;
