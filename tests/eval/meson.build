@@ -15,9 +15,13 @@ eval_frames = '1800' # 60 s at 30000/1001
 eval_out = meson.current_build_dir() / 'results'
 # Targets the trackers do not meet yet: test name ('reef', or 'reef-seed2' for the check seed)
 # : [modes]. A miss listed here is measured and reported but does not fail the suite; meeting
-# the target does, so an entry must go as soon as the shortfall is fixed. Empty since the
-# side-on diver (`lateral`) is found by fused too (docs/lateral.md).
-eval_known_misses = {}
+# the target does, so an entry must go as soon as the shortfall is fixed. The scenarios have
+# none since the side-on diver (`lateral`) is found by fused too (docs/lateral.md).
+# random-p90: fused gives no output at all on 21 of the 30 random dives with a diver (p90
+# undefined, ranked worst): colorblob finds no orange, black or white fins in the default open
+# water (12 m, turbidity 0.35), no yellow or blue ones at 24 m, and loses far divers
+# (docs/accuracy.md, "Randomised dives").
+eval_known_misses = {'random-p90' : ['fused']}
 # Randomised dives (issue 16): eval_random_dives configurations drawn by random_dives.cpp from
 # this master seed, fixed with the generator before any of them was run. One test per dive
 # (random-NN, writing results/random-NN.json, asserting only that the harness scored every
