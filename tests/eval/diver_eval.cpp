@@ -395,6 +395,7 @@ struct Options {
   int random_index = -1;
   random_dives::Dive dive;  // the drawn dive, when random_index >= 0
   bool random_list = false;
+  std::string random_expect;
   std::string random_summary_dir;
 };
 
@@ -1058,11 +1059,14 @@ void PrintRandomSection(FILE *md, const std::vector<RandomRun> &runs,
   fprintf(md,
           "\n## Randomised dives\n\n"
           "%d `divertestsrc` configurations drawn by `tests/eval/random_dives.cpp` from master "
-          "seed %llu (fixed, with the generator, before any result was run), each %.0f s of video "
-          "at its drawn size and rate through the pipeline above, with a capsfilter after the "
-          "source:\n\n"
+          "seed %llu (fixed, with the generator, before any result was run; the draws are "
+          "`tests/eval/random_dives.txt`, checked by the `random-draws` test), each %.0f s of "
+          "video at its drawn size and rate through the pipeline above, with a capsfilter after "
+          "the source and `colorblob preset=` the drawn fin colour (an operator sets it to the "
+          "diver's fins; the scenarios' yellow fins are its default):\n\n"
           "```\ndivertestsrc <drawn properties> num-buffers=<%.0f s> ! "
-          "video/x-raw,width=W,height=H,framerate=F ! videoconvert ! ...\n```\n\n"
+          "video/x-raw,width=W,height=H,framerate=F ! videoconvert ! queue ! fouriergait "
+          "! colorblob preset=<fin-color> ! tee ...\n```\n\n"
           "Each dimension is drawn from its own stream (master seed, dive, dimension name), "
           "from ranges a real dive has; no draw is excluded because a tracker fails on it:\n\n"
           "| dimension | drawn from |\n| --- | --- |\n",
@@ -1118,14 +1122,41 @@ int RunRandomSummary(const Options &o) {
   return 0;
 }
 
-// --random-list: the draws, without running anything.
+// --random-list: the draws, without running anything; with --random-expect FILE, fails
+// unless they are FILE's (the draws committed before any result, tests/eval/random_dives.txt).
 int ListRandomDives(const Options &o) {
+  std::string list;
   for (int i = 0; i < o.random_configs; i++) {
     const random_dives::Dive d = random_dives::Draw(o.random_seed, i);
-    printf("%s %s frames=%d %s\n", RandomName(i).c_str(), d.Caps().c_str(), d.frames,
-           d.Properties().c_str());
+    list += RandomName(i) + " " + d.Caps() + " frames=" + std::to_string(d.frames) + " " +
+            d.Properties() + "\n";
   }
+  fputs(list.c_str(), stdout);
+  if (o.random_expect.empty())
+    return 0;
+  std::ifstream in(o.random_expect);
+  std::stringstream expected;
+  expected << in.rdbuf();
+  if (!in || expected.str() != list) {
+    printf(
+        "FAIL: the draws differ from %s: a change to the generator, its ranges or the "
+        "master seed redraws the dives; regenerate the file with --random-list and say so\n",
+        o.random_expect.c_str());
+    return 1;
+  }
+  printf("OK: the draws are those of %s\n", o.random_expect.c_str());
   return 0;
+}
+
+// A file's text without its trailing white space ("" when it cannot be read).
+std::string TrimmedFile(const std::string &path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  while (!text.empty() && isspace((unsigned char)text.back()))
+    text.pop_back();
+  return text;
 }
 
 int RunReport(const Options &o) {
@@ -1246,27 +1277,16 @@ int RunReport(const Options &o) {
   bool first = true;
   for (const auto *set : {&main_results, &check_results}) {
     for (const ScenarioResult &r : *set) {
-      std::ifstream in(o.report_dir + "/" + r.scenario + "-seed" + std::to_string(r.seed) +
-                       ".json");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      std::string text = ss.str();
-      while (!text.empty() && isspace((unsigned char)text.back()))
-        text.pop_back();
-      js << (first ? "\n" : ",\n") << text;
+      js << (first ? "\n" : ",\n")
+         << TrimmedFile(o.report_dir + "/" + r.scenario + "-seed" + std::to_string(r.seed) +
+                        ".json");
       first = false;
     }
   }
   js << "\n  ],\n  \"random_dives\": [";
-  for (size_t i = 0; i < random_runs.size(); i++) {
-    std::ifstream in(o.report_dir + "/" + RandomName(random_runs[i].dive.index) + ".json");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    while (!text.empty() && isspace((unsigned char)text.back()))
-      text.pop_back();
-    js << (i ? ",\n" : "\n") << text;
-  }
+  for (size_t i = 0; i < random_runs.size(); i++)
+    js << (i ? ",\n" : "\n")
+       << TrimmedFile(o.report_dir + "/" + RandomName(random_runs[i].dive.index) + ".json");
   js << "\n  ]\n}\n";
   js.close();
 
@@ -1293,7 +1313,7 @@ void Usage() {
           "       diver_eval --random-dive I --random-seed S --random-dives N [--out DIR]\n"
           "       diver_eval --random-summary DIR --random-seed S --random-dives N"
           " [--known-miss fused]\n"
-          "       diver_eval --random-list --random-seed S --random-dives N\n");
+          "       diver_eval --random-list --random-seed S --random-dives N [--random-expect F]\n");
 }
 
 }  // namespace
@@ -1344,6 +1364,8 @@ int main(int argc, char **argv) {
       o.random_index = std::stoi(next());
     else if (a == "--random-list")
       o.random_list = true;
+    else if (a == "--random-expect")
+      o.random_expect = next();
     else if (a == "--random-summary")
       o.random_summary_dir = next();
     else {

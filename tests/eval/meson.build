@@ -64,6 +64,14 @@ foreach i : range(eval_random_dives)
       'GST_REGISTRY' : meson.current_build_dir() / 'eval-' + name + '.registry'}))
 endforeach
 
+# The draws are those committed with the master seed (random_dives.txt, listed before any dive
+# was run): a change to the generator shows as a change to that file.
+test('random-draws', diver_eval,
+  args : ['--random-list', '--random-expect', files('random_dives.txt')] + eval_random_args,
+  suite : 'eval', timeout : 30,
+  env : environment(eval_env + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'eval-random-draws.registry'}))
+
 random_p90_args = ['--random-summary', eval_out] + eval_random_args
 foreach m : eval_known_misses.get('random-p90', [])
   random_p90_args += ['--known-miss', m]
