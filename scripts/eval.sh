@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Runs the accuracy evaluation (issue 5) and publishes its report into docs/:
-#   meson test -C BUILD_DIR --suite eval   (one test per scenario and seed, then `report`)
-#   -> BUILD_DIR/tests/eval/results/{report.md,report.json,accuracy.png,<scenario>-seed<K>.json}
+#   meson test -C BUILD_DIR --suite eval   (one test per scenario and seed and per random
+#                                          dive, then random-p90 and `report`)
+#   -> BUILD_DIR/tests/eval/results/{report.md,report.json,accuracy.png,<scenario>-seed<K>.json,
+#      random-NN.json}
 #   -> docs/accuracy.md, docs/figures/accuracy.png
-# The scenario tests fail when the trackers miss the paper's targets; the report is written
-# and published either way, and this script's exit status is the suite's.
+# The scenario tests (and random-p90, on the randomised dives) fail when the trackers miss
+# their targets; the report is written and published either way, and this script's exit
+# status is the suite's.
 # BUILD_DIR defaults to build/ (configured and built first, as scripts/test.sh does).
 set -uo pipefail
 cd "$(dirname "$0")/.."

@@ -10,7 +10,17 @@
 //       checks that the tee'd branches give frame for frame the same tracks as three
 //       separate single-mode pipelines (each branch owns its meta copy).
 //   diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F] [--png F]
-//       combines DIR/*.json into a Markdown report, a JSON report and a PNG plot.
+//              [--random-seed S --random-dives N]
+//       combines DIR/*.json into a Markdown report, a JSON report and a PNG plot (the random
+//       dives' section too: N of seed S, or as many as DIR/random-00.json says).
+//   diver_eval --random-dive I --random-seed S --random-dives N [--out DIR]
+//       runs dive I of the N drawn from master seed S (random_dives.h) through the same
+//       pipeline, at its drawn size and rate, and writes DIR/random-II.json.
+//   diver_eval --random-summary DIR --random-seed S --random-dives N [--known-miss fused]
+//       the distribution over the N dives; exits 1 when its p90 fused error (with coasting)
+//       exceeds 5%.
+//   diver_eval --random-list --random-seed S --random-dives N [--random-expect FILE]
+//       prints the draws (and fails unless they are FILE's).
 //
 // Definitions are in kDefinitions below (also written into the report).
 #include <gst/gst.h>
