@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# Runs the accuracy evaluation (issue 5) and the footage suite (issue 16) and publishes their
-# reports into docs/:
-#   meson test -C BUILD_DIR --suite eval --suite footage
-#   -> BUILD_DIR/tests/eval/results/{report.md,report.json,accuracy.png,<scenario>-seed<K>.json}
+# Runs the accuracy evaluation (issue 5, and its randomised dives, issue 16) and the footage
+# suite (issue 16) and publishes their reports into docs/:
+#   meson test -C BUILD_DIR --suite eval --suite footage  (one test per scenario and seed and
+#                                          per random dive, then random-p90 and `report`; one
+#                                          per footage clip, then `footage-report`)
+#   -> BUILD_DIR/tests/eval/results/{report.md,report.json,accuracy.png,<scenario>-seed<K>.json,
+#      random-NN.json}
 #   -> BUILD_DIR/tests/footage/results/{report.md,report.json,<clip>.json,<clip>.<mode>.jsonl}
 #   -> docs/accuracy.md (the eval's report, then the footage's, then docs/accuracy-notes.md),
 #      docs/figures/accuracy.png
-# The scenario tests fail when the trackers miss the paper's targets; the report is written
-# and published either way, and this script's exit status is the suite's.
+# The scenario tests (and random-p90, on the randomised dives, and the footage clips) fail when
+# the trackers miss their targets; the report is written and published either way, and this
+# script's exit status is the suites'.
 # BUILD_DIR defaults to build/ (configured and built first, as scripts/test.sh does).
 set -uo pipefail
 cd "$(dirname "$0")/.."

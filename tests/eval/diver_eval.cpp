@@ -10,7 +10,17 @@
 //       checks that the tee'd branches give frame for frame the same tracks as three
 //       separate single-mode pipelines (each branch owns its meta copy).
 //   diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F] [--png F]
-//       combines DIR/*.json into a Markdown report, a JSON report and a PNG plot.
+//              [--random-seed S --random-dives N]
+//       combines DIR/*.json into a Markdown report, a JSON report and a PNG plot (the random
+//       dives' section too: N of seed S, or as many as DIR/random-00.json says).
+//   diver_eval --random-dive I --random-seed S --random-dives N [--out DIR]
+//       runs dive I of the N drawn from master seed S (random_dives.h) through the same
+//       pipeline, at its drawn size and rate, and writes DIR/random-II.json.
+//   diver_eval --random-summary DIR --random-seed S --random-dives N [--known-miss fused]
+//       the distribution over the N dives; exits 1 when its p90 fused error (with coasting)
+//       exceeds 5%.
+//   diver_eval --random-list --random-seed S --random-dives N [--random-expect FILE]
+//       prints the draws (and fails unless they are FILE's).
 //
 // Definitions are in kDefinitions below (also written into the report).
 #include <gst/gst.h>
@@ -35,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "random_dives.h"
 #include "run_pipeline.h"
 
 namespace {
@@ -396,6 +407,7 @@ struct Options {
   std::string scenario = "open-water";
   guint seed = 1;
   int frames = 1800;
+  int fps_n = 30000, fps_d = 1001;  // divertestsrc's default rate
   std::string out_dir = ".";
   bool assert_targets = true;
   // Modes ("fused", "gait-only") whose targets on this scenario are known to be missed: still
@@ -407,7 +419,21 @@ struct Options {
   guint check_seed = 2;
   std::string markdown, json, png;
   std::string csv;
+  // Randomised dives (random_dives.h): the master seed, how many, and which one to run.
+  uint64_t random_seed = 0;
+  int random_configs = 0;
+  int random_index = -1;
+  random_dives::Dive dive;  // the drawn dive, when random_index >= 0
+  bool random_list = false;
+  std::string random_expect;
+  std::string random_summary_dir;
 };
+
+std::string RandomName(int index) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "random-%02d", index);
+  return buf;
+}
 
 void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
   auto *records = static_cast<std::vector<FrameRecord> *>(user_data);
@@ -436,18 +462,38 @@ void OnHandoff(GstElement *, GstBuffer *buf, GstPad *, gpointer user_data) {
 }
 
 std::string SourceDesc(const Options &o) {
+  if (o.random_index >= 0)
+    return "divertestsrc " + o.dive.Properties() + " num-buffers=" + std::to_string(o.frames) +
+           " ! " + o.dive.Caps() + " ! videoconvert";
   char buf[256];
   snprintf(buf, sizeof buf, "divertestsrc scenario=%s seed=%u num-buffers=%d ! videoconvert",
            o.scenario.c_str(), o.seed, o.frames);
   return buf;
 }
 
+// Runs dive `index` of `master_seed`'s draw: its frames, rate and seed.
+void SetRandomDive(uint64_t master_seed, int index, Options *o) {
+  o->random_seed = master_seed;
+  o->random_index = index;
+  o->dive = random_dives::Draw(master_seed, index);
+  o->frames = o->dive.frames;
+  o->fps_n = o->dive.fps_n;
+  o->fps_d = o->dive.fps_d;
+  o->seed = guint(std::stoul(o->dive.Get("seed")));
+}
+
 // The analysers once, then one diverfuse per mode (modes: indexes into kModes).
 std::string PipelineDesc(const Options &o, const std::vector<int> &modes) {
   std::string d = SourceDesc(o) +
                   " ! queue max-size-buffers=8 ! fouriergait post-messages=false"
-                  " ! colorblob post-messages=false" +
-                  ColorblobPreset(o.scenario);
+                  " ! colorblob post-messages=false";
+  // The operator sets colorblob to the diver's fins: the scenarios' yellow fins are its
+  // default preset, the navy-finned ones take blue, and a random dive's fin colour (one of
+  // those divertestsrc paints that has a preset of its name) is its preset.
+  if (o.random_index >= 0)
+    d += " preset=" + o.dive.Get("fin-color");
+  else
+    d += ColorblobPreset(o.scenario);
   auto branch = [](int m) {
     return std::string("diverfuse mode=") + kModes[m] +
            " post-messages=false ! fakesink name=sink" + std::to_string(m) +
@@ -639,10 +685,14 @@ int RunScenario(const Options &o) {
         paper[m].Add(records[m][i]);
     }
   }
+  const double frame_seconds = double(o.fps_d) / o.fps_n;
   const double seconds = records[0].back().pts != GST_CLOCK_TIME_NONE
-                             ? double(records[0].back().pts) / GST_SECOND + 1001.0 / 30000.0
-                             : o.frames * 1001.0 / 30000.0;
-  const std::vector<Target> targets = TargetsFor(o.scenario, every);
+                             ? double(records[0].back().pts) / GST_SECOND + frame_seconds
+                             : o.frames * frame_seconds;
+  // A random dive has no targets of its own: the random-p90 test judges their distribution.
+  const bool random = o.random_index >= 0;
+  const std::vector<Target> targets =
+      random ? std::vector<Target>() : TargetsFor(o.scenario, every);
   bool pass = true, unexpected_pass = false;
   auto known_miss = [&](const Target &t) {
     for (const std::string &m : o.known_misses)
@@ -657,8 +707,10 @@ int RunScenario(const Options &o) {
       pass = pass && t.pass;
   }
 
-  printf("%s, seed %u: %d frames (%.1f s of video), %.1f s wall (%.1f ms/frame)\n",
-         o.scenario.c_str(), o.seed, o.frames, seconds, wall, 1000.0 * wall / o.frames);
+  const std::string name =
+      random ? RandomName(o.random_index) : o.scenario + "-seed" + std::to_string(o.seed);
+  printf("%s: %d frames (%.1f s of video), %.1f s wall (%.1f ms/frame)\n", name.c_str(), o.frames,
+         seconds, wall, 1000.0 * wall / o.frames);
   printf("%s\n", desc.c_str());
   printf(" every frame:\n");
   PrintTable(stdout, every, false);
@@ -669,11 +721,15 @@ int RunScenario(const Options &o) {
            t.pass ? "pass" : "MISSED", known_miss(t) ? " (known miss)" : "");
 
   g_mkdir_with_parents(o.out_dir.c_str(), 0755);
-  const std::string path =
-      o.out_dir + "/" + o.scenario + "-seed" + std::to_string(o.seed) + ".json";
+  const std::string path = o.out_dir + "/" + name + ".json";
   std::ofstream js(path);
-  js << "{\n  \"scenario\": " << JStr(o.scenario) << ",\n  \"seed\": " << o.seed
-     << ",\n  \"frames\": " << o.frames << ",\n  \"video_seconds\": " << JNum(seconds)
+  js << "{\n  \"scenario\": " << JStr(random ? name : o.scenario) << ",\n  \"seed\": " << o.seed;
+  if (random)
+    js << ",\n  \"random\": {\"master_seed\": " << o.random_seed
+       << ", \"index\": " << o.random_index << ", \"configs\": " << o.random_configs
+       << ", \"properties\": " << JStr(o.dive.Properties()) << ", \"caps\": " << JStr(o.dive.Caps())
+       << "}";
+  js << ",\n  \"frames\": " << o.frames << ",\n  \"video_seconds\": " << JNum(seconds)
      << ",\n  \"wall_seconds\": " << JNum(wall) << ",\n  \"pipeline\": " << JStr(desc)
      << ",\n  \"paper_interval\": " << kPaperInterval << ",\n  \"modes\": {";
   for (int m = 0; m < kNumModes; m++) {
@@ -697,14 +753,14 @@ int RunScenario(const Options &o) {
   }
   printf(" wrote %s\n", path.c_str());
   if (!pass && o.assert_targets) {
-    printf("FAIL: %s (seed %u) misses its targets\n", o.scenario.c_str(), o.seed);
+    printf("FAIL: %s misses its targets\n", name.c_str());
     return 1;
   }
   if (unexpected_pass && o.assert_targets) {
     printf(
-        "FAIL: %s (seed %u): a known miss now meets its target; take it off the "
-        "known-miss list in tests/eval/meson.build\n",
-        o.scenario.c_str(), o.seed);
+        "FAIL: %s: a known miss now meets its target; take it off the known-miss list in "
+        "tests/eval/meson.build\n",
+        name.c_str());
     return 1;
   }
   return 0;
@@ -904,6 +960,238 @@ void DrawPlot(const std::string &path, const std::vector<ScenarioResult> &main_r
     fprintf(stderr, "diver_eval: cannot write %s\n", path.c_str());
 }
 
+// ---------------------------------------------------------------------------------------------
+// Randomised dives (random_dives.h): the distribution of their scores
+
+constexpr double kRandomP90MaxError = 0.05;  // issue 16: p90 of the fused error (with coasting)
+
+struct RandomRun {
+  random_dives::Dive dive;
+  ScenarioResult result;
+};
+
+// DIR/random-NN.json for every index. A file run with another pipeline (another master seed,
+// generator or harness) counts as missing: its scores are not those of this draw.
+std::vector<RandomRun> LoadRandomRuns(const std::string &dir, uint64_t master_seed, int configs,
+                                      std::vector<std::string> *missing) {
+  std::vector<RandomRun> runs;
+  for (int i = 0; i < configs; i++) {
+    Options dive;
+    SetRandomDive(master_seed, i, &dive);
+    RandomRun run;
+    run.dive = dive.dive;
+    const std::string path = dir + "/" + RandomName(i) + ".json";
+    if (LoadResult(path, &run.result) &&
+        run.result.json["pipeline"].s == PipelineDesc(dive, {0, 1, 2}))
+      runs.push_back(std::move(run));
+    else
+      missing->push_back(path);
+  }
+  return runs;
+}
+
+// Which dives a rate is taken over, and which end of it is bad.
+enum class RateKind {
+  kError,  // dives with a diver; an undefined error (no output at all) ranks worst
+  kFalse,  // dives with frames without a visible diver
+  kRecall  // dives with kicking frames; low is bad
+};
+
+struct RandomRate {
+  const char *label;
+  double Rates::*rate;
+  RateKind kind;
+};
+const RandomRate kRandomRates[] = {
+    {"error", &Rates::error, RateKind::kError},
+    {"error w/ coasting", &Rates::error_coast, RateKind::kError},
+    {"false-output rate", &Rates::false_rate, RateKind::kFalse},
+    {"false-output rate w/ coasting", &Rates::false_rate_coast, RateKind::kFalse},
+    {"recall", &Rates::recall, RateKind::kRecall},
+    {"recall w/ coasting", &Rates::recall_coast, RateKind::kRecall},
+};
+
+// Nearest-rank percentiles, "p90" and "worst" taken at the bad end (for recall: the value 90%
+// of the dives reach, and the lowest).
+struct Spread {
+  int n = 0, undefined = 0;
+  double median = NAN, p90 = NAN, worst = NAN;
+};
+
+Spread SpreadOf(const std::vector<RandomRun> &runs, int mode, const RandomRate &r) {
+  std::vector<double> badness;  // ascending = better to worse; NaN = undefined, worst
+  Spread s;
+  for (const RandomRun &run : runs) {
+    const Counts &c = run.result.every[mode];
+    const bool applies = r.kind == RateKind::kError   ? run.dive.HasDiver()
+                         : r.kind == RateKind::kFalse ? c.absent > 0
+                                                      : c.kicking > 0;
+    if (!applies)
+      continue;
+    const double v = RatesOf(c).*r.rate;
+    s.undefined += std::isnan(v);
+    badness.push_back(r.kind == RateKind::kRecall ? -v : v);
+  }
+  s.n = int(badness.size());
+  if (badness.empty())
+    return s;
+  std::sort(badness.begin(), badness.end(), [](double a, double b) {
+    return std::isnan(b) ? !std::isnan(a) : (!std::isnan(a) && a < b);
+  });
+  auto rank = [&](double p) {
+    const int k = std::clamp(int(std::ceil(p * s.n - 1e-9)), 1, s.n);
+    const double v = badness[k - 1];
+    return r.kind == RateKind::kRecall ? -v : v;
+  };
+  s.median = rank(0.5);
+  s.p90 = rank(0.9);
+  s.worst = rank(1.0);
+  return s;
+}
+
+bool RandomTargetMet(const std::vector<RandomRun> &runs) {
+  const double p90 = SpreadOf(runs, 2, kRandomRates[1]).p90;
+  return !std::isnan(p90) && p90 <= kRandomP90MaxError;
+}
+
+void PrintSpreads(FILE *f, const std::vector<RandomRun> &runs) {
+  fprintf(f,
+          "| mode | rate | dives | median | 90th percentile | worst | undefined |\n"
+          "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n");
+  for (int m = kNumModes - 1; m >= 0; m--) {
+    for (const RandomRate &r : kRandomRates) {
+      const Spread s = SpreadOf(runs, m, r);
+      fprintf(f, "| %s | %s | %d | %s | %s | %s | %d |\n", kModes[m], r.label, s.n,
+              Pct(s.median).c_str(), Pct(s.p90).c_str(), Pct(s.worst).c_str(), s.undefined);
+    }
+  }
+}
+
+void PrintRandomRuns(FILE *f, const std::vector<RandomRun> &runs) {
+  fprintf(f,
+          "| dive | size, fps | divertestsrc properties | fused error | fused error w/ coasting "
+          "| gait-only error | color-only error | fused recall | fused recall w/ coasting | fused "
+          "false-output rate | w/ coasting |\n"
+          "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (const RandomRun &run : runs) {
+    const random_dives::Dive &d = run.dive;
+    const Rates g = RatesOf(run.result.every[0]), c = RatesOf(run.result.every[1]),
+                f_ = RatesOf(run.result.every[2]);
+    fprintf(f, "| %02d | %dx%d, %.2f fps | `%s` | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+            d.index, d.width, d.height, double(d.fps_n) / d.fps_d, d.Properties().c_str(),
+            Pct(f_.error).c_str(), Pct(f_.error_coast).c_str(), Pct(g.error).c_str(),
+            Pct(c.error).c_str(), Pct(f_.recall).c_str(), Pct(f_.recall_coast).c_str(),
+            Pct(f_.false_rate).c_str(), Pct(f_.false_rate_coast).c_str());
+  }
+}
+
+void PrintRandomSection(FILE *md, const std::vector<RandomRun> &runs,
+                        const std::vector<std::string> &missing, uint64_t master_seed,
+                        int configs) {
+  const Spread target = SpreadOf(runs, 2, kRandomRates[1]);
+  fprintf(md,
+          "\n## Randomised dives\n\n"
+          "%d `divertestsrc` configurations drawn by `tests/eval/random_dives.cpp` from master "
+          "seed %llu (fixed, with the generator, before any result was run; the draws are "
+          "`tests/eval/random_dives.txt`, checked by the `random-draws` test), each %.0f s of "
+          "video at its drawn size and rate through the pipeline above, with a capsfilter after "
+          "the source and `colorblob preset=` the drawn fin colour (an operator sets it to the "
+          "diver's fins; the scenarios' yellow fins are its default):\n\n"
+          "```\ndivertestsrc <drawn properties> num-buffers=<%.0f s> ! "
+          "video/x-raw,width=W,height=H,framerate=F ! videoconvert ! queue ! fouriergait "
+          "! colorblob preset=<fin-color> ! tee ...\n```\n\n"
+          "Each dimension is drawn from its own stream (master seed, dive, dimension name), "
+          "from ranges a real dive has; no draw is excluded because a tracker fails on it:\n\n"
+          "| dimension | drawn from |\n| --- | --- |\n",
+          configs, (unsigned long long)master_seed, random_dives::kSeconds, random_dives::kSeconds);
+  for (const random_dives::Dimension &dim : random_dives::Dimensions())
+    fprintf(md, "| %s | %s |\n", dim.name, dim.range);
+  fprintf(md,
+          "\nRates are taken over the dives they apply to: errors over dives with a diver (a "
+          "mode that never outputs on one has an undefined error, which ranks worst), "
+          "false-output rates over dives with frames without a visible diver, recall over "
+          "dives with kicking frames. Percentiles are nearest-rank (the p-quantile of n values "
+          "is the ceil(p n)-th from the good end); for recall the 90th percentile is the value "
+          "90%% of the dives reach.\n\n"
+          "**Target** (the `random-p90` test): 90th percentile of the fused error with "
+          "coasting <= %.0f%% (a robot steers on coasting too). Measured: %s: %s.\n\n",
+          100 * kRandomP90MaxError, Pct(target.p90).c_str(),
+          RandomTargetMet(runs) ? "pass" : "**MISSED**");
+  PrintSpreads(md, runs);
+  fprintf(md, "\nEvery dive (every frame scored):\n\n");
+  PrintRandomRuns(md, runs);
+  for (const std::string &p : missing)
+    fprintf(md, "\nMissing: `%s` (that dive's test did not run, or ran another draw).\n",
+            p.c_str());
+}
+
+// The random-p90 test: the distribution over every dive, and the target on it.
+int RunRandomSummary(const Options &o) {
+  std::vector<std::string> missing;
+  const std::vector<RandomRun> runs =
+      LoadRandomRuns(o.random_summary_dir, o.random_seed, o.random_configs, &missing);
+  PrintRandomRuns(stdout, runs);
+  printf("\n");
+  PrintSpreads(stdout, runs);
+  for (const std::string &p : missing)
+    fprintf(stderr, "diver_eval: missing %s\n", p.c_str());
+  if (!missing.empty())
+    return 2;
+  const bool met = RandomTargetMet(runs);
+  const bool known =
+      std::find(o.known_misses.begin(), o.known_misses.end(), "fused") != o.known_misses.end();
+  printf("\ntarget: p90 of the fused error with coasting over %d dives <= %.0f%%: %s: %s%s\n",
+         SpreadOf(runs, 2, kRandomRates[1]).n, 100 * kRandomP90MaxError,
+         Pct(SpreadOf(runs, 2, kRandomRates[1]).p90, 2).c_str(), met ? "pass" : "MISSED",
+         known ? " (known miss)" : "");
+  if (!met && !known)
+    return 1;
+  if (met && known) {
+    printf(
+        "FAIL: a known miss now meets its target; take it off the known-miss list in "
+        "tests/eval/meson.build\n");
+    return 1;
+  }
+  return 0;
+}
+
+// --random-list: the draws, without running anything; with --random-expect FILE, fails
+// unless they are FILE's (the draws committed before any result, tests/eval/random_dives.txt).
+int ListRandomDives(const Options &o) {
+  std::string list;
+  for (int i = 0; i < o.random_configs; i++) {
+    const random_dives::Dive d = random_dives::Draw(o.random_seed, i);
+    list += RandomName(i) + " " + d.Caps() + " frames=" + std::to_string(d.frames) + " " +
+            d.Properties() + "\n";
+  }
+  fputs(list.c_str(), stdout);
+  if (o.random_expect.empty())
+    return 0;
+  std::ifstream in(o.random_expect);
+  std::stringstream expected;
+  expected << in.rdbuf();
+  if (!in || expected.str() != list) {
+    printf(
+        "FAIL: the draws differ from %s: a change to the generator, its ranges or the "
+        "master seed redraws the dives; regenerate the file with --random-list and say so\n",
+        o.random_expect.c_str());
+    return 1;
+  }
+  printf("OK: the draws are those of %s\n", o.random_expect.c_str());
+  return 0;
+}
+
+// A file's text without its trailing white space ("" when it cannot be read).
+std::string TrimmedFile(const std::string &path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  while (!text.empty() && isspace((unsigned char)text.back()))
+    text.pop_back();
+  return text;
+}
+
 int RunReport(const Options &o) {
   std::vector<ScenarioResult> main_results, check_results;
   std::vector<std::string> missing;
@@ -999,6 +1287,23 @@ int RunReport(const Options &o) {
     for (const ScenarioResult &r : check_results)
       scenario_section(r);
   }
+  // The randomised dives: as many as asked for, or (scripts/eval.sh) as the first one says.
+  uint64_t random_seed = o.random_seed;
+  int random_configs = o.random_configs;
+  ScenarioResult first_random;
+  if (random_configs == 0 &&
+      LoadResult(o.report_dir + "/" + RandomName(0) + ".json", &first_random)) {
+    random_seed = uint64_t(first_random.json["random"]["master_seed"].Num(0));
+    random_configs = int(first_random.json["random"]["configs"].Num(0));
+  }
+  std::vector<RandomRun> random_runs;
+  if (random_configs > 0) {
+    const size_t before = missing.size();
+    random_runs = LoadRandomRuns(o.report_dir, random_seed, random_configs, &missing);
+    PrintRandomSection(md, random_runs,
+                       std::vector<std::string>(missing.begin() + before, missing.end()),
+                       random_seed, random_configs);
+  }
   fclose(md);
 
   // report.json: the scenario files, in order
@@ -1008,23 +1313,23 @@ int RunReport(const Options &o) {
   bool first = true;
   for (const auto *set : {&main_results, &check_results}) {
     for (const ScenarioResult &r : *set) {
-      std::ifstream in(o.report_dir + "/" + r.scenario + "-seed" + std::to_string(r.seed) +
-                       ".json");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      std::string text = ss.str();
-      while (!text.empty() && isspace((unsigned char)text.back()))
-        text.pop_back();
-      js << (first ? "\n" : ",\n") << text;
+      js << (first ? "\n" : ",\n")
+         << TrimmedFile(o.report_dir + "/" + r.scenario + "-seed" + std::to_string(r.seed) +
+                        ".json");
       first = false;
     }
   }
+  js << "\n  ],\n  \"random_dives\": [";
+  for (size_t i = 0; i < random_runs.size(); i++)
+    js << (i ? ",\n" : "\n")
+       << TrimmedFile(o.report_dir + "/" + RandomName(random_runs[i].dive.index) + ".json");
   js << "\n  ]\n}\n";
   js.close();
 
   DrawPlot(png_path, main_results, check_results, o.check_seed);
-  printf("wrote %s, %s, %s (%zu scenarios, %zu check runs)\n", md_path.c_str(), json_path.c_str(),
-         png_path.c_str(), main_results.size(), check_results.size());
+  printf("wrote %s, %s, %s (%zu scenarios, %zu check runs, %zu random dives)\n", md_path.c_str(),
+         json_path.c_str(), png_path.c_str(), main_results.size(), check_results.size(),
+         random_runs.size());
   if (!missing.empty()) {
     for (const std::string &p : missing)
       fprintf(stderr, "diver_eval: missing %s\n", p.c_str());
@@ -1039,7 +1344,12 @@ void Usage() {
           "                  [--known-miss MODE]... [--csv F]\n"
           "       diver_eval --tee-check [--scenario S] [--seed K] [--frames N]\n"
           "       diver_eval --report DIR [--seed K] [--check-seed K2] [--markdown F] [--json F]"
-          " [--png F]\n");
+          " [--png F]\n"
+          "                  [--random-seed S --random-dives N]\n"
+          "       diver_eval --random-dive I --random-seed S --random-dives N [--out DIR]\n"
+          "       diver_eval --random-summary DIR --random-seed S --random-dives N"
+          " [--known-miss fused]\n"
+          "       diver_eval --random-list --random-seed S --random-dives N [--random-expect F]\n");
 }
 
 }  // namespace
@@ -1082,6 +1392,18 @@ int main(int argc, char **argv) {
       o.png = next();
     else if (a == "--csv")
       o.csv = next();
+    else if (a == "--random-seed")
+      o.random_seed = std::stoull(next());
+    else if (a == "--random-dives")
+      o.random_configs = std::stoi(next());
+    else if (a == "--random-dive")
+      o.random_index = std::stoi(next());
+    else if (a == "--random-list")
+      o.random_list = true;
+    else if (a == "--random-expect")
+      o.random_expect = next();
+    else if (a == "--random-summary")
+      o.random_summary_dir = next();
     else {
       Usage();
       return 2;
@@ -1089,6 +1411,17 @@ int main(int argc, char **argv) {
   }
   if (!o.report_dir.empty())
     return RunReport(o);
+  const bool random_mode = o.random_list || !o.random_summary_dir.empty() || o.random_index >= 0;
+  if (random_mode && (o.random_configs < 1 || o.random_index >= o.random_configs)) {
+    Usage();
+    return 2;
+  }
+  if (o.random_list)
+    return ListRandomDives(o);
+  if (!o.random_summary_dir.empty())
+    return RunRandomSummary(o);
+  if (o.random_index >= 0)
+    SetRandomDive(o.random_seed, o.random_index, &o);
   if (o.frames < 1) {
     Usage();
     return 2;
