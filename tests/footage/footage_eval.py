@@ -156,10 +156,26 @@ def run_clip(args):
               "modes": {}}
     rates = {}
     for mode in MODES:
-        records = load_jsonl(f"{prefix}.{mode}.jsonl")
-        if len(records) != len(truth):
-            print(f"FAIL: {mode} wrote {len(records)} records for {len(truth)} truth frames")
+        # One record per frame, plus a repeat (failsafe "timeout", the same frame number) each
+        # time the stall timeout fired: on a loaded machine a file pipeline can stall that
+        # long. The frame's own record is the first with its number.
+        by_frame = {}
+        repeats = 0
+        for r in load_jsonl(f"{prefix}.{mode}.jsonl"):
+            if r["frame"] in by_frame:
+                repeats += 1
+                if r.get("failsafe") != "timeout":
+                    print(f"FAIL: {mode} wrote frame {r['frame']} twice, not as a timeout repeat")
+                    return 2
+            else:
+                by_frame[r["frame"]] = r
+        if sorted(by_frame) != list(range(len(truth))):
+            print(f"FAIL: {mode} wrote records for {len(by_frame)} frames, the truth has "
+                  f"{len(truth)}")
             return 2
+        if repeats:
+            print(f"  note: {mode}: {repeats} stall-timeout repeat records ignored")
+        records = [by_frame[i] for i in range(len(truth))]
         counts, rates[mode] = score(records, truth, meta["fps"])
         result["modes"][mode] = {"counts": counts, "rates": rates[mode]}
     result["targets"] = targets(has_diver, rates)
