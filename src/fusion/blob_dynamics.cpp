@@ -18,6 +18,10 @@ constexpr double kMemory = 0.6;
 constexpr double kFinSpread = 0.2;
 // What a rigid blob shows from pixels flickering across the colour thresholds: no credit.
 constexpr double kRigidSpread = 0.08;
+// A diver swims at most about 1.5 m/s and a fin is 0.3-0.6 m long, so a fin's smoothed
+// velocity stays under about 4 of its own lengths a second (the public clips' fins: 1.2 at
+// the 95th percentile); a darting fish of 0.1-0.3 m at 2-5 m/s makes 10 or more.
+constexpr double kMaxLengthsPerSecond = 4.0;
 // Tracks not seen for this long are dropped.
 constexpr double kForget = 0.5;
 constexpr size_t kMaxTracks = 64;
@@ -61,15 +65,23 @@ void BlobDynamics::Update(const BlobEvidence *blobs, int count, double time, dou
       const double delta = log_area - t.mean;
       t.mean += a * delta;
       t.variance = (1.0 - a) * (t.variance + a * delta * delta);
+      const double dt = std::max(1e-3, time - t.time);
+      t.vx += a * ((blob.cx - t.cx) / dt - t.vx);
+      t.vy += a * ((blob.cy - t.cy) / dt - t.vy);
     } else {
       t.mean = log_area;
       t.variance = 0.0;
+      t.vx = t.vy = 0.0;
     }
     t.cx = blob.cx;
     t.cy = blob.cy;
     t.time = time;
+    const double length = std::max(1, std::max(blob.box.width, blob.box.height));
+    const bool darting = std::hypot(t.vx, t.vy) > kMaxLengthsPerSecond * length;
     (*liveliness)[b] =
-        std::clamp((std::sqrt(t.variance) - kRigidSpread) / (kFinSpread - kRigidSpread), 0.0, 1.0);
+        darting ? 0.0
+                : std::clamp((std::sqrt(t.variance) - kRigidSpread) / (kFinSpread - kRigidSpread),
+                             0.0, 1.0);
     if (next_.size() < kMaxTracks)
       next_.push_back(t);
   }

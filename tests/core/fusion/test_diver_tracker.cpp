@@ -579,3 +579,23 @@ TEST(DiverTracker, ACrossingThatJumpsInSizeIsNotOneSwimmer) {
     EXPECT_EQ(t.output().valid(), !jumping) << (jumping ? "jumping" : "steady");
   }
 }
+
+TEST(DiverTracker, ADartingFishOfTheFinColourIsNotAFin) {
+  // A fish beats its tail (its area swings like a fin's) under an in-band score, but it
+  // travels ten of its lengths a second; fins oscillate about a body that swims slowly.
+  DiverTrackerParams p;
+  auto run = [&](double pixels_per_frame) {
+    Scene s;
+    s.fins = {true};
+    DiverTracker t;
+    for (int i = 0; i < 60; ++i) {
+      const int x = 100 + int(pixels_per_frame * i);
+      s.gait = {Gait(x, 300, 0.8)};
+      s.blobs = {Blob(x, 300, 40, 26)};
+      t.Update(s.At(i), p);
+    }
+    return t.output().valid();
+  };
+  EXPECT_FALSE(run(10.0));  // 300 px/s: 7.5 lengths a second
+  EXPECT_TRUE(run(1.0));    // 30 px/s: a diver crossing slowly
+}
