@@ -5,6 +5,31 @@
 
 namespace divertrack {
 
+namespace {
+// The concentration (KickLocalizer::Locate) at which a candidate keeps half its score, about
+// that of an incoherent in-band field (the strongest of a region's 144 tiles, at the
+// defaults, 5 to 10 times their median): caustics, a flickering floor and shimmer lose half
+// their score or more, a compact kick little (the footage's divers: median 17 to 530 per
+// clip; their floors' and fields': 3 to 12).
+constexpr double kIncoherentConcentration = 5.0;
+
+// Best first; the order of equal scores kept.
+void SortBestFirst(std::vector<GaitCandidate> *candidates) {
+  std::stable_sort(
+      candidates->begin(), candidates->end(),
+      [](const GaitCandidate &a, const GaitCandidate &b) { return a.score > b.score; });
+}
+
+// Drops the candidates from `first` on that score below the threshold.
+void DropBelowThreshold(std::vector<GaitCandidate> *candidates, size_t first, double threshold) {
+  candidates->erase(std::remove_if(candidates->begin() + first, candidates->end(),
+                                   [&](const GaitCandidate &c) {
+                                     return c.score < threshold || !(c.score > 0.0);
+                                   }),
+                    candidates->end());
+}
+}  // namespace
+
 int CellExtent(int frame_extent, int pixels, double fraction) {
   const int extent = pixels > 0 ? pixels : static_cast<int>(std::lround(frame_extent * fraction));
   return (extent >= kMinCellSize && extent <= frame_extent) ? extent : 0;
@@ -106,7 +131,7 @@ bool FourierTracker::Process(const LumaSource &frame, double time_seconds,
     return false;
   const std::vector<GaitCandidate> &cells = detector_->result().candidates;
   candidates_.assign(cells.begin(), cells.end());
-  Localize();
+  Localize(selection);
   crossing_.Update();
   AddCrossings(selection);
   return true;
@@ -118,29 +143,28 @@ void FourierTracker::AddCrossings(const GaitSelection &selection) {
   crossing_.Detect(grid_, &candidates);
   if (candidates.size() == cells)
     return;
-  candidates.erase(
-      std::remove_if(candidates.begin() + cells, candidates.end(),
-                     [&](const GaitCandidate &c) { return c.score < selection.threshold; }),
-      candidates.end());
-  std::stable_sort(
-      candidates.begin(), candidates.end(),
-      [](const GaitCandidate &a, const GaitCandidate &b) { return a.score > b.score; });
+  DropBelowThreshold(&candidates, cells, selection.threshold);
+  SortBestFirst(&candidates);
   if (candidates.size() > static_cast<size_t>(std::max(selection.max_candidates, 0)))
     candidates.resize(std::max(selection.max_candidates, 0));
 }
 
-void FourierTracker::Localize() {
+void FourierTracker::Localize(const GaitSelection &selection) {
   const double sample_rate = detector_->result().sample_rate;
   const int cw = grid_.cell_width(), ch = grid_.cell_height();
   for (GaitCandidate &cand : candidates_) {
     // The candidate's box and half a cell around it: the cells its neighbours share.
     const Box region{cand.box.x - cw / 2, cand.box.y - ch / 2, 2 * cw, 2 * ch};
-    double x, y;
-    if (!localizer_.Locate(region, cand.frequency, sample_rate, &x, &y))
+    double x, y, concentration;
+    if (!localizer_.Locate(region, cand.frequency, sample_rate, &x, &y, &concentration))
       continue;
     cand.box.x = std::clamp(static_cast<int>(std::lround(x - 0.5 * cw)), 0, frame_width_ - cw);
     cand.box.y = std::clamp(static_cast<int>(std::lround(y - 0.5 * ch)), 0, frame_height_ - ch);
+    cand.score *= concentration / (concentration + kIncoherentConcentration);
   }
+  // The compact kicks first; what the spread-out fields no longer hold to the threshold goes.
+  DropBelowThreshold(&candidates_, 0, selection.threshold);
+  SortBestFirst(&candidates_);
 }
 
 }  // namespace divertrack

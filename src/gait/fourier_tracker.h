@@ -76,7 +76,9 @@ class FourierTracker {
   const GaitDetector *detector() const { return detector_.get(); }
 
  private:
-  void Localize();
+  // Puts each cell candidate on the pixels that oscillate and weighs its score by how
+  // compact the oscillation is there; drops those then below the threshold, best first.
+  void Localize(const GaitSelection &selection);
   // Rebuilds the crossing stage (its history restarts; the cells' does not).
   void ConfigureCrossing(const GaitParams &params, const CrossingParams &crossing);
   // Adds the crossing swimmers to the cells' candidates, best first.

@@ -22,8 +22,9 @@ size_t KickLocalizer::BytesNeeded(int frame_width, int frame_height, int tile_wi
     return 0;
   const size_t tiles = static_cast<size_t>(TilesAlong(frame_width, tile_width)) *
                        TilesAlong(frame_height, tile_height);
-  // The mirrored ring, the power and the selection's index.
-  return tiles * (2 * static_cast<size_t>(window) * sizeof(float) + sizeof(double) + sizeof(int));
+  // The mirrored ring, the power, the selection's index and the median's scratch.
+  return tiles *
+         (2 * static_cast<size_t>(window) * sizeof(float) + 2 * sizeof(double) + sizeof(int));
 }
 
 KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, int tile_height,
@@ -43,6 +44,7 @@ KickLocalizer::KickLocalizer(int frame_width, int frame_height, int tile_width, 
   luma_row_.resize(frame_width);
   power_.resize(static_cast<size_t>(columns_) * rows_);
   tiles_.reserve(power_.size());
+  region_power_.reserve(power_.size());
   cosine_.resize(window_);
   sine_.resize(window_);
   weights_.resize(window_);
@@ -111,7 +113,7 @@ double KickLocalizer::TilePower(int tile) const {
 }
 
 bool KickLocalizer::Locate(const Box &region, double frequency, double sample_rate, double *x,
-                           double *y) {
+                           double *y, double *concentration) {
   if (empty() || count_ < window_ || !(frequency > 0.0) || !(sample_rate > 0.0))
     return false;
   const int x0 = (frame_width_ - columns_ * tile_width_) / 2;
@@ -172,6 +174,15 @@ bool KickLocalizer::Locate(const Box &region, double frequency, double sample_ra
   }
   *x = xsum / wsum;
   *y = ysum / wsum;
+  if (concentration) {
+    region_power_.clear();
+    for (int t : tiles_)
+      region_power_.push_back(power_[t]);
+    const auto mid = region_power_.begin() + region_power_.size() / 2;
+    std::nth_element(region_power_.begin(), mid, region_power_.end());
+    // The floor keeps a noiseless synthetic surround from dividing by zero.
+    *concentration = strongest / std::max(*mid, 1e-9 * strongest);
+  }
   return true;
 }
 

@@ -30,9 +30,14 @@ class KickLocalizer {
   void Push(const LumaSource &frame);
   // The centre of the oscillation at `frequency` (Hz, frames `sample_rate` apart) among the
   // tiles whose centres lie in `region`: the centroid of the tiles holding at least half of
-  // the strongest tile's power there. False when the window is not full or nothing
-  // oscillates, and *x, *y are left alone.
-  bool Locate(const Box &region, double frequency, double sample_rate, double *x, double *y);
+  // the strongest tile's power there. *concentration, when given, is the strongest tile's
+  // power over the region's median tile power: a kick is compact (a few tiles oscillate
+  // against a quiet surround, tens to thousands), while caustics, shimmer and a flickering
+  // floor spread incoherent in-band power over every tile (the strongest of n such tiles
+  // holds about log2(n) times the median: 5 to 10). False when the window is not full or
+  // nothing oscillates, and the outputs are left alone.
+  bool Locate(const Box &region, double frequency, double sample_rate, double *x, double *y,
+              double *concentration = nullptr);
 
  private:
   double TilePower(int tile) const;
@@ -51,6 +56,7 @@ class KickLocalizer {
   std::vector<double> cosine_, sine_;  // the probe frequency over the window
   std::vector<double> weights_;
   std::vector<int> tiles_;
+  std::vector<double> region_power_;  // the region's tile powers, for their median
 };
 
 }  // namespace divertrack

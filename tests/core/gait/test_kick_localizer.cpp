@@ -76,6 +76,53 @@ TEST(KickLocalizer, OnlyTilesInsideTheRegionCount) {
   EXPECT_LT(y, 120.0);
 }
 
+// Caustic-like light: every 20x20 patch of the region flickers in the band with its own phase
+// (and, for `compact`, one 20x20 patch alone oscillates on a still surround).
+void PaintField(Frames *f, int frame, std::mt19937 *rng, const std::vector<double> &phases,
+                bool compact) {
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const double t = frame / kRate;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      double v = 100.0 + noise(*rng);
+      const int patch = (y / 20) * (kWidth / 20) + x / 20;
+      if (!compact)
+        v += 20.0 * std::sin(2.0 * M_PI * 1.2 * t + phases[patch]);
+      else if (x / 20 == 8 && y / 20 == 6)
+        v += 20.0 * std::sin(2.0 * M_PI * 1.2 * t);
+      f->pixels[y * kWidth + x] = static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
+    }
+}
+
+double Concentration(bool compact) {
+  KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
+  Frames f;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * M_PI);
+  std::vector<double> phases((kWidth / 20) * (kHeight / 20));
+  for (double &p : phases)
+    p = phase(rng);
+  for (int i = 0; i < kWindow; ++i) {
+    PaintField(&f, i, &rng, phases, compact);
+    loc.Push(f.source());
+  }
+  double x, y, concentration = -1.0;
+  EXPECT_TRUE(loc.Locate({0, 0, kWidth, kHeight}, 1.2, kRate, &x, &y, &concentration));
+  return concentration;
+}
+
+TEST(KickLocalizer, AnIncoherentFlickerFieldIsNotConcentrated) {
+  // 192 tiles of equal amplitude: their powers at 1.2 Hz differ only by how each phase meets
+  // the window's weights, so the strongest is a small multiple of the median.
+  const double field = Concentration(false);
+  EXPECT_GT(field, 1.0);
+  EXPECT_LT(field, 5.0);
+}
+
+TEST(KickLocalizer, ACompactOscillationIsConcentrated) {
+  EXPECT_GT(Concentration(true), 1000.0);
+}
+
 TEST(KickLocalizer, ResetEmptiesTheWindow) {
   KickLocalizer loc(kWidth, kHeight, 20, 20, kWindow, 1.0);
   Frames f;
