@@ -179,9 +179,10 @@ GST_START_TEST(test_global_flicker_rejected) {
     scene.flicker_depth = 0.1;
     scene.noise_sigma = 2.0;
     GstHarness *h = Harness(Caps("GRAY8", kWidth, kHeight, "30/1"));
-    // A low threshold: the isolation term alone already keeps a whole-frame flicker below
-    // the default one, so this shows what the common-mode rejection itself removes.
-    g_object_set(h->element, "common-mode-rejection", cmr, "threshold", 0.1, NULL);
+    // A low threshold: the isolation term and the kick's compactness (a whole-frame flicker
+    // is on every tile alike) already keep a whole-frame flicker below the default one, so
+    // this shows what the common-mode rejection itself removes.
+    g_object_set(h->element, "common-mode-rejection", cmr, "threshold", 0.01, NULL);
     Frames f = Run(h, scene, "GRAY8", 60);
     if (cmr) {
       fail_unless_equals_int(f.last_candidates, 0);
