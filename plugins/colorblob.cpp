@@ -9,7 +9,9 @@
 
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
+#include "colour/fin_colour_model.h"
 #include "colour/hsv_calibration.h"
+#include "colour/water_model.h"
 #include "diverframe.h"
 #include "elementmessage.h"
 #include "frameaccess.h"
@@ -35,6 +37,10 @@ constexpr guint kDefaultMaxBlobs = 8;
 constexpr gdouble kDefaultPercentile = 0.05;
 constexpr gboolean kDefaultExportMask = FALSE;
 constexpr gboolean kDefaultPostMessages = TRUE;
+constexpr gboolean kDefaultWaterModel = TRUE;
+// calibrate compares the region with the rest of the frame, every second block of it (a
+// quarter of the frame is plenty for a histogram and halves the cost of a 1080p request).
+constexpr int kCalibrationSurroundStep = 2;
 constexpr guint kMaxMorphology = 31;
 
 // What the properties set. Read and written under the object lock; copied once per frame.
@@ -52,6 +58,11 @@ struct Settings {
   gdouble calibration_percentile = kDefaultPercentile;
   gboolean export_mask = kDefaultExportMask;
   gboolean post_messages = kDefaultPostMessages;
+  gboolean water_model = kDefaultWaterModel;
+  gdouble max_extent = divertrack::MaxFinExtent();
+  // The box came from calibrate: State's fin colour model refines it. Setting a preset or a
+  // threshold makes the box the user's own again.
+  bool fins_learnt = false;
   // A calibrate request waiting for the next frame (frame pixels).
   bool calibrate_pending = false;
   gint cal_x = 0, cal_y = 0, cal_w = 0, cal_h = 0;
@@ -63,7 +74,11 @@ struct State {
   divertrack::BlobExtractor extractor;
   std::vector<divertrack::Blob> blobs;
   divertrack::DiverFrame frame;  // the blobs section as the meta gets it
-  std::vector<divertrack::Hsv> samples;
+  std::vector<divertrack::Hsv> samples, surround;
+  divertrack::FinColourModel fin_model;
+  divertrack::WaterModel water;
+  bool water_active = false;
+  std::vector<divertrack::Box> fin_boxes;  // the accepted blobs, kept out of the water
   // The last settings that passed validation: used while the current ones do not.
   HsvBox box = divertrack::PresetBox(kDefaultPreset);
   double min_area = kDefaultMinArea, max_area = kDefaultMaxArea;
@@ -99,6 +114,8 @@ enum {
   PROP_CALIBRATION_PERCENTILE,
   PROP_EXPORT_MASK,
   PROP_POST_MESSAGES,
+  PROP_WATER_MODEL,
+  PROP_MAX_EXTENT,
   N_PROPERTIES
 };
 
@@ -158,10 +175,12 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
     *field = int(g_value_get_uint(value));
     preset_changed = s.preset != ColorPreset::kCustom;
     s.preset = ColorPreset::kCustom;
+    s.fins_learnt = false;
   };
   switch (prop_id) {
     case PROP_PRESET:
       s.preset = ColorPreset(g_value_get_enum(value));
+      s.fins_learnt = false;
       // A named preset loads its box; custom keeps the current thresholds.
       if (s.preset != ColorPreset::kCustom) {
         s.box = divertrack::PresetBox(s.preset);
@@ -218,6 +237,12 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
       break;
     case PROP_POST_MESSAGES:
       s.post_messages = g_value_get_boolean(value);
+      break;
+    case PROP_WATER_MODEL:
+      s.water_model = g_value_get_boolean(value);
+      break;
+    case PROP_MAX_EXTENT:
+      s.max_extent = g_value_get_double(value);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -292,6 +317,12 @@ static void gst_color_blob_get_property(GObject *object, guint prop_id, GValue *
     case PROP_POST_MESSAGES:
       g_value_set_boolean(value, s.post_messages);
       break;
+    case PROP_WATER_MODEL:
+      g_value_set_boolean(value, s.water_model);
+      break;
+    case PROP_MAX_EXTENT:
+      g_value_set_double(value, s.max_extent);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -339,11 +370,16 @@ static void gst_color_blob_set_info(GstDiverAnalyser *analyser, const GstVideoIn
   state->segmenter.Configure(GST_VIDEO_INFO_WIDTH(info), GST_VIDEO_INFO_HEIGHT(info));
   state->segmenter.Reset();
   state->blobs.reserve(GST_DIVER_META_MAX_BLOBS);
+  state->fin_boxes.reserve(GST_DIVER_META_MAX_BLOBS);
+  state->water.Reset();
 }
 
-// A new scene may have another cast: take the next frame's gains as they come.
+// A new scene may have another cast and other water: take the next frame's gains as they
+// come and learn the water afresh.
 static void gst_color_blob_reset(GstDiverAnalyser *analyser) {
-  GST_COLOR_BLOB(analyser)->state->segmenter.Reset();
+  State *state = GST_COLOR_BLOB(analyser)->state;
+  state->segmenter.Reset();
+  state->water.Reset();
 }
 
 static gboolean gst_color_blob_stop(GstBaseTransform *trans) {
@@ -358,6 +394,9 @@ static gboolean gst_color_blob_stop(GstBaseTransform *trans) {
 static void validate_settings(GstColorBlob *self, State *state, const Settings &s) {
   const std::string problem = s.box.Problem();
   if (problem.empty()) {
+    // Fins the old box missed were sampled as background: learn the water afresh.
+    if (s.box != state->box)
+      state->water.Reset();
     state->box = s.box;
     state->warned_box = false;
   } else if (!state->warned_box) {
@@ -379,31 +418,62 @@ static void validate_settings(GstColorBlob *self, State *state, const Settings &
   }
 }
 
-// Learns the box from the requested region; on success it becomes the custom preset.
+// Learns the fins' colours from the requested region against the rest of the frame (the box
+// from the region alone when it covers the frame); on success they become the custom preset.
+// The rest of the frame and not a ring close around the region: a region drawn inside a fin
+// would have a ring of fin.
 static bool run_calibration(GstColorBlob *self, State *state, const Settings &s,
-                            const divertrack::ColorSource &src, HsvBox *learnt) {
+                            const divertrack::ColorSource &src, HsvBox *learnt, bool *fins_learnt) {
   state->samples.clear();
+  state->surround.clear();
   state->segmenter.SampleRegion(src, s.cal_x, s.cal_y, s.cal_w, s.cal_h, &state->samples);
-  divertrack::CalibrationParams params;
-  params.percentile = s.calibration_percentile;
-  if (!divertrack::LearnHsvBox(state->samples, params, learnt)) {
+  state->segmenter.SampleOutside(src, s.cal_x, s.cal_y, s.cal_w, s.cal_h, kCalibrationSurroundStep,
+                                 &state->surround);
+  divertrack::FinColourParams params;
+  params.envelope.percentile = s.calibration_percentile;
+  const bool against_surround = !state->surround.empty();
+  const bool ok = against_surround
+                      ? state->fin_model.Learn(state->samples, state->surround, params, learnt)
+                      : divertrack::LearnHsvBox(state->samples, params.envelope, learnt);
+  if (!ok) {
     GST_ELEMENT_WARNING(self, STREAM, FAILED, ("Calibration failed"),
-                        ("region %dx%d at %d,%d holds %zu samples in the %dx%d frame; at least "
-                         "%d are needed: thresholds unchanged",
+                        ("region %dx%d at %d,%d holds %zu samples in the %dx%d frame (at least "
+                         "%d are needed), of which too few are likelier there than in the %zu "
+                         "around it: thresholds unchanged",
                          s.cal_w, s.cal_h, s.cal_x, s.cal_y, state->samples.size(), src.width,
-                         src.height, divertrack::kMinCalibrationSamples));
+                         src.height, divertrack::kMinCalibrationSamples, state->surround.size()));
     return false;
   }
   GST_OBJECT_LOCK(self);
   self->settings.box = *learnt;
   self->settings.preset = ColorPreset::kCustom;
+  self->settings.fins_learnt = against_surround;
   GST_OBJECT_UNLOCK(self);
+  *fins_learnt = against_surround;
+  // Fins the old thresholds missed were sampled as background: learn the water afresh.
+  state->water.Reset();
   state->box = *learnt;
   state->warned_box = false;
-  GST_INFO_OBJECT(self, "calibrated: hue %d-%d, saturation %d-%d, value %d-%d", learnt->hue_min,
-                  learnt->hue_max, learnt->sat_min, learnt->sat_max, learnt->val_min,
-                  learnt->val_max);
+  GST_INFO_OBJECT(self,
+                  "calibrated: hue %d-%d, saturation %d-%d, value %d-%d, %d colour bins against "
+                  "%zu samples around it",
+                  learnt->hue_min, learnt->hue_max, learnt->sat_min, learnt->sat_max,
+                  learnt->val_min, learnt->val_max,
+                  against_surround ? state->fin_model.accepted_bins() : 0, state->surround.size());
   return true;
+}
+
+// The background of this frame, away from the blobs taken as fins, into the water model.
+static void update_water(State *state, const divertrack::ColorSource &src) {
+  state->fin_boxes.clear();
+  for (const divertrack::Blob &b : state->blobs)
+    state->fin_boxes.push_back(b.box);
+  state->segmenter.SampleWaterGrid(src);
+  state->water.Update(state->segmenter.water_grid(), state->segmenter.water_grid_cols(),
+                      state->segmenter.water_grid_rows(),
+                      divertrack::ColorSegmenter::kWaterGridStep,
+                      divertrack::ColorSegmenter::water_grid_offset(), state->fin_boxes,
+                      divertrack::WaterModelParams());
 }
 
 static void add_blob_meta(GstBuffer *buf, const Settings &s, State *state) {
@@ -453,8 +523,14 @@ static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffe
   const divertrack::ColorSource src = ColorSourceFromFrame(frame);
   state->segmenter.UpdateWhiteBalance(src, s.white_balance, s.white_balance_strength);
   HsvBox learnt;
-  const bool calibrated = s.calibrate_pending && run_calibration(self, state, s, src, &learnt);
-  state->segmenter.Classify(src, state->box);
+  bool fins_learnt = s.fins_learnt;
+  const bool calibrated =
+      s.calibrate_pending && run_calibration(self, state, s, src, &learnt, &fins_learnt);
+  if (!s.water_model && state->water_active)
+    state->water.Reset();
+  state->water_active = s.water_model;
+  state->segmenter.SetWaterColours(state->water.water());
+  state->segmenter.Classify(src, state->box, fins_learnt ? &state->fin_model : nullptr);
   divertrack::BlobParams params;
   params.open_size = int(s.open);
   params.close_size = int(s.close);
@@ -462,7 +538,10 @@ static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffe
   params.max_area = state->max_area;
   params.min_fill = s.min_fill;
   params.max_blobs = int(MIN(s.max_blobs, guint(GST_DIVER_META_MAX_BLOBS)));
+  params.max_extent = s.max_extent;
   state->extractor.Extract(state->segmenter.mask(), src, params, &state->blobs);
+  if (s.water_model)
+    update_water(state, src);
 
   add_blob_meta(buf, s, state);
   GST_LOG_OBJECT(self, "%zu blobs", state->blobs.size());
@@ -569,6 +648,18 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
   properties[PROP_POST_MESSAGES] = g_param_spec_boolean(
       "post-messages", "Post messages", "Post a 'colorblob' element message for each frame",
       kDefaultPostMessages, flags);
+  properties[PROP_WATER_MODEL] = g_param_spec_boolean(
+      "water-model", "Water model",
+      "Learn this scene's water colours as the stream goes (the background away from the "
+      "blobs, forgotten over ~30 frames, relearnt after a flush) and take pixels of those "
+      "colours out of the mask: a blob of water colour is not a fin",
+      kDefaultWaterModel, flags);
+  properties[PROP_MAX_EXTENT] = g_param_spec_double(
+      "max-extent", "Maximum extent",
+      "Longest side of a blob's box as a fraction of the frame's width (0 = no limit). The "
+      "default is what 0.6 m fins span 1 m away with a 50 degree field of view: nothing "
+      "larger is a fin",
+      0.0, 10.0, divertrack::MaxFinExtent(), flags);
   g_object_class_install_properties(gobject_class, N_PROPERTIES, properties);
 
   /**
@@ -579,10 +670,12 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
    * @w: width of the region
    * @h: height of the region
    *
-   * Learns the HSV box from the region of the next frame (robust percentiles, after white
-   * balance) and selects the custom preset; the learnt values are then readable as the
-   * hue/saturation/value properties (notify is emitted) and a `colorblob-calibrated`
-   * element message is posted.
+   * Learns the fins' colours from the region of the next frame against the rest of that
+   * frame (hue x saturation x value histograms after white balance; the colours at least
+   * three times likelier in the region than outside it) and selects the custom preset; the HSV box
+   * around the region's pixels of those colours (robust percentiles) is the envelope; the learnt
+   * values are then readable as the hue/saturation/value properties (notify is emitted) and a
+   * `colorblob-calibrated` element message is posted.
    *
    * Returns: TRUE when the request was accepted (a region with some of it inside the frame)
    */

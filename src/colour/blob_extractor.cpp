@@ -3,9 +3,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace divertrack {
+
+double MaxFinExtent() {
+  return kFinLength / (2.0 * kMinFinDistance * std::tan(kMinFieldOfViewDeg * M_PI / 360.0));
+}
 
 const cv::Mat &BlobExtractor::Kernel(int size, cv::Mat *kernel, int *kernel_size) {
   if (*kernel_size != size) {
@@ -76,6 +81,10 @@ void BlobExtractor::Extract(const cv::Mat &mask, const ColorSource &src, const B
     if (area < params.min_area * blocks || area > params.max_area * blocks)
       continue;
     if (fill < params.min_fill)
+      continue;
+    // Blocks are 2 pixels: the box spans 2 x its blocks of the frame.
+    const int extent = 2 * std::max(st[cv::CC_STAT_WIDTH], st[cv::CC_STAT_HEIGHT]);
+    if (params.max_extent > 0.0 && extent > params.max_extent * src.width)
       continue;
     order_.push_back(i);
   }

@@ -18,8 +18,22 @@ struct BlobParams {
   double min_area = 0.0005;  // fraction of the frame area
   double max_area = 0.5;
   double min_fill = 0.25;  // blob area / box area: ellipses fill pi/4, thin streaks little
+  // The longest side of a blob's box, as a fraction of the frame's width: more than a
+  // diver's fins span at the closest plausible distance (kMaxFinExtent); 0: no limit.
+  double max_extent = 0.0;
   int max_blobs = 8;
 };
+
+// The largest a diver's fins appear, as a fraction of the frame's width: a fin is ~0.6 m long
+// and ~0.2 m wide, the pair side by side ~0.5 m across, so no blob of fin pixels spans more
+// than ~0.6 m. The closest plausible distance is 1 m (a diver filling the view is not
+// followed, and no closer did any footage put the fins), and the narrowest plausible
+// horizontal field of view in water is 50 degrees (a camera in a flat port: ~67 degrees in
+// air, divided down by water's refraction), where 1 m away the frame spans
+// 2 tan(25 deg) = 0.93 m: 0.6 / 0.93 = 0.64 of the frame's width. Wider lenses make fins
+// smaller, so the bound holds for them.
+constexpr double kFinLength = 0.6, kMinFinDistance = 1.0, kMinFieldOfViewDeg = 50.0;
+double MaxFinExtent();
 
 // In frame pixels (the mask's 2x2 blocks mapped back onto the frame).
 struct Blob {

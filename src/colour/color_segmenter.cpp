@@ -47,6 +47,13 @@ DIVERTRACK_PIXEL_LOOP void ClassifyYuvRow(const uint8_t *y0, const uint8_t *y1, 
   }
 }
 
+// Full-range BT.601 (JPEG) in 8.8 fixed point; offsets keep the sums non-negative.
+inline void RgbToInternalYcc(int r, int g, int b, int *y, int *cb, int *cr) {
+  *y = (77 * r + 150 * g + 29 * b + 128) >> 8;
+  *cb = std::min((-43 * r - 85 * g + 128 * b + 32896) >> 8, 255);
+  *cr = std::min((128 * r - 107 * g - 21 * b + 32896) >> 8, 255);
+}
+
 void ClassifyRgbRow(const uint8_t *r0, const uint8_t *r1, int width, int step, int ro, int go,
                     int bo, const uint8_t *table, uint8_t *out) {
   const int cols = BlockColumns(width);
@@ -55,10 +62,8 @@ void ClassifyRgbRow(const uint8_t *r0, const uint8_t *r1, int width, int step, i
     const int r = (r0[xa + ro] + r0[xb + ro] + r1[xa + ro] + r1[xb + ro] + 2) >> 2;
     const int g = (r0[xa + go] + r0[xb + go] + r1[xa + go] + r1[xb + go] + 2) >> 2;
     const int b = (r0[xa + bo] + r0[xb + bo] + r1[xa + bo] + r1[xb + bo] + 2) >> 2;
-    // Full-range BT.601 (JPEG) in 8.8 fixed point; offsets keep the sums non-negative.
-    const int y = (77 * r + 150 * g + 29 * b + 128) >> 8;
-    const int cb = std::min((-43 * r - 85 * g + 128 * b + 32896) >> 8, 255);
-    const int cr = std::min((128 * r - 107 * g - 21 * b + 32896) >> 8, 255);
+    int y, cb, cr;
+    RgbToInternalYcc(r, g, b, &y, &cb, &cr);
     out[bx] = table[TableIndex(y, cb, cr)];
   }
 }
@@ -106,8 +111,9 @@ void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mod
   have_gains_ = true;
 }
 
-void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
-  table_.resize(size_t(kYLevels) * kCLevels * kCLevels);
+void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
+                                const FinColourModel *fins) {
+  base_table_.resize(size_t(kYLevels) * kCLevels * kCLevels);
   // Each entry classifies the centre of its quantisation cell.
   const double y_half = (1 << kYShift) / 2.0 - 0.5, c_half = (1 << kCShift) / 2.0 - 0.5;
   // YUV to RGB is affine: split it into a luma part and a chroma part computed once each.
@@ -125,30 +131,86 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
   for (int yq = 0; yq < kYLevels; ++yq) {
     double luma[3];
     YuvToRgb(enc, (yq << kYShift) + y_half, 128.0, 128.0, luma);
-    uint8_t *out = &table_[size_t(yq) * kCLevels * kCLevels];
+    uint8_t *out = &base_table_[size_t(yq) * kCLevels * kCLevels];
     for (int i = 0; i < kCLevels * kCLevels; ++i) {
       const double *d = &chroma[size_t(i) * 3];
       const double rgb[3] = {luma[0] + d[0], luma[1] + d[1], luma[2] + d[2]};
       double clipped[3];
       for (int c = 0; c < 3; ++c)
         clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
-      out[i] = box.Contains(BalancedHsvOfRgb(clipped, gains_)) ? 255 : 0;
+      const Hsv hsv = BalancedHsvOfRgb(clipped, gains_);
+      out[i] = box.Contains(hsv) && (!fins || fins->Accepts(hsv)) ? 255 : 0;
     }
   }
+  table_ = base_table_;
+  for (int cell = 0; cell < WaterModel::kCells; ++cell)
+    if (water_[cell])
+      ApplyWaterCell(cell);
   table_valid_ = true;
   table_box_ = box;
+  table_fins_ = fins;
+  table_fins_generation_ = fins ? fins->generation() : 0;
   table_encoding_ = enc;
   table_gains_ = gains_;
   ++table_builds_;
 }
 
-void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box) {
+// A table cell per (Y, Cb, Cr) quantum; a WaterModel cell holds kYPerCell x kCPerCell x
+// kCPerCell of them.
+constexpr int kYPerCell = 1 << (ColorSegmenter::kYBits - WaterModel::kYBits);
+constexpr int kCPerCell = 1 << (ColorSegmenter::kCBits - WaterModel::kCBits);
+
+void ColorSegmenter::ApplyWaterCell(int cell) {
+  const int cr0 = (cell & ((1 << WaterModel::kCBits) - 1)) * kCPerCell;
+  const int cb0 = ((cell >> WaterModel::kCBits) & ((1 << WaterModel::kCBits) - 1)) * kCPerCell;
+  const int y0 = (cell >> (2 * WaterModel::kCBits)) * kYPerCell;
+  const bool water = water_[cell];
+  for (int y = y0; y < y0 + kYPerCell; ++y)
+    for (int cb = cb0; cb < cb0 + kCPerCell; ++cb)
+      for (int cr = cr0; cr < cr0 + kCPerCell; ++cr) {
+        const size_t i = (size_t(y) * kCLevels + cb) * kCLevels + cr;
+        table_[i] = water ? 0 : base_table_[i];
+      }
+}
+
+void ColorSegmenter::SetWaterColours(const std::vector<uint8_t> &water) {
+  if (water.size() != water_.size())
+    return;
+  for (int cell = 0; cell < WaterModel::kCells; ++cell) {
+    if (water[cell] == water_[cell])
+      continue;
+    water_[cell] = water[cell];
+    if (table_valid_)
+      ApplyWaterCell(cell);
+  }
+}
+
+void ColorSegmenter::SampleWaterGrid(const ColorSource &src) {
+  const int step = kWaterGridStep, offset = water_grid_offset();
+  grid_cols_ = std::max(0, (BlockColumns(src.width) - offset + step - 1) / step);
+  grid_rows_ = std::max(0, (BlockRows(src.height) - offset + step - 1) / step);
+  water_grid_.resize(size_t(grid_cols_) * grid_rows_);
+  for (int j = 0; j < grid_rows_; ++j) {
+    for (int i = 0; i < grid_cols_; ++i) {
+      int m[3];
+      BlockMean(src, i * step + offset, j * step + offset, m);
+      if (src.layout != ColorLayout::kYuv420)
+        RgbToInternalYcc(m[0], m[1], m[2], &m[0], &m[1], &m[2]);
+      water_grid_[size_t(j) * grid_cols_ + i] = uint16_t(WaterModel::Cell(m[0], m[1], m[2]));
+    }
+  }
+}
+
+void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
+                              const FinColourModel *fins) {
   Configure(src.width, src.height);
   const YuvEncoding enc = src.layout == ColorLayout::kYuv420 ? src.encoding : kInternalRgbEncoding;
   const bool gains_same =
       table_gains_.r == gains_.r && table_gains_.g == gains_.g && table_gains_.b == gains_.b;
-  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same)
-    BuildTable(enc, box);
+  const bool fins_same =
+      fins == table_fins_ && (!fins || fins->generation() == table_fins_generation_);
+  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same || !fins_same)
+    BuildTable(enc, box, fins);
   const uint8_t *table = table_.data();
   uint32_t *indices = row_indices_.data();
   const int rows = mask_.rows;
@@ -193,6 +255,17 @@ void ColorSegmenter::SampleRegion(const ColorSource &src, int x, int y, int w, i
   for (int by = (y0 + 1) / 2; 2 * by < y1; ++by)
     for (int bx = (x0 + 1) / 2; 2 * bx < x1; ++bx)
       out->push_back(BalancedHsv(src, bx, by));
+}
+
+void ColorSegmenter::SampleOutside(const ColorSource &src, int x, int y, int w, int h, int step,
+                                   std::vector<Hsv> *out) const {
+  const Box region = ClipRegion(x, y, w, h, src.width, src.height);
+  step = std::max(step, 1);
+  const int cols = BlockColumns(src.width), rows = BlockRows(src.height);
+  for (int by = 0; by < rows; by += step)
+    for (int bx = 0; bx < cols; bx += step)
+      if (!region.Contains(2 * bx, 2 * by))
+        out->push_back(BalancedHsv(src, bx, by));
 }
 
 }  // namespace divertrack

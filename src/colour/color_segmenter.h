@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "colour/fin_colour_model.h"
 #include "colour/gray_world.h"
 #include "colour/hsv_box.h"
+#include "colour/water_model.h"
 #include "common/color_source.h"
 
 namespace divertrack {
@@ -19,6 +21,8 @@ namespace divertrack {
 // the same blocks and mapped to full-range BT.601 Y'CbCr to use the same kind of table.
 // The table is rebuilt when the box, the encoding or the gains change (gains by more than
 // kGainTolerance, so noise in the gray-world estimate does not rebuild it every frame).
+// The scene's water colours (WaterModel's cells) are taken out of the table as they change:
+// a cell that turns water-coloured clears its 16 entries, one that stops restores them.
 class ColorSegmenter {
  public:
   static constexpr int kYBits = 5, kCBits = 6;
@@ -34,8 +38,19 @@ class ColorSegmenter {
   // moved by more than kGainTolerance.
   void UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode,
                           double strength = kDefaultGrayWorldStrength);
-  // Classifies every block into mask(): 255 inside the box, 0 outside.
-  void Classify(const ColorSource &src, const HsvBox &box);
+  // Classifies every block into mask(): 255 inside the box (and, with a learnt model, of a
+  // colour it accepts) unless water-coloured, 0 otherwise.
+  void Classify(const ColorSource &src, const HsvBox &box, const FinColourModel *fins = nullptr);
+  // The water-coloured cells (WaterModel::water()) from the next Classify on.
+  void SetWaterColours(const std::vector<uint8_t> &water);
+  // The WaterModel cell of every grid point (blocks kWaterGridStep apart, starting at
+  // water_grid_offset() in both directions), as WaterModel::Update takes them.
+  void SampleWaterGrid(const ColorSource &src);
+  static constexpr int kWaterGridStep = 8;
+  static constexpr int water_grid_offset() { return kWaterGridStep / 2; }
+  const std::vector<uint16_t> &water_grid() const { return water_grid_; }
+  int water_grid_cols() const { return grid_cols_; }
+  int water_grid_rows() const { return grid_rows_; }
 
   const cv::Mat &mask() const { return mask_; }
   const ChannelGains &gains() const { return gains_; }
@@ -47,18 +62,29 @@ class ColorSegmenter {
   // clipped to the frame). Appends to out.
   void SampleRegion(const ColorSource &src, int x, int y, int w, int h,
                     std::vector<Hsv> *out) const;
+  // Balanced HSV of every `step`-th block (in both directions) outside the region: the
+  // fins' surroundings, for calibration. Appends to out.
+  void SampleOutside(const ColorSource &src, int x, int y, int w, int h, int step,
+                     std::vector<Hsv> *out) const;
 
  private:
-  void BuildTable(const YuvEncoding &enc, const HsvBox &box);
+  void BuildTable(const YuvEncoding &enc, const HsvBox &box, const FinColourModel *fins);
+  void ApplyWaterCell(int cell);
 
   int width_ = 0, height_ = 0;
   cv::Mat mask_;
   std::vector<uint32_t> row_indices_;  // one row of blocks' table indices
   ChannelGains gains_;
   bool have_gains_ = false;
-  std::vector<uint8_t> table_;
+  std::vector<uint8_t> base_table_;  // the colour test alone
+  std::vector<uint8_t> table_;       // base_table_ without the water colours
+  std::vector<uint8_t> water_ = std::vector<uint8_t>(WaterModel::kCells, 0);
+  std::vector<uint16_t> water_grid_;
+  int grid_cols_ = 0, grid_rows_ = 0;
   bool table_valid_ = false;
   HsvBox table_box_;
+  const FinColourModel *table_fins_ = nullptr;
+  uint32_t table_fins_generation_ = 0;
   YuvEncoding table_encoding_;
   ChannelGains table_gains_;
   int table_builds_ = 0;

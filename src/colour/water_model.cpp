@@ -1,0 +1,67 @@
+#include "colour/water_model.h"
+
+#include <algorithm>
+
+namespace divertrack {
+
+namespace {
+
+int FloorDiv(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+int CeilDiv(int a, int b) {
+  return -FloorDiv(-a, b);
+}
+
+}  // namespace
+
+WaterModel::WaterModel() : hist_(kCells, 0.0f), water_(kCells, 0) {}
+
+void WaterModel::Reset() {
+  std::fill(hist_.begin(), hist_.end(), 0.0f);
+  std::fill(water_.begin(), water_.end(), uint8_t{0});
+  learnt_ = false;
+}
+
+void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, int step,
+                        int offset, const std::vector<Box> &fins, const WaterModelParams &params) {
+  const size_t points = size_t(cols) * rows;
+  if (points == 0 || cells.size() < points)
+    return;
+  excluded_.assign(points, 0);  // capacity kept: no allocation once the size is known
+  for (const Box &fin : fins) {
+    const Box near = fin.Grown(params.exclusion_margin);
+    // Grid point i is block b = i * step + offset, whose top-left pixel 2b must lie in
+    // [from, to): b >= ceil(from / 2) and b <= floor((to - 1) / 2).
+    auto first = [&](int from) { return std::max(0, CeilDiv(CeilDiv(from, 2) - offset, step)); };
+    auto last = [&](int to, int n) {
+      return std::min(n - 1, FloorDiv(FloorDiv(to - 1, 2) - offset, step));
+    };
+    const int i0 = first(near.x), i1 = last(near.x + near.width, cols);
+    const int j0 = first(near.y), j1 = last(near.y + near.height, rows);
+    if (i1 < i0)
+      continue;
+    for (int j = j0; j <= j1; ++j)
+      std::fill(excluded_.begin() + j * cols + i0, excluded_.begin() + j * cols + i1 + 1, 1);
+  }
+  size_t sampled = 0;
+  for (size_t p = 0; p < points; ++p)
+    sampled += !excluded_[p];
+  if (sampled == 0)
+    return;
+  // The histogram sums to 1: the first frame is the model as it is, later ones weigh
+  // `forgetting` of it.
+  const float keep = learnt_ ? float(1.0 - std::clamp(params.forgetting, 0.0, 1.0)) : 0.0f;
+  for (float &h : hist_)
+    h *= keep;
+  const float weight = (1.0f - keep) / float(sampled);
+  for (size_t p = 0; p < points; ++p)
+    if (!excluded_[p])
+      hist_[cells[p]] += weight;
+  learnt_ = true;
+  const float threshold = float(params.min_share);
+  for (int c = 0; c < kCells; ++c)
+    water_[c] = hist_[c] >= threshold;
+}
+
+}  // namespace divertrack

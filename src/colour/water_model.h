@@ -1,0 +1,59 @@
+// The colours of this scene's water (and whatever else fills the background), learnt as the
+// stream goes: a histogram of coarse Y'CbCr cells over a grid of the frame's blocks, outside
+// and away from the blobs taken as fins, with exponential forgetting. A cell that holds a
+// large share of the background is water-coloured: no fin pixel has that colour.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/box.h"
+
+namespace divertrack {
+
+struct WaterModelParams {
+  // Weight of the newest frame (1 / time constant in frames: 1/30 is a second at 30 fps):
+  // lighting and depth change over seconds, a fin crossing a patch of water in less.
+  double forgetting = 1.0 / 30.0;
+  // A cell is water-coloured when it holds this share of the background samples. The fins
+  // cannot reach it even when they are sampled (a fin pair at 3 m covers ~2% of the frame,
+  // over several cells), while water, most of the frame, puts several times this in each of
+  // its main cells.
+  double min_share = 0.01;
+  // Blocks within this fraction of an accepted blob's size around it are not sampled: the
+  // fins' shading and blur are not water.
+  double exclusion_margin = 0.5;
+};
+
+class WaterModel {
+ public:
+  // Coarse cells: the top 3 bits of Y and 5 of Cb and Cr (the segmenter's table cells, 4 x 2
+  // x 2 to a cell). Raw codes, before white balance: the model does not move with the gains.
+  static constexpr int kYBits = 3, kCBits = 5;
+  static constexpr int kCells = 1 << (kYBits + 2 * kCBits);
+  static int Cell(int y, int cb, int cr) {
+    return ((y >> (8 - kYBits)) << (2 * kCBits)) | ((cb >> (8 - kCBits)) << kCBits) |
+           (cr >> (8 - kCBits));
+  }
+
+  WaterModel();
+  // Forget everything (a new stream).
+  void Reset();
+  // One frame: `cells` holds the cell of grid point (i, j) at [j * cols + i], the grid point
+  // being the block (i * step + offset, j * step + offset) of the frame; `fins` are the
+  // accepted blobs, frame pixels.
+  void Update(const std::vector<uint16_t> &cells, int cols, int rows, int step, int offset,
+              const std::vector<Box> &fins, const WaterModelParams &params);
+  // 1 for the water-coloured cells, 0 for the others.
+  const std::vector<uint8_t> &water() const { return water_; }
+  // The cell's share of the background (0 before the first frame).
+  double Share(int cell) const { return hist_[cell]; }
+
+ private:
+  std::vector<float> hist_;  // shares, summing to 1 once learnt
+  bool learnt_ = false;
+  std::vector<uint8_t> water_;
+  std::vector<uint8_t> excluded_;  // per grid point, this frame (scratch)
+};
+
+}  // namespace divertrack
