@@ -20,7 +20,6 @@ WaterModel::WaterModel() : hist_(kCells, 0.0f), water_(kCells, 0) {}
 void WaterModel::Reset() {
   std::fill(hist_.begin(), hist_.end(), 0.0f);
   std::fill(water_.begin(), water_.end(), uint8_t{0});
-  learnt_ = false;
 }
 
 void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, int step,
@@ -49,16 +48,18 @@ void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, 
     sampled += !excluded_[p];
   if (sampled == 0)
     return;
-  // The histogram sums to 1: the first frame is the model as it is, later ones weigh
-  // `forgetting` of it.
-  const float keep = learnt_ ? float(1.0 - std::clamp(params.forgetting, 0.0, 1.0)) : 0.0f;
+  // Every frame weighs `forgetting`, the first ones too: the histogram grows towards a sum of
+  // 1, so a colour needs several frames of a large share to become water. The water, most of
+  // the background, gets there first; once it is out of the mask the fins are blobs of
+  // their own and kept out of the samples.
+  const float add = float(std::clamp(params.forgetting, 0.0, 1.0));
+  const float keep = 1.0f - add;
   for (float &h : hist_)
     h *= keep;
-  const float weight = (1.0f - keep) / float(sampled);
+  const float weight = add / float(sampled);
   for (size_t p = 0; p < points; ++p)
     if (!excluded_[p])
       hist_[cells[p]] += weight;
-  learnt_ = true;
   const float threshold = float(params.min_share);
   for (int c = 0; c < kCells; ++c)
     water_[c] = hist_[c] >= threshold;

@@ -15,11 +15,12 @@ struct WaterModelParams {
   // Weight of the newest frame (1 / time constant in frames: 1/30 is a second at 30 fps):
   // lighting and depth change over seconds, a fin crossing a patch of water in less.
   double forgetting = 1.0 / 30.0;
-  // A cell is water-coloured when it holds this share of the background samples. The fins
-  // cannot reach it even when they are sampled (a fin pair at 3 m covers ~2% of the frame,
-  // over several cells), while water, most of the frame, puts several times this in each of
-  // its main cells.
-  double min_share = 0.01;
+  // A cell is water-coloured when it holds this share of the background samples. Fins that
+  // are sampled (missed by the thresholds, or their blob rejected) stay below it: a fin pair
+  // at 3 m covers ~2% of the frame, spread by shading over several cells, and even a flat
+  // synthetic fin of 1.5% of the frame puts at most that in one cell. Water, most of the
+  // frame, puts several times this in each of its main cells.
+  double min_share = 0.02;
   // Blocks within this fraction of an accepted blob's size around it are not sampled: the
   // fins' shading and blur are not water.
   double exclusion_margin = 0.5;
@@ -46,12 +47,11 @@ class WaterModel {
               const std::vector<Box> &fins, const WaterModelParams &params);
   // 1 for the water-coloured cells, 0 for the others.
   const std::vector<uint8_t> &water() const { return water_; }
-  // The cell's share of the background (0 before the first frame).
+  // The cell's share of the background (growing from 0 over the first frames).
   double Share(int cell) const { return hist_[cell]; }
 
  private:
-  std::vector<float> hist_;  // shares, summing to 1 once learnt
-  bool learnt_ = false;
+  std::vector<float> hist_;  // shares of the background, summing to 1 - (1 - forgetting)^frames
   std::vector<uint8_t> water_;
   std::vector<uint8_t> excluded_;  // per grid point, this frame (scratch)
 };

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 
 #include "colour/blob_extractor.h"
@@ -227,4 +228,26 @@ TEST(BlobExtractor, CleanedMaskEqualsWholeFrameMorphology) {
         }
       }
   }
+}
+
+TEST(BlobExtractor, ABlobWiderThanFinsCanBeIsRejected) {
+  // The bound from the fins' physics: 0.6 m 1 m away across a 50 degree field of view.
+  EXPECT_NEAR(MaxFinExtent(), 0.6 / (2 * std::tan(25 * M_PI / 180)), 1e-9);
+  EXPECT_GT(MaxFinExtent(), 0.6);
+  EXPECT_LT(MaxFinExtent(), 0.7);
+  const int w = 720, h = 480;
+  const WaterScene s = RenderWaterScene(
+      w, h, {Fin(kYellowFin, 360, 120, 0.35 * w, 40), Fin(kYellowFin, 360, 360, 0.25 * w, 40)});
+  BlobParams unlimited;
+  ASSERT_EQ(Find(s, PresetBox(ColorPreset::kYellow), unlimited).size(), 2u);
+  BlobParams gated;
+  gated.max_extent = MaxFinExtent();
+  // 0.70 of the frame's width is more than any fin; 0.50 is a fin close by.
+  const std::vector<Blob> blobs = Find(s, PresetBox(ColorPreset::kYellow), gated);
+  ASSERT_EQ(blobs.size(), 1u);
+  ExpectBoxNear(blobs[0], s.boxes[1]);
+  // The extent is the longer side, whichever it is.
+  const WaterScene tall = RenderWaterScene(w, h, {Fin(kYellowFin, 360, 240, 30, 0.34 * w)});
+  EXPECT_TRUE(Find(tall, PresetBox(ColorPreset::kYellow), gated).empty());
+  EXPECT_EQ(Find(tall, PresetBox(ColorPreset::kYellow), unlimited).size(), 1u);
 }
