@@ -392,6 +392,66 @@ GST_START_TEST(test_undersized_buffer_passes_untouched) {
 }
 GST_END_TEST;
 
+GST_START_TEST(test_size_gate) {
+  // The defaults document and hold the physical bound: a blob 0.7 of the frame wide is more
+  // than fins ever span; max-extent=0 lifts the limit.
+  GstElement *e = gst_element_factory_make("colorblob", nullptr);
+  GParamSpec *spec = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "max-extent");
+  fail_unless(spec != nullptr && strlen(g_param_spec_get_blurb(spec)) > 40);
+  gdouble extent = 0.0;
+  g_object_get(e, "max-extent", &extent, nullptr);
+  fail_unless(extent > 0.6 && extent < 0.7, "%g", extent);
+  gst_object_unref(e);
+
+  const WaterScene s = RenderWaterScene(
+      kW, kH, {Fin(kYellowFin, 320, 120, 0.35 * kW, 30), Fin(kBlueFin, 320, 280, 50, 30)});
+  GstHarness *h = NewHarness("I420");
+  fail_unless(PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420)).empty());
+  g_object_set(h->element, "max-extent", 0.0, nullptr);
+  const std::vector<GstDiverBlob> blobs = PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420));
+  fail_unless_equals_int(blobs.size(), 1);
+  fail_unless(blobs[0].box.w > 0.65 * kW);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
+// Frames of one scene until the blobs are `want` (at most `limit` frames); the count pushed.
+static int FramesUntilBlobs(GstHarness *h, const WaterScene &s, size_t want, int limit) {
+  for (int i = 1; i <= limit; ++i)
+    if (PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420)).size() == want)
+      return i;
+  return limit + 1;
+}
+
+GST_START_TEST(test_water_model) {
+  GstElement *e = gst_element_factory_make("colorblob", nullptr);
+  GParamSpec *spec = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "water-model");
+  fail_unless(spec != nullptr && strlen(g_param_spec_get_blurb(spec)) > 40);
+  gboolean on = FALSE;
+  g_object_get(e, "water-model", &on, nullptr);
+  fail_unless(on, "on by default");
+  gst_object_unref(e);
+
+  // Thresholds that hold the water (unbalanced, the water is saturated blue-green) as well as
+  // the fin: the water is one blob the size of the frame until the element has learnt it.
+  const WaterScene s = RenderWaterScene(kW, kH, {Fin(kYellowFin, 200, 150, 40, 25)});
+  GstHarness *h = NewHarness("I420");
+  g_object_set(h->element, "white-balance", 0 /* none */, "hue-min", 0, "hue-max", 179,
+               "saturation-min", 100, "saturation-max", 255, "value-min", 60, "value-max", 255,
+               nullptr);
+  fail_unless(PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420)).empty());
+  const int frames = FramesUntilBlobs(h, s, 1, 30);
+  fail_unless(frames <= 15, "the water is learnt within half a second (%d frames)", frames);
+  const std::vector<GstDiverBlob> fin = PushAndGetBlobs(h, SceneBuffer(s, GST_VIDEO_FORMAT_I420));
+  fail_unless_equals_int(fin.size(), 1);
+  AssertBoxNear(fin[0], s.boxes[0]);
+  // Off: the water is back, and stays.
+  g_object_set(h->element, "water-model", FALSE, nullptr);
+  fail_unless(FramesUntilBlobs(h, s, 1, 30) > 30);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 static Suite *colorblob_suite(void) {
   Suite *s = suite_create("colorblob");
   TCase *tc = tcase_create("general");
@@ -404,6 +464,8 @@ static Suite *colorblob_suite(void) {
   tcase_add_test(tc, test_export_mask);
   tcase_add_test(tc, test_bad_values_warn_and_keep_last_valid);
   tcase_add_test(tc, test_undersized_buffer_passes_untouched);
+  tcase_add_test(tc, test_size_gate);
+  tcase_add_test(tc, test_water_model);
   return s;
 }
 
