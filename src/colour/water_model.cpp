@@ -27,7 +27,7 @@ void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, 
   const size_t points = size_t(cols) * rows;
   if (points == 0 || cells.size() < points)
     return;
-  excluded_.assign(points, 0);  // capacity kept: no allocation once the size is known
+  near_fin_.assign(points, 0);  // capacity kept: no allocation once the size is known
   for (const Box &fin : fins) {
     const Box near = fin.Grown(params.exclusion_margin);
     // Grid point i is block b = i * step + offset, whose top-left pixel 2b must lie in
@@ -41,25 +41,29 @@ void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, 
     if (i1 < i0)
       continue;
     for (int j = j0; j <= j1; ++j)
-      std::fill(excluded_.begin() + j * cols + i0, excluded_.begin() + j * cols + i1 + 1, 1);
+      std::fill(near_fin_.begin() + j * cols + i0, near_fin_.begin() + j * cols + i1 + 1, 1);
   }
-  size_t sampled = 0;
+  // Near a blob taken as a fin a sample weighs near_fin_weight: the fins stay far below the
+  // water's share, yet water that the mask split into fin-sized blobs is still learnt (a blob
+  // does not protect its colour for being accepted, only for being rare).
+  const float near = float(std::clamp(params.near_fin_weight, 0.0, 1.0));
+  size_t near_points = 0;
   for (size_t p = 0; p < points; ++p)
-    sampled += !excluded_[p];
-  if (sampled == 0)
+    near_points += near_fin_[p];
+  const float total = float(points - near_points) + near * float(near_points);
+  if (total <= 0.0f)
     return;
   // Every frame weighs `forgetting`, the first ones too: the histogram grows towards a sum of
   // 1, so a colour needs several frames of a large share to become water. The water, most of
   // the background, gets there first; once it is out of the mask the fins are blobs of
-  // their own and kept out of the samples.
+  // their own.
   const float add = float(std::clamp(params.forgetting, 0.0, 1.0));
   const float keep = 1.0f - add;
   for (float &h : hist_)
     h *= keep;
-  const float weight = add / float(sampled);
+  const float far_weight = add / total, near_weight = far_weight * near;
   for (size_t p = 0; p < points; ++p)
-    if (!excluded_[p])
-      hist_[cells[p]] += weight;
+    hist_[cells[p]] += near_fin_[p] ? near_weight : far_weight;
   const float threshold = float(params.min_share);
   for (int c = 0; c < kCells; ++c)
     water_[c] = hist_[c] >= threshold;

@@ -1,6 +1,6 @@
 // The colours of this scene's water (and whatever else fills the background), learnt as the
-// stream goes: a histogram of coarse Y'CbCr cells over a grid of the frame's blocks, outside
-// and away from the blobs taken as fins, with exponential forgetting. A cell that holds a
+// stream goes: a histogram of coarse Y'CbCr cells over a grid of the frame's blocks, those
+// near the blobs taken as fins weighed down, with exponential forgetting. A cell that holds a
 // large share of the background is water-coloured: no fin pixel has that colour.
 #pragma once
 
@@ -21,9 +21,10 @@ struct WaterModelParams {
   // synthetic fin of 1.5% of the frame puts at most that in one cell. Water, most of the
   // frame, puts several times this in each of its main cells.
   double min_share = 0.02;
-  // Blocks within this fraction of an accepted blob's size around it are not sampled: the
-  // fins' shading and blur are not water.
+  // Blocks in an accepted blob's box grown by this fraction of its size on every side (the
+  // fins' shading and blur) weigh near_fin_weight of the others.
   double exclusion_margin = 0.5;
+  double near_fin_weight = 0.25;
 };
 
 class WaterModel {
@@ -53,7 +54,7 @@ class WaterModel {
  private:
   std::vector<float> hist_;  // shares of the background, summing to 1 - (1 - forgetting)^frames
   std::vector<uint8_t> water_;
-  std::vector<uint8_t> excluded_;  // per grid point, this frame (scratch)
+  std::vector<uint8_t> near_fin_;  // per grid point, this frame (scratch)
 };
 
 }  // namespace divertrack

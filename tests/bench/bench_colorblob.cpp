@@ -6,6 +6,7 @@
 
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
+#include "colour/water_model.h"
 #include "scene_source.h"
 
 using namespace divertrack;
@@ -21,7 +22,8 @@ WaterScene Scene(int w, int h) {
                            Fin(kBlueFin, 480 * s, 320 * s, 45 * s, 28 * s)});
 }
 
-// The whole per-frame path the element runs (steady state: the table is built once).
+// The whole per-frame path the element runs, the water model included (steady state: the
+// table is built once).
 void BM_Frame(benchmark::State &state, SceneFormat fmt, int w, int h) {
   const WaterScene scene = Scene(w, h);
   SceneFrame frame(scene, fmt, 0);
@@ -30,11 +32,24 @@ void BM_Frame(benchmark::State &state, SceneFormat fmt, int w, int h) {
   std::vector<Blob> blobs;
   blobs.reserve(32);
   const HsvBox box = PresetBox(ColorPreset::kYellow);
-  const BlobParams params;
+  BlobParams params;
+  params.max_extent = MaxFinExtent();
+  WaterModel water;
+  std::vector<Box> fins;
+  fins.reserve(32);
   for (auto _ : state) {
     seg.UpdateWhiteBalance(frame.source(), WhiteBalance::kGrayWorld);
+    seg.SetWaterColours(water.water());
     seg.Classify(frame.source(), box);
     ex.Extract(seg.mask(), frame.source(), params, &blobs);
+    // The water model, as colorblob updates it.
+    fins.clear();
+    for (const Blob &b : blobs)
+      fins.push_back(b.box);
+    seg.SampleWaterGrid(frame.source());
+    water.Update(seg.water_grid(), seg.water_grid_cols(), seg.water_grid_rows(),
+                 ColorSegmenter::kWaterGridStep, ColorSegmenter::water_grid_offset(), fins,
+                 WaterModelParams());
     benchmark::DoNotOptimize(blobs.data());
   }
   if (blobs.size() != 1)

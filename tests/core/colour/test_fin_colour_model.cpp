@@ -61,10 +61,11 @@ TEST(FinColourModel, PercentilesOfTheFinsBoxTakeInTheWater) {
   EXPECT_GT(water, 0.5) << "the cause the likelihood ratio removes";
 }
 
-TEST(FinColourModel, SeparatesWaterTenDegreesFromTheFins) {
+// Calibrates on `region` of the two-fin pool: the water must leave the mask, both fins stay.
+static void ExpectFinsWithoutWater(const Box &region) {
   const RawPool pool(kW, kH, kWater, {kLeftFin, kRightFin});
   Calibrated c;
-  Calibrate(pool.source(), kLeftFin.box(), &c);
+  Calibrate(pool.source(), region, &c);
   ASSERT_TRUE(c.ok);
   c.seg.Classify(pool.source(), c.box, &c.model);
   double water, left, right;
@@ -77,17 +78,13 @@ TEST(FinColourModel, SeparatesWaterTenDegreesFromTheFins) {
   EXPECT_TRUE(c.model.Accepts(RgbToHsv(kLeftFin.r, kLeftFin.g, kLeftFin.b)));
 }
 
+TEST(FinColourModel, SeparatesWaterTenDegreesFromTheFins) {
+  // The fin's whole box: a fifth of it is water.
+  ExpectFinsWithoutWater(kLeftFin.box());
+}
+
 TEST(FinColourModel, RegionInsideTheFinIsLearntAgainstTheRestOfTheFrame) {
-  const RawPool pool(kW, kH, kWater, {kLeftFin, kRightFin});
-  Calibrated c;
-  Calibrate(pool.source(), {90, 115, 20, 10}, &c);
-  ASSERT_TRUE(c.ok);
-  c.seg.Classify(pool.source(), c.box, &c.model);
-  double water, left, right;
-  Coverage(c.seg.mask(), &water, &left, &right);
-  EXPECT_LT(water, 0.01);
-  EXPECT_GT(left, 0.7);
-  EXPECT_GT(right, 0.7);
+  ExpectFinsWithoutWater({90, 115, 20, 10});
 }
 
 TEST(FinColourModel, RegionOfWaterLearnsNothing) {

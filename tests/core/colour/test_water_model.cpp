@@ -98,7 +98,8 @@ TEST(WaterModel, WaterColouredPixelsLeaveTheMaskAndTheFinsRemain) {
   double inside, outside;
   MaskCoverage(d.seg.mask(), kFinA.box().Union(kFinB.box()), &inside, &outside);
   EXPECT_LT(outside, 0.1);
-  // And it stays so: the fins, accepted, are kept out of the water however long they stay.
+  // And it stays so: the fins, accepted, weigh too little to become water however long they
+  // stay.
   for (int i = 0; i < 300; ++i)
     d.Frame(pool.source());
   EXPECT_EQ(d.blobs.size(), 2u);
@@ -106,7 +107,7 @@ TEST(WaterModel, WaterColouredPixelsLeaveTheMaskAndTheFinsRemain) {
   EXPECT_LT(outside, 0.05);
   const int fin_rgb[3] = {kFinA.r, kFinA.g, kFinA.b};
   EXPECT_FALSE(d.water.water()[WaterCell(fin_rgb)]);
-  EXPECT_LT(d.water.Share(WaterCell(fin_rgb)), 1e-3);
+  EXPECT_LT(d.water.Share(WaterCell(fin_rgb)), WaterModelParams().min_share / 4);
 }
 
 TEST(WaterModel, AMostlyWaterColouredBlobIsRejected) {
@@ -161,8 +162,7 @@ TEST(WaterModel, ResetForgetsTheWater) {
   EXPECT_TRUE(d.blobs.empty()) << "the water is back in the mask";
 }
 
-TEST(WaterModel, ExcludesTheFinsAndTheirSurroundings) {
-  // Cells seen only inside the exclusion of an accepted blob are never sampled.
+TEST(WaterModel, WeighsTheFinsAndTheirSurroundingsDown) {
   WaterModel m;
   const int cols = 10, rows = 10, step = 8, offset = 4;
   std::vector<uint16_t> cells(cols * rows, 1);
@@ -171,14 +171,17 @@ TEST(WaterModel, ExcludesTheFinsAndTheirSurroundings) {
     for (int i = 4; i <= 5; ++i)
       cells[j * cols + i] = 2;
   const std::vector<Box> fins = {{70, 70, 20, 20}};  // grown by half: 60..100 holds 72 and 88
-  for (int f = 0; f < 200; ++f)
-    m.Update(cells, cols, rows, step, offset, fins, WaterModelParams());
-  EXPECT_EQ(m.Share(2), 0.0);
+  const WaterModelParams params;
+  for (int f = 0; f < 300; ++f)
+    m.Update(cells, cols, rows, step, offset, fins, params);
+  // The four points near the fin weigh a quarter: 1 of 97 rather than 4 of 100.
+  EXPECT_NEAR(m.Share(2), 1.0 / 97, 1e-3);
+  EXPECT_FALSE(m.water()[2]);
   EXPECT_TRUE(m.water()[1]);
-  EXPECT_NEAR(m.Share(1), 1.0, 0.01);  // 1 - (29/30)^200
-  // Without the fin, the four points are 4% of the samples: water by 2%.
-  for (int f = 0; f < 200; ++f)
-    m.Update(cells, cols, rows, step, offset, {}, WaterModelParams());
+  EXPECT_NEAR(m.Share(1), 96.0 / 97, 0.01);  // 1 - (29/30)^300 of it
+  // Without the fin they are 4% of the samples: water by 2%.
+  for (int f = 0; f < 300; ++f)
+    m.Update(cells, cols, rows, step, offset, {}, params);
   EXPECT_NEAR(m.Share(2), 0.04, 0.001);
   EXPECT_TRUE(m.water()[2]);
 }
