@@ -468,7 +468,6 @@ static void update_water(State *state, const divertrack::ColorSource &src) {
   state->fin_boxes.clear();
   for (const divertrack::Blob &b : state->blobs)
     state->fin_boxes.push_back(b.box);
-  state->segmenter.SampleWaterGrid(src);
   state->water.Update(state->segmenter.water_grid(), state->segmenter.water_grid_cols(),
                       state->segmenter.water_grid_rows(),
                       divertrack::ColorSegmenter::kWaterGridStep,

@@ -185,19 +185,37 @@ void ColorSegmenter::SetWaterColours(const std::vector<uint8_t> &water) {
   }
 }
 
-void ColorSegmenter::SampleWaterGrid(const ColorSource &src) {
+// The WaterModel cell of a table index (the cell's top bits of each quantum).
+inline uint16_t WaterCellOfIndex(uint32_t index) {
+  constexpr int kCMask = (1 << ColorSegmenter::kCBits) - 1;
+  constexpr int kCDrop = ColorSegmenter::kCBits - WaterModel::kCBits;
+  constexpr int kYDrop = ColorSegmenter::kYBits - WaterModel::kYBits;
+  const uint32_t y = (index >> (2 * ColorSegmenter::kCBits)) >> kYDrop;
+  const uint32_t cb = ((index >> ColorSegmenter::kCBits) & kCMask) >> kCDrop;
+  const uint32_t cr = (index & kCMask) >> kCDrop;
+  return uint16_t((y << (2 * WaterModel::kCBits)) | (cb << WaterModel::kCBits) | cr);
+}
+
+// The table index of block (bx, by) the slow way, for the grid points the row loops do not
+// keep an index for.
+uint32_t BlockTableIndex(const ColorSource &src, int bx, int by) {
+  int m[3];
+  BlockMean(src, bx, by, m);
+  if (src.layout != ColorLayout::kYuv420)
+    RgbToInternalYcc(m[0], m[1], m[2], &m[0], &m[1], &m[2]);
+  return uint32_t(TableIndex(m[0], m[1], m[2]));
+}
+
+void ColorSegmenter::SampleWaterRow(const ColorSource &src, int by, bool have_indices) {
   const int step = kWaterGridStep, offset = water_grid_offset();
-  grid_cols_ = std::max(0, (BlockColumns(src.width) - offset + step - 1) / step);
-  grid_rows_ = std::max(0, (BlockRows(src.height) - offset + step - 1) / step);
-  water_grid_.resize(size_t(grid_cols_) * grid_rows_);
-  for (int j = 0; j < grid_rows_; ++j) {
-    for (int i = 0; i < grid_cols_; ++i) {
-      int m[3];
-      BlockMean(src, i * step + offset, j * step + offset, m);
-      if (src.layout != ColorLayout::kYuv420)
-        RgbToInternalYcc(m[0], m[1], m[2], &m[0], &m[1], &m[2]);
-      water_grid_[size_t(j) * grid_cols_ + i] = uint16_t(WaterModel::Cell(m[0], m[1], m[2]));
-    }
+  if (by < offset || (by - offset) % step != 0)
+    return;
+  uint16_t *cells = &water_grid_[size_t((by - offset) / step) * grid_cols_];
+  const int full = src.width / 2;  // blocks the fast rows keep an index for
+  for (int i = 0; i < grid_cols_; ++i) {
+    const int bx = i * step + offset;
+    cells[i] = WaterCellOfIndex(have_indices && bx < full ? row_indices_[bx]
+                                                          : BlockTableIndex(src, bx, by));
   }
 }
 
@@ -214,27 +232,34 @@ void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
   const uint8_t *table = table_.data();
   uint32_t *indices = row_indices_.data();
   const int rows = mask_.rows;
+  const int step = kWaterGridStep, offset = water_grid_offset();
+  grid_cols_ = std::max(0, (mask_.cols - offset + step - 1) / step);
+  grid_rows_ = std::max(0, (rows - offset + step - 1) / step);
+  water_grid_.resize(size_t(grid_cols_) * grid_rows_);
   for (int by = 0; by < rows; ++by) {
     const int y0 = 2 * by, y1 = std::min(y0 + 1, src.height - 1);
     uint8_t *out = mask_.ptr<uint8_t>(by);
     if (src.layout == ColorLayout::kYuv420) {
       const uint8_t *l0 = src.y + y0 * src.y_stride, *l1 = src.y + y1 * src.y_stride;
       const uint8_t *u = src.u + by * src.u_stride, *v = src.v + by * src.v_stride;
-      if (src.uv_step == 1)
-        ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, indices, out);
-      else if (src.uv_step == 2)
-        ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, indices, out);
-      else {
-        for (int bx = 0; bx < mask_.cols; ++bx) {
-          int m[3];
-          BlockMean(src, bx, by, m);
-          out[bx] = table[TableIndex(m[0], m[1], m[2])];
-        }
+      if (src.uv_step == 1 || src.uv_step == 2) {
+        if (src.uv_step == 1)
+          ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, indices, out);
+        else
+          ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, indices, out);
+        SampleWaterRow(src, by, true);
+        continue;
+      }
+      for (int bx = 0; bx < mask_.cols; ++bx) {
+        int m[3];
+        BlockMean(src, bx, by, m);
+        out[bx] = table[TableIndex(m[0], m[1], m[2])];
       }
     } else {
       ClassifyRgbRow(src.rgb + y0 * src.rgb_stride, src.rgb + y1 * src.rgb_stride, src.width,
                      src.pixel_step, src.r_offset, src.g_offset, src.b_offset, table, out);
     }
+    SampleWaterRow(src, by, false);
   }
 }
 

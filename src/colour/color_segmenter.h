@@ -43,9 +43,9 @@ class ColorSegmenter {
   void Classify(const ColorSource &src, const HsvBox &box, const FinColourModel *fins = nullptr);
   // The water-coloured cells (WaterModel::water()) from the next Classify on.
   void SetWaterColours(const std::vector<uint8_t> &water);
-  // The WaterModel cell of every grid point (blocks kWaterGridStep apart, starting at
-  // water_grid_offset() in both directions), as WaterModel::Update takes them.
-  void SampleWaterGrid(const ColorSource &src);
+  // The last Classify's WaterModel cell of every grid point (blocks kWaterGridStep apart,
+  // starting at water_grid_offset() in both directions), as WaterModel::Update takes them:
+  // the row loops' own table indices, so sampling costs next to nothing.
   static constexpr int kWaterGridStep = 8;
   static constexpr int water_grid_offset() { return kWaterGridStep / 2; }
   const std::vector<uint16_t> &water_grid() const { return water_grid_; }
@@ -70,6 +70,7 @@ class ColorSegmenter {
  private:
   void BuildTable(const YuvEncoding &enc, const HsvBox &box, const FinColourModel *fins);
   void ApplyWaterCell(int cell);
+  void SampleWaterRow(const ColorSource &src, int by, bool have_indices);
 
   int width_ = 0, height_ = 0;
   cv::Mat mask_;

@@ -46,7 +46,6 @@ void BM_Frame(benchmark::State &state, SceneFormat fmt, int w, int h) {
     fins.clear();
     for (const Blob &b : blobs)
       fins.push_back(b.box);
-    seg.SampleWaterGrid(frame.source());
     water.Update(seg.water_grid(), seg.water_grid_cols(), seg.water_grid_rows(),
                  ColorSegmenter::kWaterGridStep, ColorSegmenter::water_grid_offset(), fins,
                  WaterModelParams());

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """colorblob's calibrate on a footage clip (docs/elements/colorblob.md, "Signal").
 
-  calibrate_footage.py CLIP PRESET FRAME OUT.jsonl [--footage DIR]
+  calibrate_footage.py CLIP PRESET FRAME OUT.jsonl [--footage DIR] [--set NAME=VALUE ...]
 
 Runs filesrc ! decodebin ! videoconvert ! colorblob ! diverfuse mode=color-only !
 divercontrolsink, calls `calibrate` with the truth fins' box of frame FRAME (a box that holds
@@ -30,6 +30,7 @@ def main():
     ap.add_argument('preset')
     ap.add_argument('frame', type=int)
     ap.add_argument('out')
+    ap.add_argument('--set', action='append', default=[], help="another colorblob property")
     ap.add_argument('--footage', default=os.environ.get(
         'DIVERTRACK_FOOTAGE', os.path.join(os.path.dirname(__file__), '..', '..', '..', 'shared',
                                            'footage')))
@@ -41,7 +42,7 @@ def main():
         meta = json.load(f)
     p = Gst.parse_launch(
         f'filesrc location={base}.avi ! decodebin ! videoconvert ! colorblob name=cb '
-        f'preset={a.preset} post-messages=false ! diverfuse mode=color-only post-messages=false '
+        f'preset={a.preset} {" ".join(a.set)} post-messages=false ! diverfuse mode=color-only post-messages=false '
         f'! divercontrolsink location={a.out} sync=false post-messages=false')
     cb = p.get_by_name('cb')
     seen = [0]
@@ -72,7 +73,7 @@ def main():
     p.set_state(Gst.State.NULL)
     records = footage_eval.load_jsonl(a.out)[:len(truth)]
     counts, rates = footage_eval.score(records, truth, meta['fps'])
-    print(f"{a.clip} preset={a.preset} calibrated on frame {a.frame}: {learnt}; colour-only "
+    print(f"{a.clip} preset={a.preset} {' '.join(a.set)} calibrated on frame {a.frame}: {learnt}; colour-only "
           f"outputs {counts['outputs']}, error {100 * rates['error']:.1f}%, "
           f"recall {100 * rates['recall']:.1f}%")
     return 0

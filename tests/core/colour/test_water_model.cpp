@@ -42,7 +42,6 @@ struct Detector {
     fins.clear();
     for (const Blob &b : blobs)
       fins.push_back(b.box);
-    seg.SampleWaterGrid(src);
     water.Update(seg.water_grid(), seg.water_grid_cols(), seg.water_grid_rows(),
                  ColorSegmenter::kWaterGridStep, ColorSegmenter::water_grid_offset(), fins,
                  WaterModelParams());
