@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "colour/hsv_calibration.h"
 #include "common/pixel_loops.h"
@@ -174,7 +175,8 @@ void ColorSegmenter::ApplyWaterCell(int cell) {
 }
 
 void ColorSegmenter::SetWaterColours(const std::vector<uint8_t> &water) {
-  if (water.size() != water_.size())
+  // Usually nothing changed: one comparison of 8 KiB.
+  if (water.size() != water_.size() || std::memcmp(water.data(), water_.data(), water.size()) == 0)
     return;
   for (int cell = 0; cell < WaterModel::kCells; ++cell) {
     if (water[cell] == water_[cell])

@@ -59,14 +59,19 @@ void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, 
   // their own.
   const float add = float(std::clamp(params.forgetting, 0.0, 1.0));
   const float keep = 1.0f - add;
-  for (float &h : hist_)
-    h *= keep;
-  const float far_weight = add / total, near_weight = far_weight * near;
+  if (keep <= 0.0f)
+    std::fill(hist_.begin(), hist_.end(), 0.0f);
+  // This frame's samples are added divided by `keep`, so one pass both decays and thresholds.
+  const float far_weight = add / total / (keep > 0.0f ? keep : 1.0f);
+  const float near_weight = far_weight * near;
   for (size_t p = 0; p < points; ++p)
     hist_[cells[p]] += near_fin_[p] ? near_weight : far_weight;
+  const float scale = keep > 0.0f ? keep : 1.0f;
   const float threshold = float(params.min_share);
-  for (int c = 0; c < kCells; ++c)
+  for (int c = 0; c < kCells; ++c) {
+    hist_[c] *= scale;
     water_[c] = hist_[c] >= threshold;
+  }
 }
 
 }  // namespace divertrack
