@@ -649,9 +649,9 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       kDefaultPostMessages, flags);
   properties[PROP_WATER_MODEL] = g_param_spec_boolean(
       "water-model", "Water model",
-      "Learn this scene's water colours as the stream goes (the background away from the "
-      "blobs, forgotten over ~30 frames, relearnt after a flush) and take pixels of those "
-      "colours out of the mask: a blob of water colour is not a fin",
+      "Learn this scene's water colours as the stream goes (the background, the blobs' "
+      "surroundings weighed down, forgotten over ~30 frames, relearnt after a flush) and take "
+      "pixels of those colours out of the mask: a blob of water colour is not a fin",
       kDefaultWaterModel, flags);
   properties[PROP_MAX_EXTENT] = g_param_spec_double(
       "max-extent", "Maximum extent",
