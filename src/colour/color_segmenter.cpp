@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "colour/hsv_calibration.h"
 #include "common/pixel_loops.h"
@@ -47,6 +48,13 @@ DIVERTRACK_PIXEL_LOOP void ClassifyYuvRow(const uint8_t *y0, const uint8_t *y1, 
   }
 }
 
+// Full-range BT.601 (JPEG) in 8.8 fixed point; offsets keep the sums non-negative.
+inline void RgbToInternalYcc(int r, int g, int b, int *y, int *cb, int *cr) {
+  *y = (77 * r + 150 * g + 29 * b + 128) >> 8;
+  *cb = std::min((-43 * r - 85 * g + 128 * b + 32896) >> 8, 255);
+  *cr = std::min((128 * r - 107 * g - 21 * b + 32896) >> 8, 255);
+}
+
 void ClassifyRgbRow(const uint8_t *r0, const uint8_t *r1, int width, int step, int ro, int go,
                     int bo, const uint8_t *table, uint8_t *out) {
   const int cols = BlockColumns(width);
@@ -55,10 +63,8 @@ void ClassifyRgbRow(const uint8_t *r0, const uint8_t *r1, int width, int step, i
     const int r = (r0[xa + ro] + r0[xb + ro] + r1[xa + ro] + r1[xb + ro] + 2) >> 2;
     const int g = (r0[xa + go] + r0[xb + go] + r1[xa + go] + r1[xb + go] + 2) >> 2;
     const int b = (r0[xa + bo] + r0[xb + bo] + r1[xa + bo] + r1[xb + bo] + 2) >> 2;
-    // Full-range BT.601 (JPEG) in 8.8 fixed point; offsets keep the sums non-negative.
-    const int y = (77 * r + 150 * g + 29 * b + 128) >> 8;
-    const int cb = std::min((-43 * r - 85 * g + 128 * b + 32896) >> 8, 255);
-    const int cr = std::min((128 * r - 107 * g - 21 * b + 32896) >> 8, 255);
+    int y, cb, cr;
+    RgbToInternalYcc(r, g, b, &y, &cb, &cr);
     out[bx] = table[TableIndex(y, cb, cr)];
   }
 }
@@ -106,8 +112,9 @@ void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mod
   have_gains_ = true;
 }
 
-void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
-  table_.resize(size_t(kYLevels) * kCLevels * kCLevels);
+void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
+                                const FinColourModel *fins) {
+  base_table_.resize(size_t(kYLevels) * kCLevels * kCLevels);
   // Each entry classifies the centre of its quantisation cell.
   const double y_half = (1 << kYShift) / 2.0 - 0.5, c_half = (1 << kCShift) / 2.0 - 0.5;
   // YUV to RGB is affine: split it into a luma part and a chroma part computed once each.
@@ -125,54 +132,136 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box) {
   for (int yq = 0; yq < kYLevels; ++yq) {
     double luma[3];
     YuvToRgb(enc, (yq << kYShift) + y_half, 128.0, 128.0, luma);
-    uint8_t *out = &table_[size_t(yq) * kCLevels * kCLevels];
+    uint8_t *out = &base_table_[size_t(yq) * kCLevels * kCLevels];
     for (int i = 0; i < kCLevels * kCLevels; ++i) {
       const double *d = &chroma[size_t(i) * 3];
       const double rgb[3] = {luma[0] + d[0], luma[1] + d[1], luma[2] + d[2]};
       double clipped[3];
       for (int c = 0; c < 3; ++c)
         clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
-      out[i] = box.Contains(BalancedHsvOfRgb(clipped, gains_)) ? 255 : 0;
+      const Hsv hsv = BalancedHsvOfRgb(clipped, gains_);
+      out[i] = box.Contains(hsv) && (!fins || fins->Accepts(hsv)) ? 255 : 0;
     }
   }
+  table_ = base_table_;
+  for (int cell = 0; cell < WaterModel::kCells; ++cell)
+    if (water_[cell])
+      ApplyWaterCell(cell);
   table_valid_ = true;
   table_box_ = box;
+  table_fins_ = fins;
+  table_fins_generation_ = fins ? fins->generation() : 0;
   table_encoding_ = enc;
   table_gains_ = gains_;
   ++table_builds_;
 }
 
-void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box) {
+// A table cell per (Y, Cb, Cr) quantum; a WaterModel cell holds kYPerCell x kCPerCell x
+// kCPerCell of them.
+constexpr int kYPerCell = 1 << (ColorSegmenter::kYBits - WaterModel::kYBits);
+constexpr int kCPerCell = 1 << (ColorSegmenter::kCBits - WaterModel::kCBits);
+
+void ColorSegmenter::ApplyWaterCell(int cell) {
+  const int cr0 = (cell & ((1 << WaterModel::kCBits) - 1)) * kCPerCell;
+  const int cb0 = ((cell >> WaterModel::kCBits) & ((1 << WaterModel::kCBits) - 1)) * kCPerCell;
+  const int y0 = (cell >> (2 * WaterModel::kCBits)) * kYPerCell;
+  const bool water = water_[cell];
+  for (int y = y0; y < y0 + kYPerCell; ++y)
+    for (int cb = cb0; cb < cb0 + kCPerCell; ++cb)
+      for (int cr = cr0; cr < cr0 + kCPerCell; ++cr) {
+        const size_t i = (size_t(y) * kCLevels + cb) * kCLevels + cr;
+        table_[i] = water ? 0 : base_table_[i];
+      }
+}
+
+void ColorSegmenter::SetWaterColours(const std::vector<uint8_t> &water) {
+  // Usually nothing changed: one comparison of 8 KiB.
+  if (water.size() != water_.size() || std::memcmp(water.data(), water_.data(), water.size()) == 0)
+    return;
+  for (int cell = 0; cell < WaterModel::kCells; ++cell) {
+    if (water[cell] == water_[cell])
+      continue;
+    water_[cell] = water[cell];
+    if (table_valid_)
+      ApplyWaterCell(cell);
+  }
+}
+
+// The WaterModel cell of a table index (the cell's top bits of each quantum).
+inline uint16_t WaterCellOfIndex(uint32_t index) {
+  constexpr int kCMask = (1 << ColorSegmenter::kCBits) - 1;
+  constexpr int kCDrop = ColorSegmenter::kCBits - WaterModel::kCBits;
+  constexpr int kYDrop = ColorSegmenter::kYBits - WaterModel::kYBits;
+  const uint32_t y = (index >> (2 * ColorSegmenter::kCBits)) >> kYDrop;
+  const uint32_t cb = ((index >> ColorSegmenter::kCBits) & kCMask) >> kCDrop;
+  const uint32_t cr = (index & kCMask) >> kCDrop;
+  return uint16_t((y << (2 * WaterModel::kCBits)) | (cb << WaterModel::kCBits) | cr);
+}
+
+// The table index of block (bx, by) the slow way, for the grid points the row loops do not
+// keep an index for.
+uint32_t BlockTableIndex(const ColorSource &src, int bx, int by) {
+  int m[3];
+  BlockMean(src, bx, by, m);
+  if (src.layout != ColorLayout::kYuv420)
+    RgbToInternalYcc(m[0], m[1], m[2], &m[0], &m[1], &m[2]);
+  return uint32_t(TableIndex(m[0], m[1], m[2]));
+}
+
+void ColorSegmenter::SampleWaterRow(const ColorSource &src, int by, bool have_indices) {
+  const int step = kWaterGridStep, offset = water_grid_offset();
+  if (by < offset || (by - offset) % step != 0)
+    return;
+  uint16_t *cells = &water_grid_[size_t((by - offset) / step) * grid_cols_];
+  const int full = src.width / 2;  // blocks the fast rows keep an index for
+  for (int i = 0; i < grid_cols_; ++i) {
+    const int bx = i * step + offset;
+    cells[i] = WaterCellOfIndex(have_indices && bx < full ? row_indices_[bx]
+                                                          : BlockTableIndex(src, bx, by));
+  }
+}
+
+void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
+                              const FinColourModel *fins) {
   Configure(src.width, src.height);
   const YuvEncoding enc = src.layout == ColorLayout::kYuv420 ? src.encoding : kInternalRgbEncoding;
   const bool gains_same =
       table_gains_.r == gains_.r && table_gains_.g == gains_.g && table_gains_.b == gains_.b;
-  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same)
-    BuildTable(enc, box);
+  const bool fins_same =
+      fins == table_fins_ && (!fins || fins->generation() == table_fins_generation_);
+  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same || !fins_same)
+    BuildTable(enc, box, fins);
   const uint8_t *table = table_.data();
   uint32_t *indices = row_indices_.data();
   const int rows = mask_.rows;
+  const int step = kWaterGridStep, offset = water_grid_offset();
+  grid_cols_ = std::max(0, (mask_.cols - offset + step - 1) / step);
+  grid_rows_ = std::max(0, (rows - offset + step - 1) / step);
+  water_grid_.resize(size_t(grid_cols_) * grid_rows_);
   for (int by = 0; by < rows; ++by) {
     const int y0 = 2 * by, y1 = std::min(y0 + 1, src.height - 1);
     uint8_t *out = mask_.ptr<uint8_t>(by);
     if (src.layout == ColorLayout::kYuv420) {
       const uint8_t *l0 = src.y + y0 * src.y_stride, *l1 = src.y + y1 * src.y_stride;
       const uint8_t *u = src.u + by * src.u_stride, *v = src.v + by * src.v_stride;
-      if (src.uv_step == 1)
-        ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, indices, out);
-      else if (src.uv_step == 2)
-        ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, indices, out);
-      else {
-        for (int bx = 0; bx < mask_.cols; ++bx) {
-          int m[3];
-          BlockMean(src, bx, by, m);
-          out[bx] = table[TableIndex(m[0], m[1], m[2])];
-        }
+      if (src.uv_step == 1 || src.uv_step == 2) {
+        if (src.uv_step == 1)
+          ClassifyYuvRow<1>(l0, l1, u, v, src.width, table, indices, out);
+        else
+          ClassifyYuvRow<2>(l0, l1, u, v, src.width, table, indices, out);
+        SampleWaterRow(src, by, true);
+        continue;
+      }
+      for (int bx = 0; bx < mask_.cols; ++bx) {
+        int m[3];
+        BlockMean(src, bx, by, m);
+        out[bx] = table[TableIndex(m[0], m[1], m[2])];
       }
     } else {
       ClassifyRgbRow(src.rgb + y0 * src.rgb_stride, src.rgb + y1 * src.rgb_stride, src.width,
                      src.pixel_step, src.r_offset, src.g_offset, src.b_offset, table, out);
     }
+    SampleWaterRow(src, by, false);
   }
 }
 
@@ -193,6 +282,17 @@ void ColorSegmenter::SampleRegion(const ColorSource &src, int x, int y, int w, i
   for (int by = (y0 + 1) / 2; 2 * by < y1; ++by)
     for (int bx = (x0 + 1) / 2; 2 * bx < x1; ++bx)
       out->push_back(BalancedHsv(src, bx, by));
+}
+
+void ColorSegmenter::SampleOutside(const ColorSource &src, int x, int y, int w, int h, int step,
+                                   std::vector<Hsv> *out) const {
+  const Box region = ClipRegion(x, y, w, h, src.width, src.height);
+  step = std::max(step, 1);
+  const int cols = BlockColumns(src.width), rows = BlockRows(src.height);
+  for (int by = 0; by < rows; by += step)
+    for (int bx = 0; bx < cols; bx += step)
+      if (!region.Contains(2 * bx, 2 * by))
+        out->push_back(BalancedHsv(src, bx, by));
 }
 
 }  // namespace divertrack
