@@ -11,6 +11,7 @@
 #include "colour/color_segmenter.h"
 #include "colour/fin_colour_model.h"
 #include "colour/hsv_calibration.h"
+#include "colour/water_learning.h"
 #include "colour/water_model.h"
 #include "diverframe.h"
 #include "elementmessage.h"
@@ -464,15 +465,8 @@ static bool run_calibration(GstColorBlob *self, State *state, const Settings &s,
 }
 
 // The background of this frame, away from the blobs taken as fins, into the water model.
-static void update_water(State *state, const divertrack::ColorSource &src) {
-  state->fin_boxes.clear();
-  for (const divertrack::Blob &b : state->blobs)
-    state->fin_boxes.push_back(b.box);
-  state->water.Update(state->segmenter.water_grid(), state->segmenter.water_grid_cols(),
-                      state->segmenter.water_grid_rows(),
-                      divertrack::ColorSegmenter::kWaterGridStep,
-                      divertrack::ColorSegmenter::water_grid_offset(), state->fin_boxes,
-                      divertrack::WaterModelParams());
+static void update_water(State *state) {
+  divertrack::LearnWater(state->segmenter, state->blobs, &state->fin_boxes, &state->water);
 }
 
 static void add_blob_meta(GstBuffer *buf, const Settings &s, State *state) {
@@ -540,7 +534,7 @@ static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffe
   params.max_extent = s.max_extent;
   state->extractor.Extract(state->segmenter.mask(), src, params, &state->blobs);
   if (s.water_model)
-    update_water(state, src);
+    update_water(state);
 
   add_blob_meta(buf, s, state);
   GST_LOG_OBJECT(self, "%zu blobs", state->blobs.size());

@@ -7,6 +7,7 @@ divertrack_colour_sources = files(
   'gray_world.cpp',
   'hsv_box.cpp',
   'hsv_calibration.cpp',
+  'water_learning.cpp',
   'water_model.cpp',
 )
 divertrack_areas += [['colour', divertrack_colour_sources, [opencv_dep]]]

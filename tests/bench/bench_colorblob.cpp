@@ -6,6 +6,7 @@
 
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
+#include "colour/water_learning.h"
 #include "colour/water_model.h"
 #include "scene_source.h"
 
@@ -43,12 +44,7 @@ void BM_Frame(benchmark::State &state, SceneFormat fmt, int w, int h) {
     seg.Classify(frame.source(), box);
     ex.Extract(seg.mask(), frame.source(), params, &blobs);
     // The water model, as colorblob updates it.
-    fins.clear();
-    for (const Blob &b : blobs)
-      fins.push_back(b.box);
-    water.Update(seg.water_grid(), seg.water_grid_cols(), seg.water_grid_rows(),
-                 ColorSegmenter::kWaterGridStep, ColorSegmenter::water_grid_offset(), fins,
-                 WaterModelParams());
+    LearnWater(seg, blobs, &fins, &water);
     benchmark::DoNotOptimize(blobs.data());
   }
   if (blobs.size() != 1)

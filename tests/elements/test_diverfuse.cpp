@@ -25,7 +25,8 @@ GstBuffer *FrameBuffer(int frame, GstDiverMeta **meta) {
 
 // One frame of evidence: the diver's kick at (300, 290) with its fin blob, a plant kicking
 // at (600, 100) with no colour, and a sponge of the fin colour at (100, 420).
-GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
+GstBuffer *EvidenceBuffer(int frame, bool with_diver = true, double kick_score = 0.7,
+                          double fin_area = 830) {
   GstDiverMeta *meta;
   GstBuffer *buf = FrameBuffer(frame, &meta);
   gst_diver_meta_begin_gait(meta);
@@ -36,7 +37,7 @@ GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
   if (with_diver) {
     GstDiverGaitCandidate kick = {};
     kick.box = {210, 230, 180, 120};
-    kick.score = 0.7;
+    kick.score = kick_score;
     gst_diver_meta_add_gait_candidate(meta, &kick);
   }
   gst_diver_meta_begin_blobs(meta);
@@ -52,7 +53,7 @@ GstBuffer *EvidenceBuffer(int frame, bool with_diver = true) {
     fin.cx = 305;
     fin.cy = 305;
     // A kicking fin's apparent area swings (a static blob is not taken for a fin).
-    fin.area = guint(830 * (1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / 30.0)));
+    fin.area = guint(fin_area * (1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / 30.0)));
     gst_diver_meta_add_blob(meta, &fin);
   }
   return buf;
@@ -186,10 +187,13 @@ GST_START_TEST(test_modes) {
     for (int i = 0; i < 30; ++i) {
       if (out)
         gst_buffer_unref(out);
-      out = gst_harness_push_and_pull(h, EvidenceBuffer(i));
+      // The diver's kick and fins clearly weaker than the plant and the sponge (under 0.8 of
+      // them), so each single cue takes its own distractor rather than calling the two
+      // ambiguous.
+      out = gst_harness_push_and_pull(h, EvidenceBuffer(i, true, 0.6, 600));
     }
     const GstDiverTrack *t = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
-    fail_unless_equals_int(t->state, GST_DIVER_TRACK_STATE_TRACKING);
+    fail_unless(t->state == GST_DIVER_TRACK_STATE_TRACKING, "%s: state %d", c.mode, t->state);
     fail_unless(std::fabs(t->cx - c.cx) < 12, "%s: track at %.1f, expected %.1f", c.mode, t->cx,
                 c.cx);
     gst_buffer_unref(out);

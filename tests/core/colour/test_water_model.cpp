@@ -4,6 +4,7 @@
 
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
+#include "colour/water_learning.h"
 #include "colour/water_model.h"
 #include "raw_pool.h"
 
@@ -39,12 +40,7 @@ struct Detector {
     ex.Extract(seg.mask(), src, params, &blobs);
     if (!use_water)
       return;
-    fins.clear();
-    for (const Blob &b : blobs)
-      fins.push_back(b.box);
-    water.Update(seg.water_grid(), seg.water_grid_cols(), seg.water_grid_rows(),
-                 ColorSegmenter::kWaterGridStep, ColorSegmenter::water_grid_offset(), fins,
-                 WaterModelParams());
+    LearnWater(seg, blobs, &fins, &water);
   }
 };
 

@@ -46,6 +46,14 @@ BlobEvidence Blob(int cx, int cy, int w, int h) {
   return {{cx - w / 2, cy - h / 2, w, h}, double(cx), double(cy), 0.8 * w * h};
 }
 
+// Whether a tracker fed `scene` for `frames` frames ends with an output.
+bool OutputAfter(Scene scene, int frames, const DiverTrackerParams &p) {
+  DiverTracker t;
+  for (int i = 0; i < frames; ++i)
+    t.Update(scene.At(i), p);
+  return t.output().valid();
+}
+
 // The diver's fins at (300, 300), kicking; a plant swaying at (600, 100) in the kick band
 // but of the wrong colour; a sponge of the fin colour at (100, 420) that does not kick.
 Scene Disagreeing() {
@@ -330,17 +338,11 @@ TEST(DiverTracker, AWeakCoincidenceDoesNotStartATrack) {
   weak.gait = {Gait(400, 300, 0.3)};
   weak.blobs = {Blob(400, 305, 24, 12)};
   weak.fins = {true};
-  DiverTracker t;
-  for (int i = 0; i < 90; ++i)
-    t.Update(weak.At(i), p);
-  EXPECT_FALSE(t.output().valid());
+  EXPECT_FALSE(OutputAfter(weak, 90, p));
   Scene strong = weak;
   strong.gait = {Gait(400, 300, 0.8)};
   strong.blobs = {Blob(400, 305, 40, 26)};
-  DiverTracker u;
-  for (int i = 0; i < 90; ++i)
-    u.Update(strong.At(i), p);
-  EXPECT_TRUE(u.output().valid());
+  EXPECT_TRUE(OutputAfter(strong, 90, p));
 }
 
 TEST(DiverTracker, NothingToTrackKeepsSearching) {
@@ -452,16 +454,10 @@ TEST(DiverTracker, AStalkOfTheFinColourIsNotAFin) {
   kelp.gait = {Gait(400, 300, 0.8)};
   kelp.blobs = {Blob(400, 300, 24, 200)};
   kelp.fins = {true};
-  DiverTracker t;
-  for (int i = 0; i < 90; ++i)
-    t.Update(kelp.At(i), p);
-  EXPECT_FALSE(t.output().valid());
+  EXPECT_FALSE(OutputAfter(kelp, 90, p));
   Scene fin = kelp;
   fin.blobs = {Blob(400, 300, 40, 70)};
-  DiverTracker u;
-  for (int i = 0; i < 90; ++i)
-    u.Update(fin.At(i), p);
-  EXPECT_TRUE(u.output().valid());
+  EXPECT_TRUE(OutputAfter(fin, 90, p));
 }
 
 TEST(DiverTracker, TwoEqualCandidatesAreAmbiguousAndNotAGuess) {
@@ -516,16 +512,10 @@ TEST(DiverTracker, FinsCutByTheFrameEdgeDoNotStartATrack) {
   edge.gait = {Gait(60, 300, 0.8)};
   edge.blobs = {{{0, 287, 20, 26}, 10.0, 300.0, 0.8 * 20 * 26}};
   edge.fins = {true};
-  DiverTracker t;
-  for (int i = 0; i < 90; ++i)
-    t.Update(edge.At(i), p);
-  EXPECT_FALSE(t.output().valid());
+  EXPECT_FALSE(OutputAfter(edge, 90, p));
   Scene inside = edge;
   inside.blobs = {Blob(60, 300, 40, 26)};
-  DiverTracker u;
-  for (int i = 0; i < 90; ++i)
-    u.Update(inside.At(i), p);
-  EXPECT_TRUE(u.output().valid());
+  EXPECT_TRUE(OutputAfter(inside, 90, p));
 }
 
 TEST(DiverTracker, ACoastFromAnAmbiguousHitIsNoOutput) {
