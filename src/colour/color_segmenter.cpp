@@ -210,9 +210,10 @@ uint32_t BlockTableIndex(const ColorSource &src, int bx, int by) {
 
 void ColorSegmenter::SampleWaterRow(const ColorSource &src, int by, bool have_indices) {
   const int step = kWaterGridStep, offset = water_grid_offset();
-  if (by < offset || (by - offset) % step != 0)
+  // A frame narrower than one grid step has no grid columns (and an empty grid).
+  if (grid_cols_ == 0 || by < offset || (by - offset) % step != 0)
     return;
-  uint16_t *cells = &water_grid_[size_t((by - offset) / step) * grid_cols_];
+  uint16_t *cells = water_grid_.data() + size_t((by - offset) / step) * grid_cols_;
   const int full = src.width / 2;  // blocks the fast rows keep an index for
   for (int i = 0; i < grid_cols_; ++i) {
     const int bx = i * step + offset;

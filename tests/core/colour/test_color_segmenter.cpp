@@ -116,6 +116,19 @@ TEST(ColorSegmenter, OddSizesCoverTheLastColumnAndRow) {
   EXPECT_NE(seg.mask().at<uint8_t>(30, 50), 0) << "the fin reaches the last block column";
 }
 
+TEST(ColorSegmenter, AFrameNarrowerThanAWaterGridStepHasNoGrid) {
+  // 2x720: one block column, fewer than the water grid's step; every format classifies it
+  // without touching the (empty) grid.
+  const WaterScene s = RenderWaterScene(2, 720, {});
+  for (SceneFormat fmt : {SceneFormat::kI420, SceneFormat::kNV12, SceneFormat::kBGRx}) {
+    SceneFrame f(s, fmt);
+    ColorSegmenter seg;
+    seg.Classify(f.source(), PresetBox(ColorPreset::kYellow));
+    EXPECT_EQ(seg.mask().cols, 1) << SceneFormatName(fmt);
+    EXPECT_EQ(seg.water_grid_cols(), 0) << SceneFormatName(fmt);
+  }
+}
+
 TEST(ColorSegmenter, TableIsRebuiltOnlyWhenSomethingChanges) {
   const WaterScene a = Scene();
   WaterParams noisy;
