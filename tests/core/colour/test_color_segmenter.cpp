@@ -117,8 +117,11 @@ TEST(ColorSegmenter, OddSizesCoverTheLastColumnAndRow) {
 }
 
 TEST(ColorSegmenter, AFrameNarrowerThanAWaterGridStepHasNoGrid) {
-  // 2x720: one block column, fewer than the water grid's step; every format classifies it
-  // without touching the (empty) grid.
+  // 2x720: one block column, fewer than the water grid's step, so the grid is empty. This
+  // checks the shape of what a caller gets. Indexing the empty grid (fixed in 35759a5) shows
+  // only under the sanitizer run, which replays such frames in fuzz/analysis and
+  // pipeline/sizes: a build without _GLIBCXX_ASSERTIONS passes this test with or without the
+  // fix.
   const WaterScene s = RenderWaterScene(2, 720, {});
   for (SceneFormat fmt : {SceneFormat::kI420, SceneFormat::kNV12, SceneFormat::kBGRx}) {
     SceneFrame f(s, fmt);
