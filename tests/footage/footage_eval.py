@@ -80,7 +80,11 @@ def score(records, truth, fps):
         d = r.get("diver")
         tracking = r["state"] == "tracking"
         output = tracking or (r["state"] == "coasting" and r["command"]["valid"])
-        hit = output and d is not None and visible and inside(t["diver"], d["cx"], d["cy"])
+        # As the README scores it: the centre inside the frame's diver box, whether or not the
+        # truth calls the diver visible (it does not while the fins are out of view, yet
+        # gives the body's box). Scored this way, main at d7c8cd1 gives the figures of issue
+        # 16 exactly (lateral: gait-only 26.6%, colour-only 10.1%, fused 4.5%).
+        hit = output and d is not None and inside(t["diver"], d["cx"], d["cy"])
         for k, counts in (("", output), ("_tracking", tracking)):
             if counts:
                 c["outputs" + k] += 1

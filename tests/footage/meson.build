@@ -11,7 +11,7 @@ footage_clips = ['reef_yellow', 'surge_flicker', 'kelp_black', 'lateral', 'empty
 # target fails the test, so an entry must go as soon as the shortfall is fixed.
 footage_known_misses = {
   'kelp_black' : ['recall'],
-  'lateral' : ['error', 'best-cue'],
+  'lateral' : ['error'],
   'surge_flicker' : ['recall'],
 }
 footage_out = meson.current_build_dir() / 'results'
