@@ -11,6 +11,7 @@
 #include "colour/color_segmenter.h"
 #include "colour/fin_colour_model.h"
 #include "colour/hsv_calibration.h"
+#include "colour/veil_estimate.h"
 #include "colour/water_learning.h"
 #include "colour/water_model.h"
 #include "diverframe.h"
@@ -61,6 +62,7 @@ struct Settings {
   gboolean post_messages = kDefaultPostMessages;
   gboolean water_model = kDefaultWaterModel;
   gdouble max_extent = divertrack::MaxFinExtent();
+  gdouble min_transmission = divertrack::PresetMinTransmission(kDefaultPreset);
   // The box came from calibrate: State's fin colour model refines it. Setting a preset or a
   // threshold makes the box the user's own again.
   bool fins_learnt = false;
@@ -78,6 +80,7 @@ struct State {
   std::vector<divertrack::Hsv> samples, surround;
   divertrack::FinColourModel fin_model;
   divertrack::WaterModel water;
+  divertrack::VeilingLightEstimate veil;
   bool water_active = false;
   std::vector<divertrack::Box> fin_boxes;  // the accepted blobs, kept out of the water
   // The last settings that passed validation: used while the current ones do not.
@@ -86,6 +89,12 @@ struct State {
   bool warned_box = false;
   bool warned_area = false;
 };
+
+// The water's colours and its veiling light, learnt afresh.
+void forget_water(State *state) {
+  state->water.Reset();
+  state->veil.Reset();
+}
 
 }  // namespace
 
@@ -117,6 +126,7 @@ enum {
   PROP_POST_MESSAGES,
   PROP_WATER_MODEL,
   PROP_MAX_EXTENT,
+  PROP_MIN_TRANSMISSION,
   N_PROPERTIES
 };
 
@@ -185,6 +195,7 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
       // A named preset loads its box; custom keeps the current thresholds.
       if (s.preset != ColorPreset::kCustom) {
         s.box = divertrack::PresetBox(s.preset);
+        s.min_transmission = divertrack::PresetMinTransmission(s.preset);
         box_changed = true;
       }
       break;
@@ -245,6 +256,9 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
     case PROP_MAX_EXTENT:
       s.max_extent = g_value_get_double(value);
       break;
+    case PROP_MIN_TRANSMISSION:
+      s.min_transmission = g_value_get_double(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -253,9 +267,11 @@ static void gst_color_blob_set_property(GObject *object, guint prop_id, const GV
   // Notified with the lock released: handlers may read properties.
   if (preset_changed)
     g_object_notify_by_pspec(object, properties[PROP_PRESET]);
-  if (box_changed)
+  if (box_changed) {
     for (int p = PROP_HUE_MIN; p <= PROP_VALUE_MAX; ++p)
       g_object_notify_by_pspec(object, properties[p]);
+    g_object_notify_by_pspec(object, properties[PROP_MIN_TRANSMISSION]);
+  }
 }
 
 static void gst_color_blob_get_property(GObject *object, guint prop_id, GValue *value,
@@ -324,6 +340,9 @@ static void gst_color_blob_get_property(GObject *object, guint prop_id, GValue *
     case PROP_MAX_EXTENT:
       g_value_set_double(value, s.max_extent);
       break;
+    case PROP_MIN_TRANSMISSION:
+      g_value_set_double(value, s.min_transmission);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -372,7 +391,7 @@ static void gst_color_blob_set_info(GstDiverAnalyser *analyser, const GstVideoIn
   state->segmenter.Reset();
   state->blobs.reserve(GST_DIVER_META_MAX_BLOBS);
   state->fin_boxes.reserve(GST_DIVER_META_MAX_BLOBS);
-  state->water.Reset();
+  forget_water(state);
 }
 
 // A new scene may have another cast and other water: take the next frame's gains as they
@@ -380,7 +399,7 @@ static void gst_color_blob_set_info(GstDiverAnalyser *analyser, const GstVideoIn
 static void gst_color_blob_reset(GstDiverAnalyser *analyser) {
   State *state = GST_COLOR_BLOB(analyser)->state;
   state->segmenter.Reset();
-  state->water.Reset();
+  forget_water(state);
 }
 
 static gboolean gst_color_blob_stop(GstBaseTransform *trans) {
@@ -397,7 +416,7 @@ static void validate_settings(GstColorBlob *self, State *state, const Settings &
   if (problem.empty()) {
     // Fins the old box missed were sampled as background: learn the water afresh.
     if (s.box != state->box)
-      state->water.Reset();
+      forget_water(state);
     state->box = s.box;
     state->warned_box = false;
   } else if (!state->warned_box) {
@@ -452,7 +471,7 @@ static bool run_calibration(GstColorBlob *self, State *state, const Settings &s,
   GST_OBJECT_UNLOCK(self);
   *fins_learnt = against_surround;
   // Fins the old thresholds missed were sampled as background: learn the water afresh.
-  state->water.Reset();
+  forget_water(state);
   state->box = *learnt;
   state->warned_box = false;
   GST_INFO_OBJECT(self,
@@ -520,10 +539,12 @@ static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffe
   const bool calibrated =
       s.calibrate_pending && run_calibration(self, state, s, src, &learnt, &fins_learnt);
   if (!s.water_model && state->water_active)
-    state->water.Reset();
+    forget_water(state);
   state->water_active = s.water_model;
   state->segmenter.SetWaterColours(state->water.water());
-  state->segmenter.Classify(src, state->box, fins_learnt ? &state->fin_model : nullptr);
+  state->segmenter.Classify(src, state->box, fins_learnt ? &state->fin_model : nullptr,
+                            s.water_model ? state->veil.light() : divertrack::VeilingLight(),
+                            s.min_transmission);
   divertrack::BlobParams params;
   params.open_size = int(s.open);
   params.close_size = int(s.close);
@@ -533,8 +554,11 @@ static GstFlowReturn gst_color_blob_analyse(GstDiverAnalyser *analyser, GstBuffe
   params.max_blobs = int(MIN(s.max_blobs, guint(GST_DIVER_META_MAX_BLOBS)));
   params.max_extent = s.max_extent;
   state->extractor.Extract(state->segmenter.mask(), src, params, &state->blobs);
-  if (s.water_model)
+  if (s.water_model) {
     update_water(state);
+    if (s.min_transmission < 1.0)
+      state->veil.Update(state->segmenter, state->water);
+  }
 
   add_blob_meta(buf, s, state);
   GST_LOG_OBJECT(self, "%zu blobs", state->blobs.size());
@@ -653,6 +677,18 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       "default is what 0.6 m fins span 1 m away with a 50 degree field of view: nothing "
       "larger is a fin",
       0.0, 10.0, divertrack::MaxFinExtent(), flags);
+  properties[PROP_MIN_TRANSMISSION] = g_param_spec_double(
+      "min-transmission", "Minimum transmission",
+      "How much water a fin's colour is recovered through. A fin at distance is seen as "
+      "t * J + (1 - t) * B, B the water's veiling light (learnt by water-model, the colour of "
+      "its largest share of the background) and t the water's transmission: a colour is a "
+      "fin colour when J = (seen - (1 - t) B) / t is in the box for some t from 1 down to "
+      "this. A black fin at 5 m looks like darkened water, an orange one drifts towards the "
+      "water's hue. 1 tests colours as seen; needs water-model. A preset loads its own: 0.5 "
+      "for black (dark fins stay dark through the veil), 1 for the coloured ones (their hue "
+      "would widen towards the water's)",
+      divertrack::kMinTransmissionLimit, 1.0, divertrack::PresetMinTransmission(kDefaultPreset),
+      flags);
   g_object_class_install_properties(gobject_class, N_PROPERTIES, properties);
 
   /**

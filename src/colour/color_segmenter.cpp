@@ -113,7 +113,8 @@ void ColorSegmenter::UpdateWhiteBalance(const ColorSource &src, WhiteBalance mod
 }
 
 void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
-                                const FinColourModel *fins) {
+                                const FinColourModel *fins, const VeilingLight &veil,
+                                double min_transmission) {
   base_table_.resize(size_t(kYLevels) * kCLevels * kCLevels);
   // Each entry classifies the centre of its quantisation cell.
   const double y_half = (1 << kYShift) / 2.0 - 0.5, c_half = (1 << kCShift) / 2.0 - 0.5;
@@ -139,8 +140,11 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
       double clipped[3];
       for (int c = 0; c < 3; ++c)
         clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
-      const Hsv hsv = BalancedHsvOfRgb(clipped, gains_);
-      out[i] = box.Contains(hsv) && (!fins || fins->Accepts(hsv)) ? 255 : 0;
+      const bool fin = SeenThroughVeil(clipped, veil, min_transmission, [&](const double *j) {
+        const Hsv hsv = BalancedHsvOfRgb(j, gains_);
+        return box.Contains(hsv) && (!fins || fins->Accepts(hsv));
+      });
+      out[i] = fin ? 255 : 0;
     }
   }
   table_ = base_table_;
@@ -152,6 +156,8 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
   table_fins_ = fins;
   table_fins_generation_ = fins ? fins->generation() : 0;
   table_encoding_ = enc;
+  table_veil_ = veil;
+  table_min_transmission_ = min_transmission;
   table_gains_ = gains_;
   ++table_builds_;
 }
@@ -213,25 +219,30 @@ void ColorSegmenter::SampleWaterRow(const ColorSource &src, int by, bool have_in
   // A frame narrower than one grid step has no grid columns (and an empty grid).
   if (grid_cols_ == 0 || by < offset || (by - offset) % step != 0)
     return;
-  uint16_t *cells = water_grid_.data() + size_t((by - offset) / step) * grid_cols_;
+  const size_t row = size_t((by - offset) / step) * grid_cols_;
+  uint16_t *cells = water_grid_.data() + row;
+  uint32_t *indices = grid_indices_.data() + row;
   const int full = src.width / 2;  // blocks the fast rows keep an index for
   for (int i = 0; i < grid_cols_; ++i) {
     const int bx = i * step + offset;
-    cells[i] = WaterCellOfIndex(have_indices && bx < full ? row_indices_[bx]
-                                                          : BlockTableIndex(src, bx, by));
+    indices[i] = have_indices && bx < full ? row_indices_[bx] : BlockTableIndex(src, bx, by);
+    cells[i] = WaterCellOfIndex(indices[i]);
   }
 }
 
-void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
-                              const FinColourModel *fins) {
+void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box, const FinColourModel *fins,
+                              const VeilingLight &veil, double min_transmission) {
   Configure(src.width, src.height);
   const YuvEncoding enc = src.layout == ColorLayout::kYuv420 ? src.encoding : kInternalRgbEncoding;
   const bool gains_same =
       table_gains_.r == gains_.r && table_gains_.g == gains_.g && table_gains_.b == gains_.b;
   const bool fins_same =
       fins == table_fins_ && (!fins || fins->generation() == table_fins_generation_);
-  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same || !fins_same)
-    BuildTable(enc, box, fins);
+  // Without a veil only the colours as seen are tested, whatever the floor.
+  const double floor = veil.known ? min_transmission : 1.0;
+  if (!table_valid_ || box != table_box_ || enc != table_encoding_ || !gains_same || !fins_same ||
+      veil != table_veil_ || floor != table_min_transmission_)
+    BuildTable(enc, box, fins, veil, floor);
   const uint8_t *table = table_.data();
   uint32_t *indices = row_indices_.data();
   const int rows = mask_.rows;
@@ -239,6 +250,7 @@ void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
   grid_cols_ = std::max(0, (mask_.cols - offset + step - 1) / step);
   grid_rows_ = std::max(0, (rows - offset + step - 1) / step);
   water_grid_.resize(size_t(grid_cols_) * grid_rows_);
+  grid_indices_.resize(water_grid_.size());
   for (int by = 0; by < rows; ++by) {
     const int y0 = 2 * by, y1 = std::min(y0 + 1, src.height - 1);
     uint8_t *out = mask_.ptr<uint8_t>(by);
@@ -264,6 +276,17 @@ void ColorSegmenter::Classify(const ColorSource &src, const HsvBox &box,
     }
     SampleWaterRow(src, by, false);
   }
+}
+
+void ColorSegmenter::TableIndexRgb(uint32_t index, double rgb[3]) const {
+  constexpr int kCMask = kCLevels - 1;
+  const double y_half = (1 << kYShift) / 2.0 - 0.5, c_half = (1 << kCShift) / 2.0 - 0.5;
+  const int yq = int(index >> (2 * kCBits)), cb = int((index >> kCBits) & kCMask);
+  const int cr = int(index & kCMask);
+  YuvToRgb(table_encoding_, (yq << kYShift) + y_half, (cb << kCShift) + c_half,
+           (cr << kCShift) + c_half, rgb);
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = std::clamp(rgb[c], 0.0, 255.0);
 }
 
 Hsv ColorSegmenter::BalancedHsv(const ColorSource &src, int bx, int by) const {

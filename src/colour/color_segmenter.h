@@ -9,6 +9,7 @@
 #include "colour/fin_colour_model.h"
 #include "colour/gray_world.h"
 #include "colour/hsv_box.h"
+#include "colour/veiling_light.h"
 #include "colour/water_model.h"
 #include "common/color_source.h"
 
@@ -23,6 +24,8 @@ namespace divertrack {
 // kGainTolerance, so noise in the gray-world estimate does not rebuild it every frame).
 // The scene's water colours (WaterModel's cells) are taken out of the table as they change:
 // a cell that turns water-coloured clears its 16 entries, one that stops restores them.
+// With a veiling light, an entry passes when its colour is a box colour seen through some
+// depth of that water (colour/veiling_light.h); the table is rebuilt when the light changes.
 class ColorSegmenter {
  public:
   static constexpr int kYBits = 5, kCBits = 6;
@@ -39,8 +42,10 @@ class ColorSegmenter {
   void UpdateWhiteBalance(const ColorSource &src, WhiteBalance mode,
                           double strength = kDefaultGrayWorldStrength);
   // Classifies every block into mask(): 255 inside the box (and, with a learnt model, of a
-  // colour it accepts) unless water-coloured, 0 otherwise.
-  void Classify(const ColorSource &src, const HsvBox &box, const FinColourModel *fins = nullptr);
+  // colour it accepts), as seen or through the veil down to min_transmission, unless
+  // water-coloured; 0 otherwise.
+  void Classify(const ColorSource &src, const HsvBox &box, const FinColourModel *fins = nullptr,
+                const VeilingLight &veil = VeilingLight(), double min_transmission = 1.0);
   // The water-coloured cells (WaterModel::water()) from the next Classify on.
   void SetWaterColours(const std::vector<uint8_t> &water);
   // The last Classify's WaterModel cell of every grid point (blocks kWaterGridStep apart,
@@ -49,6 +54,10 @@ class ColorSegmenter {
   static constexpr int kWaterGridStep = 8;
   static constexpr int water_grid_offset() { return kWaterGridStep / 2; }
   const std::vector<uint16_t> &water_grid() const { return water_grid_; }
+  // The same grid points' table indices (the colour at the table's resolution).
+  const std::vector<uint32_t> &water_grid_indices() const { return grid_indices_; }
+  // The raw R'G'B' at the centre of a table index's quantum, in the last frame's encoding.
+  void TableIndexRgb(uint32_t index, double rgb[3]) const;
   int water_grid_cols() const { return grid_cols_; }
   int water_grid_rows() const { return grid_rows_; }
 
@@ -68,7 +77,8 @@ class ColorSegmenter {
                      std::vector<Hsv> *out) const;
 
  private:
-  void BuildTable(const YuvEncoding &enc, const HsvBox &box, const FinColourModel *fins);
+  void BuildTable(const YuvEncoding &enc, const HsvBox &box, const FinColourModel *fins,
+                  const VeilingLight &veil, double min_transmission);
   void ApplyWaterCell(int cell);
   void SampleWaterRow(const ColorSource &src, int by, bool have_indices);
 
@@ -81,12 +91,15 @@ class ColorSegmenter {
   std::vector<uint8_t> table_;       // base_table_ without the water colours
   std::vector<uint8_t> water_ = std::vector<uint8_t>(WaterModel::kCells, 0);
   std::vector<uint16_t> water_grid_;
+  std::vector<uint32_t> grid_indices_;
   int grid_cols_ = 0, grid_rows_ = 0;
   bool table_valid_ = false;
   HsvBox table_box_;
   const FinColourModel *table_fins_ = nullptr;
   uint32_t table_fins_generation_ = 0;
   YuvEncoding table_encoding_;
+  VeilingLight table_veil_;
+  double table_min_transmission_ = 1.0;
   ChannelGains table_gains_;
   int table_builds_ = 0;
 };

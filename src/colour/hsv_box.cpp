@@ -67,4 +67,12 @@ HsvBox PresetBox(ColorPreset preset) {
   }
 }
 
+double PresetMinTransmission(ColorPreset preset) {
+  // Measured (docs/accuracy-notes.md): a floor of 0.5 for every preset took the footage's
+  // surge_flicker (orange) from 2.1% to 20.1% fused error and its diver-free reef (yellow)
+  // from 0% to 7.3% false outputs; 0.9 tripled the false outputs of divertestsrc's reef-empty.
+  // Black alone keeps its fins' colour through the veil: 0.5 is a fin at ~5 m in clear water.
+  return preset == ColorPreset::kBlack ? 0.5 : 1.0;
+}
+
 }  // namespace divertrack

@@ -47,4 +47,11 @@ enum class ColorPreset { kYellow, kOrange, kRed, kBlue, kBlack, kWhite, kCustom 
 // The preset's box; kCustom has no box of its own and gives the yellow one.
 HsvBox PresetBox(ColorPreset preset);
 
+// How much water the preset's colour is recovered through (colour/veiling_light.h): the
+// lowest transmission tested, 1 = the colour as seen. A black fin seen through water is
+// darkened water whatever the transmission, so the veil explains it without widening the
+// box; a coloured fin's hue trades off against the transmission, and the veil would widen
+// its box towards the water's colour (beige sand reads orange, olive plants yellow).
+double PresetMinTransmission(ColorPreset preset);
+
 }  // namespace divertrack

@@ -7,6 +7,7 @@ divertrack_colour_sources = files(
   'gray_world.cpp',
   'hsv_box.cpp',
   'hsv_calibration.cpp',
+  'veil_estimate.cpp',
   'water_learning.cpp',
   'water_model.cpp',
 )

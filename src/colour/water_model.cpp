@@ -22,6 +22,11 @@ void WaterModel::Reset() {
   std::fill(water_.begin(), water_.end(), uint8_t{0});
 }
 
+int WaterModel::LargestCell() const {
+  const auto top = std::max_element(hist_.begin(), hist_.end());
+  return *top > 0.0f ? int(top - hist_.begin()) : -1;
+}
+
 void WaterModel::Update(const std::vector<uint16_t> &cells, int cols, int rows, int step,
                         int offset, const std::vector<Box> &fins, const WaterModelParams &params) {
   const size_t points = size_t(cols) * rows;

@@ -50,6 +50,8 @@ class WaterModel {
   const std::vector<uint8_t> &water() const { return water_; }
   // The cell's share of the background (growing from 0 over the first frames).
   double Share(int cell) const { return hist_[cell]; }
+  // The cell with the largest share, -1 before any frame.
+  int LargestCell() const;
 
  private:
   std::vector<float> hist_;  // shares of the background, summing to 1 - (1 - forgetting)^frames

@@ -226,6 +226,27 @@ GST_START_TEST(test_min_area) {
 }
 GST_END_TEST;
 
+// A preset loads its transmission floor with its box (colour/veiling_light.h): black fins are
+// recovered through the veil, coloured ones are tested as seen; a set value stays until the
+// next preset.
+GST_START_TEST(test_preset_loads_min_transmission) {
+  GstElement *e = gst_element_factory_make("colorblob", nullptr);
+  gdouble t = 0.0;
+  g_object_get(e, "min-transmission", &t, nullptr);
+  fail_unless(t == 1.0, "the default (yellow) tests colours as seen, got %g", t);
+  gst_util_set_object_arg(G_OBJECT(e), "preset", "black");
+  g_object_get(e, "min-transmission", &t, nullptr);
+  fail_unless(t == 0.5, "black loads 0.5, got %g", t);
+  g_object_set(e, "min-transmission", 0.7, nullptr);
+  g_object_get(e, "min-transmission", &t, nullptr);
+  fail_unless(t == 0.7);
+  gst_util_set_object_arg(G_OBJECT(e), "preset", "orange");
+  g_object_get(e, "min-transmission", &t, nullptr);
+  fail_unless(t == 1.0, "orange loads 1, got %g", t);
+  gst_object_unref(e);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_red_preset_wraps) {
   const WaterScene s =
       RenderWaterScene(kW, kH, {Fin(kRedFin, 200, 150, 50, 30), Fin(kYellowFin, 470, 250, 50, 30)});
@@ -460,6 +481,7 @@ static Suite *colorblob_suite(void) {
   tcase_add_test(tc, test_formats_agree);
   tcase_add_test(tc, test_min_area);
   tcase_add_test(tc, test_red_preset_wraps);
+  tcase_add_test(tc, test_preset_loads_min_transmission);
   tcase_add_test(tc, test_calibrate);
   tcase_add_test(tc, test_export_mask);
   tcase_add_test(tc, test_bad_values_warn_and_keep_last_valid);
