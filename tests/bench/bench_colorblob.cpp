@@ -67,15 +67,20 @@ void BM_Classify(benchmark::State &state, SceneFormat fmt, int w, int h) {
   }
 }
 
-// The cost of a table rebuild (a new box, new gains, a calibration), paid once per change.
-void BM_TableRebuild(benchmark::State &state) {
+// The cost of a table rebuild (a new box, new gains, a calibration), paid once per change;
+// with a veiling light (the black preset's floor of 0.5: up to six tests an entry), paid
+// again each time the estimate of the water's colour is published.
+void BM_TableRebuild(benchmark::State &state, double min_transmission) {
   const WaterScene scene = Scene(64, 64);
   SceneFrame frame(scene, SceneFormat::kI420, 0);
   ColorSegmenter seg;
-  HsvBox a = PresetBox(ColorPreset::kYellow), b = PresetBox(ColorPreset::kBlue);
+  HsvBox a = PresetBox(ColorPreset::kBlack), b = PresetBox(ColorPreset::kBlue);
+  VeilingLight veil;
+  veil.known = min_transmission < 1.0;
+  veil.rgb[0] = 56, veil.rgb[1] = 136, veil.rgb[2] = 168;
   bool flip = false;
   for (auto _ : state) {
-    seg.Classify(frame.source(), flip ? a : b);
+    seg.Classify(frame.source(), flip ? a : b, nullptr, veil, min_transmission);
     flip = !flip;
   }
 }
@@ -96,6 +101,7 @@ BENCHMARK_CAPTURE(BM_Classify, I420_1920x1080, SceneFormat::kI420, 1920, 1080)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Classify, BGRx_1920x1080, SceneFormat::kBGRx, 1920, 1080)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_TableRebuild)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TableRebuild, as_seen, 1.0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TableRebuild, veiled, 0.5)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
