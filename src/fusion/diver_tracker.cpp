@@ -76,6 +76,18 @@ bool CutByEdge(const Box &b, const FrameEvidence &f) {
 
 }  // namespace
 
+bool DiverTracker::SwimmerSeenElsewhere() const {
+  bool elsewhere = false;
+  for (const RememberedGait &g : memory_) {
+    if (!g.gait.crossing)
+      continue;
+    if (g.gait.box.Grown(0.25).Contains(filter_.cx(), filter_.cy()))
+      return false;
+    elsewhere = true;
+  }
+  return elsewhere;
+}
+
 bool DiverTracker::SeesColour(const FrameEvidence &f, const Box &region) const {
   for (int b = 0; b < (f.blobs_analysed ? f.blob_count : 0); ++b)
     if (quality_[b] > 0.0 && region.Contains(f.blobs[b].cx, f.blobs[b].cy))
@@ -357,7 +369,8 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
   } else if (ambiguous_) {
     // Coasting on from an ambiguous hit predicts a guess: still no output.
     out_.state = TrackState::kSearching;
-  } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability) {
+  } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability ||
+             SwimmerSeenElsewhere()) {
     // Not an output any more (lost: the robot holds), but the prediction still gates for
     // coast-time, so the diver seen again there resumes this track at once.
     out_.state = TrackState::kLost;

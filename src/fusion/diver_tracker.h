@@ -58,6 +58,9 @@ class DiverTracker {
   // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
   // sized it) lies in the region.
   bool SeesColour(const FrameEvidence &f, const Box &region) const;
+  // Whether a swimmer's silhouette (a remembered crossing) is seen, and none holds the
+  // track's predicted centre: a coast there would steer off the swimmer.
+  bool SwimmerSeenElsewhere() const;
   // Whether another measurement of m's kind, beyond one diver's reach, is nearly as strong.
   bool Ambiguous(const Measurement &m, const FrameEvidence &f) const;
   // Feeds the tentative (a not yet confirmed track): true when it is confirmed, after

@@ -10,7 +10,6 @@ footage_clips = ['reef_yellow', 'surge_flicker', 'kelp_black', 'lateral', 'empty
 # Targets missed today, clip : [target names]: measured and reported, not failing; meeting the
 # target fails the test, so an entry must go as soon as the shortfall is fixed.
 footage_known_misses = {
-  'lateral' : ['error'],
   'surge_flicker' : ['recall'],
 }
 footage_out = meson.current_build_dir() / 'results'

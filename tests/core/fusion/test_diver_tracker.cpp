@@ -233,6 +233,37 @@ TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
   EXPECT_EQ(t.output().id, 1u);
 }
 
+namespace {
+
+// Frames a still diver's track coasts as an output once the fins at (300, 300) vanish (a
+// side-on diver turning: the fins go edge-on), with `body` the gait evidence seen meanwhile.
+int CoastOutputsAfterTheFinsVanish(const std::vector<GaitEvidence> &body) {
+  DiverTracker t;
+  const DiverTrackerParams p;
+  Scene diver = KickingAt(300), turned;
+  turned.gait = body;
+  int outputs = 0;
+  for (int i = 0; i < 60; ++i) {
+    t.Update((i < 30 ? diver : turned).At(i), p);
+    if (i >= 30 && t.output().valid())
+      outputs++;
+  }
+  return outputs;
+}
+
+}  // namespace
+
+TEST(DiverTracker, ACoastIsNoOutputWhileTheSwimmerIsSeenElsewhere) {
+  // The fins vanish; a swimmer's silhouette is seen 200 px away, clear of the prediction: a
+  // coast would steer the robot off him, so it is no output.
+  const GaitEvidence elsewhere{{380, 260, 260, 80}, 0.8, true};
+  EXPECT_EQ(CoastOutputsAfterTheFinsVanish({elsewhere}), 0);
+  // With no silhouette, or one that holds the prediction, the coast is an output as before.
+  const GaitEvidence around{{200, 250, 260, 100}, 0.8, true};
+  EXPECT_GT(CoastOutputsAfterTheFinsVanish({}), 3);
+  EXPECT_GT(CoastOutputsAfterTheFinsVanish({around}), 3);
+}
+
 TEST(DiverTracker, AOneFrameGapKeepsCoastingEvenWhenFast) {
   // Every fourth frame misses the diver: the track coasts through each gap with its id,
   // rather than flickering to lost and back.
