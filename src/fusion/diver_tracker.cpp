@@ -42,6 +42,11 @@ constexpr double kMaxSizeJump = 2.0;
 // box around the prediction than inside it: from then on the robot would more often steer
 // off the diver than onto it.
 constexpr double kMinCoastInBoxProbability = 0.5;
+// Below this share of agreeing frames (CueAgreement), the two cues see different things in
+// this stream, and their meeting starts no track. Measured over whole streams: 0.70-0.99 on
+// the diver scenes of divertestsrc and of the public footage, 0.09-0.52 where they meet by
+// chance (a diver-free reef, fins the colour cannot see in murk).
+constexpr double kMinCueAgreement = 0.55;
 // The reject option: evidence is ambiguous when another measurement of the same kind, beyond
 // one diver's reach (kFinClusterReach), is at least this strong relative to it. The cue
 // then cannot tell which of them is the diver (a reef of fin-coloured coral, a kelp bed
@@ -106,6 +111,7 @@ DiverTracker::DiverTracker() {
 void DiverTracker::Reset() {
   memory_.clear();
   dynamics_.Reset();
+  agreement_.Reset();  // a new scene: its cues are judged afresh
   have_track_ = false;
   tentative_ = Tentative();
   challenger_ = Tentative();
@@ -126,6 +132,32 @@ void DiverTracker::Remember(const FrameEvidence &f, const DiverTrackerParams &p)
                                  return f.time - g.time > p.gait_memory || f.time < g.time;
                                }),
                 memory_.end());
+}
+
+void DiverTracker::MeasureAgreement(const FrameEvidence &f) {
+  if (!SeesColour(f, Box{0, 0, f.width, f.height}))
+    return;  // colour reported nothing: nothing to agree on
+  // The strongest fresh kick cell, and the strongest that holds a blob. A swimmer's
+  // silhouette holding a blob agrees too; one that holds none says nothing about the kicks.
+  double top = 0.0, on_colour = 0.0;
+  bool swimmer_on_colour = false;
+  for (const RememberedGait &g : memory_) {
+    if (g.time != f.time)
+      continue;
+    const bool holds = SeesColour(f, g.gait.box.Grown(0.25));
+    if (g.gait.crossing) {
+      swimmer_on_colour = swimmer_on_colour || holds;
+      continue;
+    }
+    top = std::max(top, g.gait.score);
+    if (holds)
+      on_colour = std::max(on_colour, g.gait.score);
+  }
+  if (top <= 0.0 && !swimmer_on_colour)
+    return;  // gait reported nothing
+  // They agree when a kick on colour is among the strongest (as the reject option counts a
+  // rival nearly as strong as the best).
+  agreement_.Update(f.time, swimmer_on_colour || (top > 0.0 && on_colour >= kAmbiguityRatio * top));
 }
 
 void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p) {
@@ -154,6 +186,12 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       support_[b] = std::max(support_[b], g.gait.score * age_weight * liveliness_[b]);
     }
   }
+
+  if (fusing && f.gait_analysed)
+    MeasureAgreement(f);
+  // In a stream where the cues rarely agree, their meeting is a coincidence: it keeps a
+  // track but starts none (the reject option, for the stream).
+  const bool coincidental = fusing && agreement_.rate() < kMinCueAgreement;
 
   // Fused: blobs near a gait-supported one are one diver's fins (two fins kick in
   // antiphase, so one fin alone swings the centre by half the kick); one measurement at
@@ -192,7 +230,8 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
     // view), so its liveliness says nothing.
     measurements_.push_back({wx / wsum, wy / wsum, double(extent.width), double(extent.height),
                              std::min(1.0, best_support * (0.5 + 0.5 * quality)),
-                             TrackSource::kFused, !CutByEdge(f.blobs[seed].box, f)});
+                             TrackSource::kFused,
+                             !CutByEdge(f.blobs[seed].box, f) && !coincidental});
   }
 
   // Gait alone: only where no colour tracker ran (or in gait-only mode). Where colour was

@@ -10,6 +10,7 @@
 #include "common/box.h"
 #include "common/diver_frame.h"
 #include "fusion/blob_dynamics.h"
+#include "fusion/cue_agreement.h"
 #include "fusion/evidence.h"
 #include "fusion/track_filter.h"
 
@@ -54,6 +55,9 @@ class DiverTracker {
   };
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
+  // Counts this frame into agreement_: whether gait evidence among the strongest holds a blob
+  // that counts (after BuildMeasurements has sized the blobs).
+  void MeasureAgreement(const FrameEvidence &f);
   void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
   // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
   // sized it) lies in the region.
@@ -77,6 +81,7 @@ class DiverTracker {
   std::vector<int> cluster_;               // per blob: the fused measurement it joined
   std::vector<double> liveliness_;         // per blob: how fin-like its area changes are
   BlobDynamics dynamics_;
+  CueAgreement agreement_;  // how often the cues agree in this stream (fused mode)
   TrackFilter filter_;
   bool have_track_ = false, ever_tracked_ = false;
   bool ambiguous_ = false;  // the track's last hit was ambiguous: no output until one is not

@@ -1,6 +1,7 @@
 # fusion/: gait and colour evidence into diver tracks over time.
 divertrack_fusion_sources = files(
   'blob_dynamics.cpp',
+  'cue_agreement.cpp',
   'diver_tracker.cpp',
   'track_filter.cpp',
 )

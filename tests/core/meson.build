@@ -4,7 +4,7 @@ core_tests = {
   'gait' : ['cell_grid', 'cell_sampler', 'fourier_tracker', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'fin_colour_model', 'hsv_box', 'hsv_calibration', 'veiling_light', 'water_model'],
-  'fusion' : ['diver_tracker'],
+  'fusion' : ['cue_agreement', 'diver_tracker'],
   'control' : ['failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
     'track_record', 'udp_opener', 'udp_sender'],
   'scene' : ['dive_scene'],

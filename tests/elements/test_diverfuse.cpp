@@ -176,10 +176,15 @@ GST_START_TEST(test_lost_after_coast_time_and_flush_resets) {
 GST_END_TEST;
 
 GST_START_TEST(test_modes) {
+  // The single cues see the diver's kick and fins clearly weaker than the plant and the
+  // sponge (under 0.8 of them), so each takes its own distractor rather than calling the two
+  // ambiguous. Fused sees the diver's kick among the strongest (0.7 of the plant's 0.8):
+  // where the kick on the fins is always clearly weaker than another, the stream's cues do
+  // not agree and fused starts nothing (test_diver_tracker.cpp).
   struct {
     const char *mode;
-    double cx;
-  } cases[] = {{"fused", 305}, {"gait-only", 600}, {"color-only", 100}};
+    double cx, kick;
+  } cases[] = {{"fused", 305, 0.7}, {"gait-only", 600, 0.6}, {"color-only", 100, 0.6}};
   for (auto &c : cases) {
     GstHarness *h = Harness();
     gst_util_set_object_arg(G_OBJECT(h->element), "mode", c.mode);
@@ -187,10 +192,7 @@ GST_START_TEST(test_modes) {
     for (int i = 0; i < 30; ++i) {
       if (out)
         gst_buffer_unref(out);
-      // The diver's kick and fins clearly weaker than the plant and the sponge (under 0.8 of
-      // them), so each single cue takes its own distractor rather than calling the two
-      // ambiguous.
-      out = gst_harness_push_and_pull(h, EvidenceBuffer(i, true, 0.6, 600));
+      out = gst_harness_push_and_pull(h, EvidenceBuffer(i, true, c.kick, 600));
     }
     const GstDiverTrack *t = gst_diver_meta_get_track(gst_buffer_get_diver_meta(out));
     fail_unless(t->state == GST_DIVER_TRACK_STATE_TRACKING, "%s: state %d", c.mode, t->state);

@@ -264,6 +264,29 @@ TEST(DiverTracker, ACoastIsNoOutputWhileTheSwimmerIsSeenElsewhere) {
   EXPECT_GT(CoastOutputsAfterTheFinsVanish({around}), 3);
 }
 
+TEST(DiverTracker, WhereTheCuesRarelyAgreeTheirMeetingStartsNoTrack) {
+  // A fin-coloured fish whose tail beats (its area swings) under a weak kick cell, while a
+  // swaying plant of another colour out-kicks it in every frame: in this stream the cues see
+  // different things, and their meeting on the fish is a coincidence. With the kick on the
+  // blob among the strongest, the same evidence starts a fused track.
+  const auto fused_outputs = [](double kick_on_blob) {
+    DiverTracker t;
+    const DiverTrackerParams p;
+    Scene s;
+    s.gait = {Gait(600, 100, 0.8), Gait(300, 290, kick_on_blob)};
+    s.blobs = {Blob(305, 305, 40, 26)};
+    s.fins = {true};
+    int outputs = 0;
+    for (int i = 0; i < 150; ++i) {
+      t.Update(s.At(i), p);
+      outputs += t.output().valid();
+    }
+    return outputs;
+  };
+  EXPECT_EQ(fused_outputs(0.55), 0);  // under 0.8 of the plant's kick
+  EXPECT_GT(fused_outputs(0.7), 100);
+}
+
 TEST(DiverTracker, AOneFrameGapKeepsCoastingEvenWhenFast) {
   // Every fourth frame misses the diver: the track coasts through each gap with its id,
   // rather than flickering to lost and back.
