@@ -2,7 +2,8 @@
 // regions both trackers agree on win; gait evidence weights the colour blobs; colour keeps
 // the diver while the kicking pauses; a swimmer crossing the view starts a track alone where
 // colour sees nothing; a constant-velocity filter with gating keeps one stray candidate
-// from moving the track.
+// from moving the track; where the cues rarely agree in the stream (CueAgreement), their
+// meeting is taken for a coincidence and starts no track.
 #pragma once
 
 #include <vector>
