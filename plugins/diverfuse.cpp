@@ -77,7 +77,9 @@ GType gst_diver_fuse_mode_get_type(void) {
   static const GEnumValue values[] = {
       {int(FusionMode::kFused),
        "Gait and colour: regions both agree on, each cue weighting "
-       "and bridging the other; a crossing swimmer alone where colour sees nothing",
+       "and bridging the other; a crossing swimmer alone where colour sees nothing; where the "
+       "cues rarely agree in the stream (the strongest kick seldom on a blob), no track "
+       "starts",
        "fused"},
       {int(FusionMode::kGaitOnly), "Gait only (the paper's standalone Fourier tracker)",
        "gait-only"},
@@ -305,8 +307,10 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
   g_object_class_install_property(
       gobject_class, PROP_COAST_TIME,
       g_param_spec_double("coast-time", "Coast time",
-                          "Seconds a track is predicted without evidence before it is lost", 0.0,
-                          60.0, kDefaultCoastTime, flags));
+                          "Seconds a track is predicted without evidence before it is lost (a "
+                          "coast stops steering sooner: once the prediction is more likely off "
+                          "the diver than on, or a swimmer's silhouette is seen elsewhere)",
+                          0.0, 60.0, kDefaultCoastTime, flags));
   g_object_class_install_property(
       gobject_class, PROP_GATE,
       g_param_spec_double("gate", "Gate",
