@@ -93,19 +93,13 @@ bool DiverTracker::SwimmerSeenElsewhere() const {
   return elsewhere;
 }
 
-bool DiverTracker::SeesColour(const FrameEvidence &f, const Box &region) const {
-  for (int b = 0; b < (f.blobs_analysed ? f.blob_count : 0); ++b)
-    if (quality_[b] > 0.0 && region.Contains(f.blobs[b].cx, f.blobs[b].cy))
-      return true;
-  return false;
-}
-
 DiverTracker::DiverTracker() {
   memory_.reserve(kMaxRememberedGaits);
   measurements_.reserve(64);
   support_.reserve(64);
   quality_.reserve(64);
   cluster_.reserve(64);
+  holds_colour_.reserve(kMaxRememberedGaits);
 }
 
 void DiverTracker::Reset() {
@@ -135,23 +129,23 @@ void DiverTracker::Remember(const FrameEvidence &f, const DiverTrackerParams &p)
 }
 
 void DiverTracker::MeasureAgreement(const FrameEvidence &f) {
-  if (!SeesColour(f, Box{0, 0, f.width, f.height}))
+  if (!sees_colour_)
     return;  // colour reported nothing: nothing to agree on
   // The strongest fresh kick cell, and the strongest that holds a blob. A swimmer's
   // silhouette holding a blob agrees too; one that holds none says nothing about the kicks.
   double top = 0.0, on_colour = 0.0;
   bool swimmer_on_colour = false;
-  for (const RememberedGait &g : memory_) {
-    if (g.time != f.time)
+  for (size_t k = 0; k < memory_.size(); ++k) {
+    const GaitEvidence &g = memory_[k].gait;
+    if (memory_[k].time != f.time)
       continue;
-    const bool holds = SeesColour(f, g.gait.box.Grown(0.25));
-    if (g.gait.crossing) {
-      swimmer_on_colour = swimmer_on_colour || holds;
+    if (g.crossing) {
+      swimmer_on_colour = swimmer_on_colour || holds_colour_[k];
       continue;
     }
-    top = std::max(top, g.gait.score);
-    if (holds)
-      on_colour = std::max(on_colour, g.gait.score);
+    top = std::max(top, g.score);
+    if (holds_colour_[k])
+      on_colour = std::max(on_colour, g.score);
   }
   if (top <= 0.0 && !swimmer_on_colour)
     return;  // gait reported nothing
@@ -173,15 +167,20 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   // changes are (a static sponge next to a swaying plant is not the diver).
   support_.assign(blobs, 0.0);
   quality_.assign(blobs, 0.0);
+  holds_colour_.assign(memory_.size(), 0);
+  sees_colour_ = false;
   if (f.blobs_analysed)
     dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_);
   for (int b = 0; b < blobs; ++b) {
     quality_[b] = BlobQuality(f.blobs[b], frame_area, p.min_blob_area);
+    sees_colour_ = sees_colour_ || quality_[b] > 0.0;
     if (!fusing || quality_[b] <= 0.0)
       continue;
-    for (const RememberedGait &g : memory_) {
+    for (size_t k = 0; k < memory_.size(); ++k) {
+      const RememberedGait &g = memory_[k];
       if (!g.gait.box.Grown(0.25).Contains(f.blobs[b].cx, f.blobs[b].cy))
         continue;
+      holds_colour_[k] = 1;
       const double age_weight = 1.0 - (f.time - g.time) / std::max(1e-3, p.gait_memory);
       support_[b] = std::max(support_[b], g.gait.score * age_weight * liveliness_[b]);
     }
@@ -243,10 +242,11 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   // (the fused measurements above): a fin-coloured sponge inside a rock's silhouette is not
   // a diver.
   if (use_gait) {
-    for (const RememberedGait &g : memory_) {
+    for (size_t k = 0; k < memory_.size(); ++k) {
+      const RememberedGait &g = memory_[k];
       if (g.time != f.time || (fusing && !g.gait.crossing))
         continue;  // fresh detections only
-      if (fusing && SeesColour(f, g.gait.box.Grown(0.25)))
+      if (fusing && holds_colour_[k])
         continue;  // colour sees something there: it has to agree
       measurements_.push_back({g.gait.box.cx(), g.gait.box.cy(), double(g.gait.box.width),
                                double(g.gait.box.height), kGaitOnlyWeight * g.gait.score,

@@ -57,12 +57,9 @@ class DiverTracker {
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
   // Counts this frame into agreement_: whether gait evidence among the strongest holds a blob
-  // that counts (after BuildMeasurements has sized the blobs).
+  // that counts (from holds_colour_, once BuildMeasurements has filled it).
   void MeasureAgreement(const FrameEvidence &f);
   void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
-  // Whether a colour blob that counts (quality_ > 0, so only after BuildMeasurements has
-  // sized it) lies in the region.
-  bool SeesColour(const FrameEvidence &f, const Box &region) const;
   // Whether a swimmer's silhouette (a remembered crossing) is seen, and none holds the
   // track's predicted centre: a coast there would steer off the swimmer.
   bool SwimmerSeenElsewhere() const;
@@ -81,6 +78,9 @@ class DiverTracker {
   std::vector<double> support_, quality_;  // per blob: gait support, size quality
   std::vector<int> cluster_;               // per blob: the fused measurement it joined
   std::vector<double> liveliness_;         // per blob: how fin-like its area changes are
+  // Per memory_ entry, in fused mode: its region, grown by a quarter, holds a blob that counts.
+  std::vector<char> holds_colour_;
+  bool sees_colour_ = false;  // this frame has a blob that counts
   BlobDynamics dynamics_;
   CueAgreement agreement_;  // how often the cues agree in this stream (fused mode)
   TrackFilter filter_;
