@@ -685,8 +685,9 @@ static void gst_color_blob_class_init(GstColorBlobClass *klass) {
       "fin colour when J = (seen - (1 - t) B) / t is in the box for some t from 1 down to "
       "this. A black fin at 5 m looks like darkened water, an orange one drifts towards the "
       "water's hue. 1 tests colours as seen; needs water-model. A preset loads its own: 0.5 "
-      "for black (dark fins stay dark through the veil), 1 for the coloured ones (their hue "
-      "would widen towards the water's)",
+      "for black (dark fins stay dark through the veil), 0.75 for orange (pulled back from "
+      "ochre; lower, sand passes for orange), 1 for yellow, red and blue (through the veil "
+      "olive plants read yellow, pink coral red)",
       divertrack::kMinTransmissionLimit, 1.0, divertrack::PresetMinTransmission(kDefaultPreset),
       flags);
   g_object_class_install_properties(gobject_class, N_PROPERTIES, properties);

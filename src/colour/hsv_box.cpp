@@ -68,11 +68,21 @@ HsvBox PresetBox(ColorPreset preset) {
 }
 
 double PresetMinTransmission(ColorPreset preset) {
-  // Measured (docs/accuracy-notes.md): a floor of 0.5 for every preset took the footage's
-  // surge_flicker (orange) from 2.1% to 20.1% fused error and its diver-free reef (yellow)
-  // from 0% to 7.3% false outputs; 0.9 tripled the false outputs of divertestsrc's reef-empty.
-  // Black alone keeps its fins' colour through the veil: 0.5 is a fin at ~5 m in clear water.
-  return preset == ColorPreset::kBlack ? 0.5 : 1.0;
+  // Measured (docs/accuracy-notes.md). Black keeps its fins' colour through the veil: 0.5 is
+  // a fin at ~5 m in clear water. Orange drifts to ochre with distance (red is absorbed
+  // first) and the veil pulls it back: the footage's surge_flicker recall 47% -> 63% at 0.75
+  // with no error; at 0.65 and below beige sand passes for orange (8-16% error), at 0.8 the
+  // far fins are lost again (55%). Yellow, red and blue stay as seen: through the veil olive
+  // kelp, lime sponges and fish read yellow (false outputs on both renderers' empty reefs),
+  // pink coral reads red, and blue lies next to the water's own hue.
+  switch (preset) {
+    case ColorPreset::kBlack:
+      return 0.5;
+    case ColorPreset::kOrange:
+      return 0.75;
+    default:
+      return 1.0;
+  }
 }
 
 }  // namespace divertrack

@@ -227,8 +227,8 @@ GST_START_TEST(test_min_area) {
 GST_END_TEST;
 
 // A preset loads its transmission floor with its box (colour/veiling_light.h): black fins are
-// recovered through the veil, coloured ones are tested as seen; a set value stays until the
-// next preset.
+// recovered through the veil, orange ones from a little water, the other coloured ones are
+// tested as seen; a set value stays until the next preset.
 GST_START_TEST(test_preset_loads_min_transmission) {
   GstElement *e = gst_element_factory_make("colorblob", nullptr);
   gdouble t = 0.0;
@@ -242,7 +242,10 @@ GST_START_TEST(test_preset_loads_min_transmission) {
   fail_unless(t == 0.7);
   gst_util_set_object_arg(G_OBJECT(e), "preset", "orange");
   g_object_get(e, "min-transmission", &t, nullptr);
-  fail_unless(t == 1.0, "orange loads 1, got %g", t);
+  fail_unless(t == 0.75, "orange loads 0.75, got %g", t);
+  gst_util_set_object_arg(G_OBJECT(e), "preset", "red");
+  g_object_get(e, "min-transmission", &t, nullptr);
+  fail_unless(t == 1.0, "red loads 1, got %g", t);
   gst_object_unref(e);
 }
 GST_END_TEST;

@@ -9,9 +9,7 @@ endif
 footage_clips = ['reef_yellow', 'surge_flicker', 'kelp_black', 'lateral', 'empty_reef']
 # Targets missed today, clip : [target names]: measured and reported, not failing; meeting the
 # target fails the test, so an entry must go as soon as the shortfall is fixed.
-footage_known_misses = {
-  'surge_flicker' : ['recall'],
-}
+footage_known_misses = {}
 footage_out = meson.current_build_dir() / 'results'
 footage_eval = files('footage_eval.py')
 

@@ -4,6 +4,7 @@
 
 #include "colour/blob_extractor.h"
 #include "colour/color_segmenter.h"
+#include "colour/hsv_box.h"
 #include "colour/veil_estimate.h"
 #include "colour/veiling_light.h"
 #include "colour/water_learning.h"
@@ -70,6 +71,26 @@ TEST(VeilingLight, ABlackFinAtDistanceIsDarkenedWater) {
   EXPECT_FALSE(SeenThroughVeil(seen, veil, 1.0, IsBlack));
   EXPECT_FALSE(SeenThroughVeil(seen, veil, 0.8, IsBlack)) << "more water than allowed";
   EXPECT_TRUE(SeenThroughVeil(seen, veil, 0.5, IsBlack));
+}
+
+TEST(VeilingLight, AnOrangeFinDriftingToOchreIsPulledBackByItsPresetsFloor) {
+  // Green water (after white balance the footage's surge water reads like this): an orange
+  // fin (220, 80, 20) through 70% of it is (172, 107, 41), hue 15, past the orange box's 13.
+  const int green_water[3] = {60, 170, 90};
+  const VeilingLight veil = Veil(green_water);
+  const HsvBox orange = PresetBox(ColorPreset::kOrange);
+  const auto is_orange = [&](const double *j) {
+    return orange.Contains(RgbToHsv(j[0], j[1], j[2]));
+  };
+  const double fin[3] = {220, 80, 20};
+  double seen[3];
+  for (int c = 0; c < 3; ++c)
+    seen[c] = 0.7 * fin[c] + 0.3 * green_water[c];
+  EXPECT_FALSE(SeenThroughVeil(seen, veil, 1.0, is_orange)) << "as seen it is ochre";
+  EXPECT_TRUE(SeenThroughVeil(seen, veil, PresetMinTransmission(ColorPreset::kOrange), is_orange));
+  // The coloured presets whose lookalikes the veil admits are tested as seen.
+  EXPECT_EQ(PresetMinTransmission(ColorPreset::kYellow), 1.0);
+  EXPECT_EQ(PresetMinTransmission(ColorPreset::kRed), 1.0);
 }
 
 TEST(VeilingLight, AColourDarkerThanTheVeilAloneIsNotSeenThroughIt) {
