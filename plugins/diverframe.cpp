@@ -178,7 +178,7 @@ FrameEvidence GatherEvidence(const DiverFrame &frame, double time, int width, in
   blobs->clear();
   e.gait_analysed = frame.has_gait;
   for (const GaitCandidate &c : frame.gait)
-    gait->push_back({c.box, c.score, c.kind == GaitKind::kCrossing});
+    gait->push_back({c.box, c.score, c.kind == GaitKind::kCrossing, c.frequency});
   e.blobs_analysed = frame.has_blobs;
   for (const FrameBlob &b : frame.blobs)
     blobs->push_back({b.box, b.cx, b.cy, double(b.area)});

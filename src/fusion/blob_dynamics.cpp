@@ -39,8 +39,9 @@ void BlobDynamics::Reset() {
 }
 
 void BlobDynamics::Update(const BlobEvidence *blobs, int count, double time, double frame_diagonal,
-                          std::vector<double> *liveliness) {
+                          std::vector<double> *liveliness, std::vector<double> *speed) {
   liveliness->assign(count, 0.0);
+  speed->assign(count, 0.0);
   taken_.assign(tracks_.size(), 0);
   next_.clear();
   const double reach = kReach * frame_diagonal;
@@ -77,7 +78,8 @@ void BlobDynamics::Update(const BlobEvidence *blobs, int count, double time, dou
     t.cy = blob.cy;
     t.time = time;
     const double length = std::max(1, std::max(blob.box.width, blob.box.height));
-    const bool darting = std::hypot(t.vx, t.vy) > kMaxLengthsPerSecond * length;
+    (*speed)[b] = std::hypot(t.vx, t.vy);
+    const bool darting = (*speed)[b] > kMaxLengthsPerSecond * length;
     (*liveliness)[b] =
         darting ? 0.0
                 : std::clamp((std::sqrt(t.variance) - kRigidSpread) / (kFinSpread - kRigidSpread),

@@ -20,9 +20,9 @@ class BlobDynamics {
   // Matches this frame's blobs to those seen before and writes, per blob, its liveliness:
   // 0 for a blob whose area has held steady for the last fraction of a second (and for a
   // blob just seen) or that travels faster than a swimmer's fins, 1 for one that varies
-  // like a fin. Allocates nothing once warm.
+  // like a fin; and its smoothed speed, pixels per second. Allocates nothing once warm.
   void Update(const BlobEvidence *blobs, int count, double time, double frame_diagonal,
-              std::vector<double> *liveliness);
+              std::vector<double> *liveliness, std::vector<double> *speed);
 
  private:
   struct Track {

@@ -75,6 +75,18 @@ double BlobQuality(const BlobEvidence &blob, double frame_area, double min_fract
   return std::min(1.0, std::sqrt(a / (8.0 * min_fraction)));
 }
 
+// A cell's kick was measured where the cell is, over a kick period or more. A blob that
+// travels through the cell (its smaller side and the blob's own length) within one period
+// of that kick did not stay in it for the measurement: the cell saw it pass (a fish
+// cruising through brightens and darkens a cell once, which reads as a slow kick), not
+// oscillate. Fins kick about a body and stay in the cell while they do. A crossing
+// swimmer's silhouette is followed as it travels: exempt.
+bool PassesThrough(const GaitEvidence &g, const BlobEvidence &blob, double blob_speed) {
+  const double through =
+      std::min(g.box.width, g.box.height) + std::max(blob.box.width, blob.box.height);
+  return !g.crossing && g.frequency > 0.0 && blob_speed > g.frequency * through;
+}
+
 bool CutByEdge(const Box &b, const FrameEvidence &f) {
   return b.x <= 0 || b.y <= 0 || b.x + b.width >= f.width || b.y + b.height >= f.height;
 }
@@ -99,6 +111,8 @@ DiverTracker::DiverTracker() {
   support_.reserve(64);
   quality_.reserve(64);
   cluster_.reserve(64);
+  liveliness_.reserve(64);
+  speed_.reserve(64);
   holds_colour_.reserve(kMaxRememberedGaits);
 }
 
@@ -170,7 +184,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   holds_colour_.assign(memory_.size(), 0);
   sees_colour_ = false;
   if (f.blobs_analysed)
-    dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_);
+    dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_, &speed_);
   for (int b = 0; b < blobs; ++b) {
     quality_[b] = BlobQuality(f.blobs[b], frame_area, p.min_blob_area);
     sees_colour_ = sees_colour_ || quality_[b] > 0.0;
@@ -178,7 +192,8 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       continue;
     for (size_t k = 0; k < memory_.size(); ++k) {
       const RememberedGait &g = memory_[k];
-      if (!g.gait.box.Grown(0.25).Contains(f.blobs[b].cx, f.blobs[b].cy))
+      if (!g.gait.box.Grown(0.25).Contains(f.blobs[b].cx, f.blobs[b].cy) ||
+          PassesThrough(g.gait, f.blobs[b], speed_[b]))
         continue;
       holds_colour_[k] = 1;
       const double age_weight = 1.0 - (f.time - g.time) / std::max(1e-3, p.gait_memory);

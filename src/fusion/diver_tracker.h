@@ -78,6 +78,7 @@ class DiverTracker {
   std::vector<double> support_, quality_;  // per blob: gait support, size quality
   std::vector<int> cluster_;               // per blob: the fused measurement it joined
   std::vector<double> liveliness_;         // per blob: how fin-like its area changes are
+  std::vector<double> speed_;              // per blob: smoothed speed, pixels per second
   // Per memory_ entry, in fused mode: its region, grown by a quarter, holds a blob that counts.
   std::vector<char> holds_colour_;
   bool sees_colour_ = false;  // this frame has a blob that counts

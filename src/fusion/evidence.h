@@ -7,8 +7,9 @@ namespace divertrack {
 
 struct GaitEvidence {
   Box box;
-  double score = 0.0;     // 0..1
-  bool crossing = false;  // a swimmer crossing the view (its silhouette), not a cell's kick
+  double score = 0.0;      // 0..1
+  bool crossing = false;   // a swimmer crossing the view (its silhouette), not a cell's kick
+  double frequency = 0.0;  // the kick's dominant frequency, Hz (0: not known)
 };
 
 struct BlobEvidence {

@@ -4,6 +4,8 @@
 // The C++ headers first: check's fail() macro would break them.
 #include "diverframe.h"
 
+#include <cmath>
+
 #include <gst/check/gstcheck.h>
 
 using namespace divertrack;
@@ -65,6 +67,9 @@ GST_START_TEST(test_sections_round_trip) {
   fail_unless(e.gait_analysed && e.blobs_analysed && e.time == 1.5 && e.width == 720);
   fail_unless_equals_int(e.gait_count, 2);
   fail_unless(!e.gait[0].crossing && e.gait[1].crossing, "the kind reaches the fusion");
+  fail_unless(
+      std::fabs(e.gait[0].frequency - 1.4) < 1e-6 && std::fabs(e.gait[1].frequency - 2.8) < 1e-6,
+      "the kick's frequency reaches the fusion");
   fail_unless(e.blob_count == 1 && e.blobs[0].area == 800.0);
 
   // A buffer without a meta reads as a frame with no section.

@@ -20,9 +20,10 @@ eval_out = meson.current_build_dir() / 'results'
 # (`lateral`) has been off it since fused found it too (docs/lateral.md). Measured at the
 # scenarios' introduction (issue 16): caustic-pool, fused 100% error on 8 outputs (seed 1) and
 # no output (seed 2), the gait candidates on the caustics (gait-only 61% / 72% error) and
-# blue finding no navy fin; reef-empty, fused false outputs 26.5% / 21.7%, and since fusion
-# measures how often its cues agree (src/fusion/cue_agreement.h) 1.5% / 3.1%: seed 1 meets
-# its target, seed 2 does not yet.
+# blue finding no navy fin; reef-empty, fused false outputs 26.5% / 21.7%, 1.5% / 3.1% once
+# fusion measured how often its cues agree (src/fusion/cue_agreement.h), and 0% / 0% since a
+# blob that passes through a kick cell within one period of its kick gets no support from it
+# (src/fusion/diver_tracker.cpp, PassesThrough): both seeds meet the target.
 # random-p90: fused gives no output at all on 21 of the 30 random dives with a diver (p90
 # undefined, ranked worst): colorblob finds no orange, black or white fins in the default open
 # water (12 m, turbidity 0.35), no yellow or blue ones at 24 m, and loses far divers
@@ -30,7 +31,6 @@ eval_out = meson.current_build_dir() / 'results'
 eval_known_misses = {
   'caustic-pool' : ['fused'],
   'caustic-pool-seed2' : ['fused'],
-  'reef-empty-seed2' : ['fused'],
   'random-p90' : ['fused'],
 }
 # Randomised dives (issue 16): eval_random_dives configurations drawn by random_dives.cpp from

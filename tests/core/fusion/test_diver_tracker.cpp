@@ -643,3 +643,34 @@ TEST(DiverTracker, ADartingFishOfTheFinColourIsNotAFin) {
   EXPECT_FALSE(run(10.0));  // 300 px/s: 7.5 lengths a second
   EXPECT_TRUE(run(1.0));    // 30 px/s: a diver crossing slowly
 }
+
+TEST(DiverTracker, AFishCruisingThroughTheKickCellsIsNotKicking) {
+  // A fish of the fin colour, 60 px long, cruises at 220 px/s (3.7 of its lengths a second,
+  // slower than a dart). Once it reaches the kick cells the strongest one follows it: it
+  // brightens each cell once as it passes, which reads as a 1 Hz kick. Within that period
+  // it travels through a cell's 120 px side and its own length, so no cell saw it
+  // oscillate. The same blob drifting at 40 px/s, or kicking at 2 Hz while it crosses at
+  // 160 px/s, stays in the cell for a period: fins.
+  DiverTrackerParams p;
+  auto run = [&](double pixels_per_second, double hz) {
+    Scene s;
+    s.fins = {true};
+    DiverTracker t;
+    bool output = false;
+    for (int i = 0; i < 120; ++i) {
+      const int x = 40 + int(pixels_per_second * i / kFps);
+      s.gait.clear();
+      if (i >= 30) {  // seen cruising for a second before the cells
+        GaitEvidence g = Gait(x, 300, 0.8);
+        g.frequency = hz;
+        s.gait = {g};
+      }
+      s.blobs = {Blob(x, 300, 60, 30)};
+      output = t.Update(s.At(i), p).valid() || output;
+    }
+    return output;
+  };
+  EXPECT_FALSE(run(220.0, 1.0));
+  EXPECT_TRUE(run(40.0, 1.0));
+  EXPECT_TRUE(run(160.0, 2.0));
+}
