@@ -177,8 +177,9 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   const bool fusing = p.mode == FusionMode::kFused && f.blobs_analysed;
 
   // Gait support of each blob: the best remembered gait region (grown by a quarter) that
-  // holds its centroid, weighted by the region's age and by how fin-like the blob's own
-  // changes are (a static sponge next to a swaying plant is not the diver).
+  // holds its centroid and that it does not pass through (PassesThrough), weighted by the
+  // region's age and by how fin-like the blob's own changes are (a static sponge next to a
+  // swaying plant is not the diver).
   support_.assign(blobs, 0.0);
   quality_.assign(blobs, 0.0);
   holds_colour_.assign(memory_.size(), 0);

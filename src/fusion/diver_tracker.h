@@ -3,7 +3,8 @@
 // the diver while the kicking pauses; a swimmer crossing the view starts a track alone where
 // colour sees nothing; a constant-velocity filter with gating keeps one stray candidate
 // from moving the track; where the cues rarely agree in the stream (CueAgreement), their
-// meeting is taken for a coincidence and starts no track.
+// meeting is taken for a coincidence and starts no track; a blob that passes through a kick
+// cell within one period of its kick (a cruising fish) is not what kicked there.
 #pragma once
 
 #include <vector>
