@@ -69,12 +69,13 @@ HsvBox PresetBox(ColorPreset preset) {
 
 double PresetMinTransmission(ColorPreset preset) {
   // Measured (docs/accuracy-notes.md). Black keeps its fins' colour through the veil: 0.5 is
-  // a fin at ~5 m in clear water. Orange drifts to ochre with distance (red is absorbed
-  // first) and the veil pulls it back: the footage's surge_flicker recall 47% -> 63% at 0.75
-  // with no error; at 0.65 and below beige sand passes for orange (8-16% error), at 0.8 the
-  // far fins are lost again (55%). Yellow, red and blue stay as seen: through the veil olive
-  // kelp, lime sponges and fish read yellow (false outputs on both renderers' empty reefs),
-  // pink coral reads red, and blue lies next to the water's own hue.
+  // a fin at ~5 m in clear water. Orange drifts to ochre with distance as the green-blue
+  // veil adds to it; taking the veil out pulls the hue back (the red the water absorbed
+  // stays lost, so the farthest fins stay ochre): the footage's surge_flicker recall
+  // 47% -> 63% at 0.75 with no error; at 0.65 and below beige sand passes for orange (8-16%
+  // error), at 0.8 the far fins are lost again (55%). Yellow, red and blue stay as seen:
+  // through the veil olive kelp, lime sponges and fish read yellow (false outputs on both
+  // renderers' empty reefs), pink coral reads red, and blue lies next to the water's hue.
   switch (preset) {
     case ColorPreset::kBlack:
       return 0.5;

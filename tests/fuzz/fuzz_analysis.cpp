@@ -235,6 +235,8 @@ void CheckCarried(const DiverFrame &read, const std::vector<GaitCandidate> *gait
       const GaitCandidate &c = (*gait)[i];
       FUZZ_CHECK(read.gait[i].kind == c.kind && read.gait[i].score == c.score);
       FUZZ_CHECK(evidence.gait[i].crossing == (c.kind == GaitKind::kCrossing));
+      FUZZ_CHECK(read.gait[i].frequency == c.frequency &&
+                 evidence.gait[i].frequency == c.frequency);
     }
   }
   FUZZ_CHECK(read.has_blobs == (blobs != nullptr) && evidence.blobs_analysed == read.has_blobs);

@@ -27,7 +27,8 @@ bool CoreChain::Gait(const divertrack::LumaSource &luma, double time) {
   findings_.gait.clear();
   if (findings_.gait_analysed)
     for (const divertrack::GaitCandidate &c : gait_.candidates())
-      findings_.gait.push_back({c.box, c.score, c.kind == divertrack::GaitKind::kCrossing});
+      findings_.gait.push_back(
+          {c.box, c.score, c.kind == divertrack::GaitKind::kCrossing, c.frequency});
   return findings_.gait_analysed;
 }
 

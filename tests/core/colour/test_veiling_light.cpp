@@ -74,8 +74,9 @@ TEST(VeilingLight, ABlackFinAtDistanceIsDarkenedWater) {
 }
 
 TEST(VeilingLight, AnOrangeFinDriftingToOchreIsPulledBackByItsPresetsFloor) {
-  // Green water (after white balance the footage's surge water reads like this): an orange
-  // fin (220, 80, 20) through 70% of it is (172, 107, 41), hue 15, past the orange box's 13.
+  // An orange fin (220, 80, 20) seen through green water, as the veil model has it: at a
+  // transmission of 0.7 it is (172, 107, 41), hue 15, past the orange box's 13. (The water's
+  // absorption of red, which no veil undoes, is not in this model.)
   const int green_water[3] = {60, 170, 90};
   const VeilingLight veil = Veil(green_water);
   const HsvBox orange = PresetBox(ColorPreset::kOrange);

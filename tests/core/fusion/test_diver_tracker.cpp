@@ -39,8 +39,9 @@ struct Scene {
   }
 };
 
+// A kick cell's candidate, kicking at 1.5 Hz.
 GaitEvidence Gait(int cx, int cy, double score) {
-  return {{cx - 90, cy - 60, 180, 120}, score};
+  return {{cx - 90, cy - 60, 180, 120}, score, false, 1.5};
 }
 BlobEvidence Blob(int cx, int cy, int w, int h) {
   return {{cx - w / 2, cy - h / 2, w, h}, double(cx), double(cy), 0.8 * w * h};
@@ -648,21 +649,24 @@ TEST(DiverTracker, AFishCruisingThroughTheKickCellsIsNotKicking) {
   // A fish of the fin colour, 60 px long, cruises at 220 px/s (3.7 of its lengths a second,
   // slower than a dart). Once it reaches the kick cells the strongest one follows it: it
   // brightens each cell once as it passes, which reads as a 1 Hz kick. Within that period
-  // it travels through a cell's 120 px side and its own length, so no cell saw it
-  // oscillate. The same blob drifting at 40 px/s, or kicking at 2 Hz while it crosses at
-  // 160 px/s, stays in the cell for a period: fins.
+  // it travels through a cell's 120 px side and its own length (180 px), so no cell saw it
+  // oscillate. Fins stay in the cell for a period: drifting at 40 px/s, crossing at
+  // 150 px/s (more than the side alone, less than side and length), or crossing at
+  // 220 px/s while they kick at 2 Hz.
   DiverTrackerParams p;
-  auto run = [&](double pixels_per_second, double hz) {
+  auto run = [&](double pixels_per_second, double hz, bool crossing = false, int frames = 150) {
     Scene s;
     s.fins = {true};
     DiverTracker t;
     bool output = false;
-    for (int i = 0; i < 120; ++i) {
-      const int x = 40 + int(pixels_per_second * i / kFps);
+    for (int i = 0; i < frames; ++i) {
+      const int x = 20 + int(pixels_per_second * i / kFps);
       s.gait.clear();
-      if (i >= 30) {  // seen cruising for a second before the cells
+      if (i >= 60) {  // seen cruising for two seconds before the cells: its speed has settled
         GaitEvidence g = Gait(x, 300, 0.8);
         g.frequency = hz;
+        if (crossing)  // a swimmer's silhouette around the same blob
+          g = {{x - 130, 270, 260, 60}, 0.8, true, hz};
         s.gait = {g};
       }
       s.blobs = {Blob(x, 300, 60, 30)};
@@ -672,5 +676,10 @@ TEST(DiverTracker, AFishCruisingThroughTheKickCellsIsNotKicking) {
   };
   EXPECT_FALSE(run(220.0, 1.0));
   EXPECT_TRUE(run(40.0, 1.0));
-  EXPECT_TRUE(run(160.0, 2.0));
+  EXPECT_TRUE(run(150.0, 1.0));
+  EXPECT_TRUE(run(220.0, 2.0));
+  EXPECT_TRUE(run(220.0, 0.0)) << "no frequency known: no judgement";
+  // Within 2/3 s of the silhouette, before a crossing could start a track alone (1 s): only
+  // the fins it holds start one.
+  EXPECT_TRUE(run(220.0, 1.0, true, 80)) << "a crossing silhouette travels with its swimmer";
 }
