@@ -142,8 +142,8 @@ void DiverTracker::Remember(const FrameEvidence &f, const DiverTrackerParams &p)
                 memory_.end());
 }
 
-void DiverTracker::MeasureAgreement(const FrameEvidence &f) {
-  if (!sees_colour_)
+void DiverTracker::MeasureAgreement(const FrameEvidence &f, bool sees_colour) {
+  if (!sees_colour)
     return;  // colour reported nothing: nothing to agree on
   // The strongest fresh kick cell, and the strongest that holds a blob. A swimmer's
   // silhouette holding a blob agrees too; one that holds none says nothing about the kicks.
@@ -183,12 +183,12 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   support_.assign(blobs, 0.0);
   quality_.assign(blobs, 0.0);
   holds_colour_.assign(memory_.size(), 0);
-  sees_colour_ = false;
+  bool sees_colour = false;
   if (f.blobs_analysed)
     dynamics_.Update(f.blobs, blobs, f.time, Diagonal(f), &liveliness_, &speed_);
   for (int b = 0; b < blobs; ++b) {
     quality_[b] = BlobQuality(f.blobs[b], frame_area, p.min_blob_area);
-    sees_colour_ = sees_colour_ || quality_[b] > 0.0;
+    sees_colour = sees_colour || quality_[b] > 0.0;
     if (!fusing || quality_[b] <= 0.0)
       continue;
     for (size_t k = 0; k < memory_.size(); ++k) {
@@ -203,7 +203,7 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
   }
 
   if (fusing && f.gait_analysed)
-    MeasureAgreement(f);
+    MeasureAgreement(f, sees_colour);
   // In a stream where the cues rarely agree, their meeting is a coincidence: it keeps a
   // track but starts none (the reject option, for the stream).
   const bool coincidental = fusing && agreement_.rate() < kMinCueAgreement;

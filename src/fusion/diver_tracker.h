@@ -58,8 +58,9 @@ class DiverTracker {
 
   void Remember(const FrameEvidence &f, const DiverTrackerParams &p);
   // Counts this frame into agreement_: whether gait evidence among the strongest holds a blob
-  // that counts (from holds_colour_, once BuildMeasurements has filled it).
-  void MeasureAgreement(const FrameEvidence &f);
+  // that counts (from holds_colour_, once BuildMeasurements has filled it). sees_colour: the
+  // frame has a blob that counts at all.
+  void MeasureAgreement(const FrameEvidence &f, bool sees_colour);
   void BuildMeasurements(const FrameEvidence &f, const DiverTrackerParams &p);
   // Whether a swimmer's silhouette (a remembered crossing) is seen, and none holds the
   // track's predicted centre: a coast there would steer off the swimmer.
@@ -82,7 +83,6 @@ class DiverTracker {
   std::vector<double> speed_;              // per blob: smoothed speed, pixels per second
   // Per memory_ entry, in fused mode: its region, grown by a quarter, holds a blob that counts.
   std::vector<char> holds_colour_;
-  bool sees_colour_ = false;  // this frame has a blob that counts
   BlobDynamics dynamics_;
   CueAgreement agreement_;  // how often the cues agree in this stream (fused mode)
   TrackFilter filter_;
