@@ -24,10 +24,11 @@ eval_out = meson.current_build_dir() / 'results'
 # fusion measured how often its cues agree (src/fusion/cue_agreement.h), and 0% / 0% since a
 # blob that passes through a kick cell within one period of its kick gets no support from it
 # (src/fusion/diver_tracker.cpp, PassesThrough): both seeds meet the target.
-# random-p90: fused gives no output at all on 21 of the 30 random dives with a diver (p90
-# undefined, ranked worst): colorblob finds no orange, black or white fins in the default open
-# water (12 m, turbidity 0.35), no yellow or blue ones at 24 m, and loses far divers
-# (docs/accuracy.md, "Randomised dives").
+# random-p90: fused gives no output at all on 19 of the 30 random dives with a diver (p90
+# undefined, ranked worst): colorblob finds no white fins on any of them, no yellow or blue
+# ones at 17-30 m or in murk, no orange or black ones at 17-26 m or 6-8 m away, and fused mode
+# takes no kick alone (docs/accuracy.md, "Randomised dives"; docs/accuracy-notes.md, "A kick
+# alone starts a fused track where colour is blind").
 eval_known_misses = {
   'caustic-pool' : ['fused'],
   'caustic-pool-seed2' : ['fused'],
