@@ -309,7 +309,8 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
       g_param_spec_double("coast-time", "Coast time",
                           "Seconds a track is predicted without evidence before it is lost (a "
                           "coast stops steering sooner: once the prediction is more likely off "
-                          "the diver than on, or a swimmer's silhouette is seen elsewhere)",
+                          "the diver than on, leaves the frame, or a swimmer's silhouette is "
+                          "seen elsewhere)",
                           0.0, 60.0, kDefaultCoastTime, flags));
   g_object_class_install_property(
       gobject_class, PROP_GATE,

@@ -87,6 +87,10 @@ bool PassesThrough(const GaitEvidence &g, const BlobEvidence &blob, double blob_
   return !g.crossing && g.frequency > 0.0 && blob_speed > g.frequency * through;
 }
 
+bool InFrame(double x, double y, const FrameEvidence &f) {
+  return x >= 0.0 && y >= 0.0 && x < f.width && y < f.height;
+}
+
 bool CutByEdge(const Box &b, const FrameEvidence &f) {
   return b.x <= 0 || b.y <= 0 || b.x + b.width >= f.width || b.y + b.height >= f.height;
 }
@@ -425,9 +429,10 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     // Coasting on from an ambiguous hit predicts a guess: still no output.
     out_.state = TrackState::kSearching;
   } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability ||
-             SwimmerSeenElsewhere()) {
+             SwimmerSeenElsewhere() || !InFrame(filter_.cx(), filter_.cy(), f)) {
     // Not an output any more (lost: the robot holds), but the prediction still gates for
-    // coast-time, so the diver seen again there resumes this track at once.
+    // coast-time, so the diver seen again there resumes this track at once. A prediction
+    // past the frame's edge says the diver has left the view: nothing in it to steer on.
     out_.state = TrackState::kLost;
     out_.confidence = 0.0;
   } else {

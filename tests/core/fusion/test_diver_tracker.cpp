@@ -217,6 +217,28 @@ TEST(DiverTracker, AFastCoastEndsSoonerThanASlowOne) {
   EXPECT_LT(slow.frames, int(DiverTrackerParams().coast_time * kFps));
 }
 
+TEST(DiverTracker, ACoastThatLeavesTheFrameIsNoOutput) {
+  // A diver swims right at 60 px/s and his fins are last seen 14 px from the right edge (he
+  // is leaving the view). The coast carries on until its prediction crosses the edge, well
+  // before it would drift off his box; past the edge the diver is out of view, and nothing
+  // there is steered on.
+  DiverTracker t;
+  const DiverTrackerParams p;
+  constexpr int kLastSeen = 303;  // at x = 706
+  int coasting_inside = 0, outputs_outside = 0;
+  for (int i = 0; i < kLastSeen + 60; ++i) {
+    t.Update((i <= kLastSeen ? KickingAt(100 + 2 * i) : Scene()).At(i), p);
+    const TrackOutput &o = t.output();
+    if (i > kLastSeen && o.state == TrackState::kCoasting && o.cx < kW)
+      coasting_inside++;
+    if (i > kLastSeen && o.valid() && o.cx >= kW)
+      outputs_outside++;
+  }
+  EXPECT_GT(coasting_inside, 2);
+  EXPECT_EQ(outputs_outside, 0);
+  EXPECT_FALSE(t.output().valid());
+}
+
 TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
   // The kick stops for a second: the coast stops being an output well before that (the
   // robot holds), but the diver seen again where he was resumes the same track at once.
