@@ -449,10 +449,11 @@ void DiverTracker::Publish(const FrameEvidence &f) {
     out_.vx = out_.vy = 0.0;
     return;
   }
-  out_.cx = filter_.cx();
-  out_.cy = filter_.cy();
-  out_.vx = filter_.vx();
-  out_.vy = filter_.vy();
+  const bool coasting = out_.state == TrackState::kCoasting;
+  out_.cx = coasting ? filter_.BodyCx() : filter_.cx();
+  out_.cy = coasting ? filter_.BodyCy() : filter_.cy();
+  out_.vx = coasting ? filter_.body_vx() : filter_.vx();
+  out_.vy = coasting ? filter_.body_vy() : filter_.vy();
   const int w = std::max(1, int(std::lround(filter_.width())));
   const int h = std::max(1, int(std::lround(filter_.height())));
   Box b{int(std::lround(out_.cx - 0.5 * w)), int(std::lround(out_.cy - 0.5 * h)), w, h};

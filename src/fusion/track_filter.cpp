@@ -15,6 +15,8 @@ void TrackFilter::Init(double cx, double cy, double w, double h, double frame_di
   x_[1] = y_[1] = 0.0;
   measured_x_ = cx;
   measured_y_ = cy;
+  body_vx_ = body_vy_ = 0.0;
+  since_measurement_ = 0.0;
   w_ = w;
   h_ = h;
   const double r = MeasurementVariance(w, h);
@@ -63,6 +65,7 @@ void TrackFilter::Predict(double dt) {
     return;
   PredictAxis(x_, cx_cov_, dt);
   PredictAxis(y_, cy_cov_, dt);
+  since_measurement_ += dt;
 }
 
 double TrackFilter::Distance2(double cx, double cy, double w, double h) const {
@@ -78,6 +81,12 @@ void TrackFilter::Update(double cx, double cy, double w, double h, double dt) {
   UpdateAxis(y_, cy_cov_, cy, r);
   measured_x_ = x_[0];
   measured_y_ = y_[0];
+  since_measurement_ = 0.0;
+  const double body_alpha = params_.body_velocity_time > 0.0
+                                ? 1.0 - std::exp(-std::max(dt, 1e-3) / params_.body_velocity_time)
+                                : 1.0;
+  body_vx_ += body_alpha * (x_[1] - body_vx_);
+  body_vy_ += body_alpha * (y_[1] - body_vy_);
   const double alpha = params_.size_smoothing > 0.0
                            ? 1.0 - std::exp(-std::max(dt, 1e-3) / params_.size_smoothing)
                            : 1.0;

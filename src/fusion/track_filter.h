@@ -11,6 +11,9 @@ struct TrackFilterParams {
   // prediction), however long the track coasts: a coasting track must not sweep the frame
   // and latch onto a distractor.
   double max_gate_sigma = 0.05;
+  // The body's velocity is the filter's averaged with this time constant, seconds: about a
+  // kick period, over which a fin's swing about the body averages out.
+  double body_velocity_time = 0.7;
 };
 
 // State x = [cx, cy, vx, vy] in pixels and pixels per second; each axis is filtered on its
@@ -25,6 +28,15 @@ class TrackFilter {
   double Distance2(double cx, double cy, double w, double h) const;
   // Folds in a measured centre and box (call after Predict for this frame).
   void Update(double cx, double cy, double w, double h, double dt);
+  // Where the diver most likely is after frames without a measurement: the last measured
+  // centre moved on at the body's velocity. The fins are what is measured, and their
+  // centroid swings with the kick (a flutter kick sweeps them up and down), so the filter's
+  // own prediction carries on the swing as often as the swim. The filter keeps predicting
+  // with its velocity, for the gate: the diver seen again is looked for up to there.
+  double BodyCx() const { return measured_x_ + body_vx_ * since_measurement_; }
+  double BodyCy() const { return measured_y_ + body_vy_ * since_measurement_; }
+  double body_vx() const { return body_vx_; }
+  double body_vy() const { return body_vy_; }
   // Probability that the diver's centre lies inside the box around the estimate. The spread
   // per axis is the covariance plus the distance predicted since the last measurement: once
   // evidence stops, the velocity is in doubt by its own size (a diver who stops kicking has
@@ -46,6 +58,8 @@ class TrackFilter {
   TrackFilterParams params_;
   double x_[2] = {0, 0}, y_[2] = {0, 0};                  // position, velocity per axis
   double measured_x_ = 0, measured_y_ = 0;                // position after the last measurement
+  double body_vx_ = 0, body_vy_ = 0;                      // velocity averaged over a kick period
+  double since_measurement_ = 0;                          // seconds predicted since then
   double cx_cov_[3] = {0, 0, 0}, cy_cov_[3] = {0, 0, 0};  // var(p), cov(p, v), var(v)
   double w_ = 0, h_ = 0;
   double accel_ = 400.0;

@@ -217,6 +217,42 @@ TEST(DiverTracker, AFastCoastEndsSoonerThanASlowOne) {
   EXPECT_LT(slow.frames, int(DiverTrackerParams().coast_time * kFps));
 }
 
+TEST(DiverTracker, ACoastFollowsTheBodyNotTheFinsSwing) {
+  // One fin is seen: it swims right at 30 px/s and sweeps up and down by 20 px at 1.5 Hz (a
+  // flutter kick), so its centroid's vertical velocity peaks at 190 px/s. The evidence stops
+  // as the fin sweeps down at full speed. The coast goes on as the body does: right at about
+  // 30 px/s, and level with the sweep's middle, not down at the sweep's speed.
+  DiverTracker t;
+  const DiverTrackerParams p;
+  constexpr int kLastSeen = 120;  // t = 4 s: the sweep is at its middle, moving down
+  double max_dy = 0.0, max_vy = 0.0, x_end = 0.0;
+  int coasting = 0;
+  for (int i = 0; i <= kLastSeen + 12; ++i) {
+    const double time = i / kFps;
+    const int x = int(std::lround(100 + 30.0 * time));
+    const int y = int(std::lround(300 + 20.0 * std::sin(2 * M_PI * 1.5 * time)));
+    Scene s;
+    if (i <= kLastSeen) {
+      s.gait = {Gait(x, y - 10, 0.7)};
+      s.blobs = {Blob(x, y, 40, 26)};
+      s.fins = {true};
+    }
+    const TrackOutput &o = t.Update(s.At(i), p);
+    if (i > kLastSeen && o.state == TrackState::kCoasting) {
+      coasting++;
+      max_dy = std::max(max_dy, std::abs(o.cy - 300.0));
+      max_vy = std::max(max_vy, std::abs(o.vy));
+      x_end = o.cx;
+    }
+  }
+  ASSERT_GE(coasting, 6);
+  EXPECT_LT(max_dy, 10.0);
+  EXPECT_LT(max_vy, 40.0) << "the velocity reported is the body's too";
+  const double swum = x_end - (100 + 30.0 * kLastSeen / kFps);
+  EXPECT_GT(swum, 0.0);
+  EXPECT_LT(swum, 30.0 * coasting / kFps + 10.0);
+}
+
 TEST(DiverTracker, ACoastThatLeavesTheFrameIsNoOutput) {
   // A diver swims right at 60 px/s and his fins are last seen 14 px from the right edge (he
   // is leaving the view). The coast carries on until its prediction crosses the edge, well
