@@ -429,10 +429,12 @@ const TrackOutput &DiverTracker::Update(const FrameEvidence &f, const DiverTrack
     // Coasting on from an ambiguous hit predicts a guess: still no output.
     out_.state = TrackState::kSearching;
   } else if (filter_.CentreInBoxProbability() < kMinCoastInBoxProbability ||
-             SwimmerSeenElsewhere() || !InFrame(filter_.cx(), filter_.cy(), f)) {
+             SwimmerSeenElsewhere() || !InFrame(filter_.cx(), filter_.cy(), f) ||
+             !InFrame(filter_.BodyCx(), filter_.BodyCy(), f)) {
     // Not an output any more (lost: the robot holds), but the prediction still gates for
     // coast-time, so the diver seen again there resumes this track at once. A prediction
-    // past the frame's edge says the diver has left the view: nothing in it to steer on.
+    // past the frame's edge (the filter's, or the body's that a coast reports) says the
+    // diver has left the view: nothing in it to steer on.
     out_.state = TrackState::kLost;
     out_.confidence = 0.0;
   } else {

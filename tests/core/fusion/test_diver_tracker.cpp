@@ -275,6 +275,25 @@ TEST(DiverTracker, ACoastThatLeavesTheFrameIsNoOutput) {
   EXPECT_FALSE(t.output().valid());
 }
 
+TEST(DiverTracker, ACoastReportedPastTheFramesEdgeIsNoOutput) {
+  // A diver swims right at 200 px/s, stops 30 px from the edge for a third of a second, and
+  // his fins vanish. The filter's prediction holds there, but a coast reports the body's
+  // velocity, which still remembers the swim and carries the reported centre past the edge:
+  // that is no output either.
+  DiverTracker t;
+  const DiverTrackerParams p;
+  int coasting = 0, outputs_outside = 0;
+  for (int i = 0; i < 140; ++i) {
+    const int x = std::min(690, 100 + int(std::lround(200.0 * i / kFps)));
+    t.Update((i < 99 ? KickingAt(x) : Scene()).At(i), p);
+    const TrackOutput &o = t.output();
+    coasting += i >= 99 && o.state == TrackState::kCoasting;
+    outputs_outside += o.valid() && o.cx >= kW;
+  }
+  EXPECT_GT(coasting, 0);
+  EXPECT_EQ(outputs_outside, 0);
+}
+
 TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
   // The kick stops for a second: the coast stops being an output well before that (the
   // robot holds), but the diver seen again where he was resumes the same track at once.
