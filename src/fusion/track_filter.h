@@ -11,8 +11,9 @@ struct TrackFilterParams {
   // prediction), however long the track coasts: a coasting track must not sweep the frame
   // and latch onto a distractor.
   double max_gate_sigma = 0.05;
-  // The body's velocity is the filter's averaged with this time constant, seconds: about a
-  // kick period, over which a fin's swing about the body averages out.
+  // The body's velocity is the filter's averaged with this time constant, seconds, over the
+  // frames it is updated on (from rest when a track starts): about a kick period, over which
+  // a fin's swing about the body averages out.
   double body_velocity_time = 0.7;
 };
 
@@ -28,11 +29,12 @@ class TrackFilter {
   double Distance2(double cx, double cy, double w, double h) const;
   // Folds in a measured centre and box (call after Predict for this frame).
   void Update(double cx, double cy, double w, double h, double dt);
-  // Where the diver most likely is after frames without a measurement: the last measured
-  // centre moved on at the body's velocity. The fins are what is measured, and their
-  // centroid swings with the kick (a flutter kick sweeps them up and down), so the filter's
-  // own prediction carries on the swing as often as the swim. The filter keeps predicting
-  // with its velocity, for the gate: the diver seen again is looked for up to there.
+  // Where the diver most likely is after frames without a measurement: the filter's centre
+  // at the last measurement moved on at the body's velocity. The fins are what is measured,
+  // and their centroid swings with the kick (a flutter kick sweeps them up and down), so the
+  // filter's own prediction carries on the swing as often as the swim. The filter keeps
+  // predicting with its velocity, for the gate: the diver seen again is looked for up to
+  // there.
   double BodyCx() const { return measured_x_ + body_vx_ * since_measurement_; }
   double BodyCy() const { return measured_y_ + body_vy_ * since_measurement_; }
   double body_vx() const { return body_vx_; }

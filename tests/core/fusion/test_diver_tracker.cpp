@@ -254,24 +254,29 @@ TEST(DiverTracker, ACoastFollowsTheBodyNotTheFinsSwing) {
 }
 
 TEST(DiverTracker, ACoastThatLeavesTheFrameIsNoOutput) {
-  // A diver swims right at 60 px/s and his fins are last seen 14 px from the right edge (he
-  // is leaving the view). The coast carries on until its prediction crosses the edge, well
-  // before it would drift off his box; past the edge the diver is out of view, and nothing
-  // there is steered on.
+  // A diver cruising right at 30 px/s sprints at 200 px/s for the last 0.4 s, and his fins
+  // vanish 20 px from the edge (he is leaving the view). The body's velocity still lags the
+  // sprint, so the centre a coast reports is inside the frame when the filter's prediction,
+  // at the sprint's speed, crosses the edge (0.1 s after the last sighting). From then on the
+  // diver may be out of view, and nothing there is steered on.
   DiverTracker t;
   const DiverTrackerParams p;
-  constexpr int kLastSeen = 303;  // at x = 706
-  int coasting_inside = 0, outputs_outside = 0;
+  constexpr int kLastSeen = 300, kSprint = 12;
+  const auto x_at = [&](int i) {
+    const double sprint_start = 700.0 - 200.0 * kSprint / kFps;
+    return i >= kLastSeen - kSprint ? 700.0 - 200.0 * (kLastSeen - i) / kFps
+                                    : sprint_start - 30.0 * (kLastSeen - kSprint - i) / kFps;
+  };
+  int coasting = 0, coasting_after_crossing = 0;
   for (int i = 0; i < kLastSeen + 60; ++i) {
-    t.Update((i <= kLastSeen ? KickingAt(100 + 2 * i) : Scene()).At(i), p);
-    const TrackOutput &o = t.output();
-    if (i > kLastSeen && o.state == TrackState::kCoasting && o.cx < kW)
-      coasting_inside++;
-    if (i > kLastSeen && o.valid() && o.cx >= kW)
-      outputs_outside++;
+    t.Update((i <= kLastSeen ? KickingAt(int(std::lround(x_at(i)))) : Scene()).At(i), p);
+    if (i > kLastSeen && t.output().state == TrackState::kCoasting) {
+      coasting++;
+      coasting_after_crossing += i >= kLastSeen + 3;  // 700 + 200 px/s * 0.1 s = 720
+    }
   }
-  EXPECT_GT(coasting_inside, 2);
-  EXPECT_EQ(outputs_outside, 0);
+  EXPECT_GT(coasting, 0);
+  EXPECT_EQ(coasting_after_crossing, 0);
   EXPECT_FALSE(t.output().valid());
 }
 
@@ -283,15 +288,20 @@ TEST(DiverTracker, ACoastReportedPastTheFramesEdgeIsNoOutput) {
   DiverTracker t;
   const DiverTrackerParams p;
   int coasting = 0, outputs_outside = 0;
+  double last_coast_cx = 0.0;
   for (int i = 0; i < 140; ++i) {
     const int x = std::min(690, 100 + int(std::lround(200.0 * i / kFps)));
     t.Update((i < 99 ? KickingAt(x) : Scene()).At(i), p);
     const TrackOutput &o = t.output();
-    coasting += i >= 99 && o.state == TrackState::kCoasting;
+    if (i >= 99 && o.state == TrackState::kCoasting) {
+      coasting++;
+      last_coast_cx = o.cx;
+    }
     outputs_outside += o.valid() && o.cx >= kW;
   }
   EXPECT_GT(coasting, 0);
   EXPECT_EQ(outputs_outside, 0);
+  EXPECT_GT(last_coast_cx, kW - 15.0) << "the coast ends at the edge, not before it";
 }
 
 TEST(DiverTracker, AStillDiverSeenAgainWithinCoastTimeResumesTheTrack) {
