@@ -20,15 +20,9 @@
 #include <gst/gst.h>
 #include <gst/video/video.h>
 
-G_BEGIN_DECLS
+#include "gstdivertrack-prelude.h"
 
-#ifndef GST_DIVERTRACK_API
-#if defined(BUILDING_GST_DIVERTRACK) && defined(__GNUC__)
-#define GST_DIVERTRACK_API __attribute__((visibility("default"))) extern
-#else
-#define GST_DIVERTRACK_API extern
-#endif
-#endif
+G_BEGIN_DECLS
 
 /**
  * GST_DIVER_META_API_TYPE:

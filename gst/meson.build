@@ -1,8 +1,9 @@
-# gstdivertrack-1.0: the public C API for GstDiverMeta.
-gstdivertrack_headers = files('gstdivermeta.h')
+# gstdivertrack-1.0: the public C API for GstDiverMeta and the diver-control event.
+gstdivertrack_headers = files('gstdivermeta.h', 'gstdivercontrol.h',
+  'gstdivertrack-prelude.h')
 
 gstdivertrack_lib = library('gstdivertrack-' + api_version,
-  'gstdivermeta.c',
+  'gstdivermeta.c', 'gstdivercontrol.c',
   c_args : ['-DBUILDING_GST_DIVERTRACK'],
   include_directories : config_inc,
   gnu_symbol_visibility : 'hidden',
@@ -21,14 +22,14 @@ gir_dep = dependency('gobject-introspection-1.0', required : get_option('introsp
 if gir_dep.found()
   gnome = import('gnome')
   gstdivertrack_gir = gnome.generate_gir(gstdivertrack_lib,
-    sources : ['gstdivermeta.c', gstdivertrack_headers],
+    sources : ['gstdivermeta.c', 'gstdivercontrol.c', gstdivertrack_headers],
     namespace : 'GstDivertrack',
     nsversion : api_version,
     identifier_prefix : 'Gst',
     symbol_prefix : 'gst',
     export_packages : 'gstreamer-divertrack-' + api_version,
     includes : ['Gst-1.0', 'GstVideo-1.0'],
-    header : 'gstdivermeta.h',
+    header : ['gstdivermeta.h', 'gstdivercontrol.h'],
     dependencies : [gst_dep, gst_video_dep],
     # As upstream's libraries do: the scanner's dumper calls our get_type functions, and the
     # meta API type needs an initialised GStreamer (with an empty registry, no plugin scan).

@@ -1,8 +1,9 @@
 // divercontrolsink: reads the diver track from each buffer's GstDiverMeta, runs a PID per axis
 // on its image-space errors and sends the commands: a JSON line per buffer to `location`, UDP
-// datagrams (the JSON record, or MAVLink v2 MANUAL_CONTROL for ArduSub) and a `diver-control`
-// element message. A timer thread (not the streaming thread) sends neutral commands when no
-// buffer has arrived for `timeout` ms, and the MAVLink HEARTBEAT once a second. The policy
+// datagrams (the JSON record, or MAVLink v2 MANUAL_CONTROL for ArduSub), a `diver-control`
+// element message and a `diver-control` upstream event (gstdivercontrol.h), which a source that
+// simulates the vehicle applies. A timer thread (not the streaming thread) sends neutral commands
+// when no buffer has arrived for `timeout` ms, and the MAVLink HEARTBEAT once a second. The policy
 // (stall timeout, lost latch, reopen backoff) is in src/control/failsafe.h and
 // reopen_backoff.h; this file holds the threads, the I/O and the GStreamer glue.
 //
@@ -37,6 +38,7 @@
 #include "control/udp_sender.h"
 #include "diverframe.h"
 #include "elementmessage.h"
+#include "gstdivercontrol.h"
 #include "gstdivermeta.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_control_sink_debug);
@@ -55,6 +57,7 @@ constexpr guint kDefaultComponentId = 190;
 constexpr guint kDefaultTargetSystem = 1;  // ArduSub's SYSID_THISMAV default
 constexpr guint kDefaultTimeout = 500;     // ms
 constexpr gboolean kDefaultPostMessages = TRUE;
+constexpr gboolean kDefaultUpstreamEvents = TRUE;
 
 using divertrack::MonotonicNs;
 constexpr MonotonicNs kHeartbeatIntervalNs = divertrack::kNsPerSecond;
@@ -74,6 +77,7 @@ struct Settings {
   guint target_system = kDefaultTargetSystem;
   guint timeout_ms = kDefaultTimeout;
   gboolean post_messages = kDefaultPostMessages;
+  gboolean upstream_events = kDefaultUpstreamEvents;
 };
 
 // What the caps and the stream create; touched by the streaming thread only.
@@ -156,6 +160,7 @@ enum {
   PROP_TARGET_SIZE,
   PROP_TIMEOUT,
   PROP_POST_MESSAGES,
+  PROP_UPSTREAM_EVENTS,
 };
 
 GType gst_diver_control_protocol_get_type(void) {
@@ -255,6 +260,9 @@ static void gst_diver_control_sink_set_property(GObject *object, guint prop_id, 
     case PROP_POST_MESSAGES:
       s.post_messages = g_value_get_boolean(value);
       break;
+    case PROP_UPSTREAM_EVENTS:
+      s.upstream_events = g_value_get_boolean(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -299,6 +307,9 @@ static void gst_diver_control_sink_get_property(GObject *object, guint prop_id, 
       break;
     case PROP_POST_MESSAGES:
       g_value_set_boolean(value, s.post_messages);
+      break;
+    case PROP_UPSTREAM_EVENTS:
+      g_value_set_boolean(value, s.upstream_events);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -419,6 +430,15 @@ static void post_failsafe(GstDiverControlSink *self, GstBuffer *buf, uint64_t fr
   gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), st));
 }
 
+// The command upstream, to a source that simulates the vehicle (elements in between forward
+// custom upstream events; a source that does not know it ignores it). Never under a lock of
+// ours: upstream elements handle it in this thread.
+static void send_upstream(GstDiverControlSink *self, const divertrack::RecordCommand &cmd,
+                          GstClockTime pts) {
+  gst_pad_push_event(GST_BASE_SINK_PAD(self),
+                     gst_diver_control_event_new(cmd.yaw, cmd.pitch, cmd.surge, cmd.valid, pts));
+}
+
 static void report_write_failure(GstDiverControlSink *self, int err) {
   // Copied under the lock: set_property may replace the string from another thread.
   GST_OBJECT_LOCK(self);
@@ -514,6 +534,8 @@ static void timer_loop(GstDiverControlSink *self) {
         post_failsafe(self, nullptr, frame, "timeout", true);
         if (s.post_messages)
           post_control(self, nullptr, frame, divertrack::RecordCommand(), nullptr, "timeout");
+        if (s.upstream_events)
+          send_upstream(self, divertrack::RecordCommand(), GST_CLOCK_TIME_NONE);
       }
       lk.lock();
       continue;
@@ -737,6 +759,8 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
   }
   if (s.post_messages)
     post_control(self, buf, r.frame, r.command, r.state(), r.failsafe);
+  if (s.upstream_events)
+    send_upstream(self, r.command, pts);
   return GST_FLOW_OK;
 }
 
@@ -849,6 +873,14 @@ static void gst_diver_control_sink_class_init(GstDiverControlSinkClass *klass) {
       g_param_spec_boolean("post-messages", "Post messages",
                            "Post a 'diver-control' element message per command",
                            kDefaultPostMessages, playing));
+  g_object_class_install_property(
+      gobject_class, PROP_UPSTREAM_EVENTS,
+      g_param_spec_boolean(
+          "upstream-events", "Upstream events",
+          "Send each command upstream as a custom 'diver-control' event (yaw, pitch, surge, "
+          "valid, pts) for a source that simulates the vehicle (divertestsrc); other sources "
+          "ignore it",
+          kDefaultUpstreamEvents, playing));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver control sink", "Sink/Analyzer",

@@ -14,6 +14,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "gstdivercontrol.h"
 #include "gstdivermeta.h"
 
 namespace {
@@ -146,6 +147,28 @@ void RemoveTemp(const std::string &path) {
 
 bool Contains(const std::string &s, const char *needle) {
   return s.find(needle) != s.npos;
+}
+
+// The next diver-control event the sink sent upstream (skipping any other upstream event),
+// parsed; false when there is none within the harness's queue.
+struct UpstreamCommand {
+  double yaw = 0, pitch = 0, surge = 0;
+  gboolean valid = FALSE;
+  GstClockTime pts = 0;
+};
+
+bool PullUpstreamCommand(GstHarness *h, UpstreamCommand *c, bool wait = false) {
+  for (;;) {
+    GstEvent *e =
+        wait ? gst_harness_pull_upstream_event(h) : gst_harness_try_pull_upstream_event(h);
+    if (!e)
+      return false;
+    const bool ok =
+        gst_diver_control_event_parse(e, &c->yaw, &c->pitch, &c->surge, &c->valid, &c->pts);
+    gst_event_unref(e);
+    if (ok)
+      return true;
+  }
 }
 
 }  // namespace
@@ -315,6 +338,12 @@ GST_START_TEST(test_failsafe_when_the_source_stalls) {
   gst_structure_get_boolean(gst_message_get_structure(m), "valid", &valid);
   fail_unless(!valid);
   gst_message_unref(m);
+  // Upstream too: the five frames' commands, then the failsafe's, neutral and without a pts.
+  UpstreamCommand c;
+  for (int i = 0; i < 5; ++i)
+    fail_unless(PullUpstreamCommand(h, &c) && c.valid && c.pts == i * kFrame);
+  fail_unless(PullUpstreamCommand(h, &c, true));
+  fail_unless(!c.valid && c.yaw == 0 && c.surge == 0 && c.pts == GST_CLOCK_TIME_NONE);
 
   // Neutral commands on the network (repeated while stalled) and once in the file.
   std::string d;
@@ -525,6 +554,119 @@ GST_START_TEST(test_dead_pipe_reader_is_a_warning_and_udp_goes_on) {
 }
 GST_END_TEST;
 
+// Each command goes upstream as the DESIGN.md event, the same command the record carries,
+// with its buffer's pts; with upstream-events off, none does.
+GST_START_TEST(test_commands_go_upstream) {
+  const std::string path = TempPath("upstream.jsonl");
+  GstElement *e = Sink();
+  g_object_set(e, "location", path.c_str(), NULL);
+  GstHarness *h = Harness(e);
+  for (int i = 0; i < 6; ++i) {
+    GstBuffer *buf = Buffer(i);
+    if (i >= 2)
+      AddTrack(buf, GST_DIVER_TRACK_STATE_TRACKING, 600, 120);
+    fail_unless_equals_int(gst_harness_push(h, buf), GST_FLOW_OK);
+  }
+  for (int i = 0; i < 6; ++i) {
+    UpstreamCommand c;
+    fail_unless(PullUpstreamCommand(h, &c), "no diver-control event for buffer %d", i);
+    fail_unless_equals_uint64(c.pts, i * kFrame);
+    fail_unless_equals_int(c.valid, i >= 2);
+    if (i < 2) {
+      fail_unless(c.yaw == 0 && c.pitch == 0 && c.surge == 0, "no diver: neutral");
+    } else {
+      // The diver is right of and above the centre: turn right, go up.
+      fail_unless(c.yaw > 0 && c.pitch > 0, "yaw %f pitch %f", c.yaw, c.pitch);
+      const std::vector<std::string> lines = ReadLines(path);
+      char yaw[64];
+      snprintf(yaw, sizeof yaw, "\"yaw\": %.4g", c.yaw);
+      fail_unless(Contains(lines[i], yaw), "record %d %s lacks %s", i, lines[i].c_str(), yaw);
+    }
+  }
+  UpstreamCommand extra;
+  fail_if(PullUpstreamCommand(h, &extra), "one event per buffer");
+
+  g_object_set(e, "upstream-events", FALSE, NULL);
+  GstBuffer *buf = Buffer(6);
+  AddTrack(buf, GST_DIVER_TRACK_STATE_TRACKING);
+  fail_unless_equals_int(gst_harness_push(h, buf), GST_FLOW_OK);
+  fail_if(PullUpstreamCommand(h, &extra), "upstream-events=false still sends");
+  gst_harness_teardown(h);
+  RemoveTemp(path);
+}
+GST_END_TEST;
+
+// The parser takes only well-formed diver-control events.
+GST_START_TEST(test_control_event_parse_rejects_other_events) {
+  double yaw = 7;
+  GstEvent *e = gst_diver_control_event_new(0.25, -0.5, 1.0, TRUE, 3 * GST_SECOND);
+  gboolean valid = FALSE;
+  GstClockTime pts = 0;
+  fail_unless(gst_diver_control_event_parse(e, &yaw, NULL, NULL, &valid, &pts));
+  fail_unless(yaw == 0.25 && valid && pts == 3 * GST_SECOND);
+  gst_event_unref(e);
+
+  yaw = 7;
+  e = gst_event_new_custom(GST_EVENT_CUSTOM_UPSTREAM,
+                           gst_structure_new("diver-control", "yaw", G_TYPE_DOUBLE, 0.1, NULL));
+  fail_if(gst_diver_control_event_parse(e, &yaw, NULL, NULL, NULL, NULL), "fields missing");
+  fail_unless(yaw == 7, "nothing written on failure");
+  gst_event_unref(e);
+  e = gst_diver_control_event_new(NAN, 0, 0, TRUE, 0);
+  fail_if(gst_diver_control_event_parse(e, NULL, NULL, NULL, NULL, NULL), "NaN command");
+  gst_event_unref(e);
+  e = gst_event_new_custom(
+      GST_EVENT_CUSTOM_DOWNSTREAM,
+      gst_structure_copy(gst_event_get_structure(gst_diver_control_event_new(0, 0, 0, TRUE, 0))));
+  fail_if(gst_diver_control_event_parse(e, NULL, NULL, NULL, NULL, NULL), "not upstream");
+  gst_event_unref(e);
+}
+GST_END_TEST;
+
+// Through the elements a user puts between the camera and the sink (tee, queue, videoconvert,
+// videoscale and the analysers), every command reaches the source: one event per frame,
+// in frame order, with that frame's pts.
+GstPadProbeReturn CountControlEvents(GstPad *, GstPadProbeInfo *info, gpointer user_data) {
+  auto *seen = static_cast<std::vector<GstClockTime> *>(user_data);
+  GstClockTime pts;
+  if (gst_diver_control_event_parse(GST_PAD_PROBE_INFO_EVENT(info), NULL, NULL, NULL, NULL, &pts))
+    seen->push_back(pts);
+  return GST_PAD_PROBE_OK;
+}
+
+GST_START_TEST(test_commands_reach_the_source_through_the_pipeline) {
+  const int frames = 40;
+  gchar *desc = g_strdup_printf(
+      "divertestsrc name=src num-buffers=%d ! video/x-raw,width=320,height=240,framerate=30/1 "
+      "! tee name=t ! queue ! videoconvert ! videoscale ! video/x-raw,width=480,height=360 "
+      "! fouriergait ! colorblob ! diverfuse ! diveroverlay ! divercontrolsink "
+      "t. ! queue ! fakesink",
+      frames);
+  GError *err = NULL;
+  GstElement *pipeline = gst_parse_launch(desc, &err);
+  g_free(desc);
+  fail_unless(pipeline != NULL && err == NULL, "%s", err ? err->message : "");
+  GstElement *src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+  GstPad *pad = gst_element_get_static_pad(src, "src");
+  std::vector<GstClockTime> seen;
+  gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_EVENT_UPSTREAM, CountControlEvents, &seen, NULL);
+  gst_object_unref(pad);
+  gst_object_unref(src);
+  fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+  GstBus *bus = gst_element_get_bus(pipeline);
+  GstMessage *m = gst_bus_timed_pop_filtered(bus, 30 * GST_SECOND,
+                                             GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+  fail_unless(m != NULL && GST_MESSAGE_TYPE(m) == GST_MESSAGE_EOS);
+  gst_message_unref(m);
+  gst_object_unref(bus);
+  gst_element_set_state(pipeline, GST_STATE_NULL);
+  gst_object_unref(pipeline);
+  fail_unless_equals_int(int(seen.size()), frames);
+  for (int i = 0; i < frames; ++i)
+    fail_unless_equals_uint64(seen[i], gst_util_uint64_scale(i, GST_SECOND, 30));
+}
+GST_END_TEST;
+
 static Suite *divercontrolsink_suite(void) {
   Suite *s = suite_create("divercontrolsink");
   TCase *tc = tcase_create("general");
@@ -539,6 +681,9 @@ static Suite *divercontrolsink_suite(void) {
   tcase_add_test(tc, test_bad_location_is_a_clear_error);
   tcase_add_test(tc, test_unreachable_host_never_blocks);
   tcase_add_test(tc, test_dead_pipe_reader_is_a_warning_and_udp_goes_on);
+  tcase_add_test(tc, test_commands_go_upstream);
+  tcase_add_test(tc, test_control_event_parse_rejects_other_events);
+  tcase_add_test(tc, test_commands_reach_the_source_through_the_pipeline);
   return s;
 }
 

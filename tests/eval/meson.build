@@ -51,6 +51,13 @@ diver_eval = executable('diver_eval', 'diver_eval.cpp', 'random_dives.cpp',
 # A research probe for the side-on diver (docs/lateral.md): built, not run by the suite.
 kick_probe = executable('kick_probe', 'kick_probe.cpp', dependencies : [divertrack_core_dep])
 
+# A research probe for the randomised dives (docs/accuracy-notes.md, "What still fails"): the
+# diver's contrast against the sensor noise, and how often the kick cells hold the diver.
+# Built, not run by the suite.
+diver_contrast = executable('diver_contrast', 'diver_contrast.cpp', 'random_dives.cpp',
+  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep],
+  include_directories : test_common_inc)
+
 eval_env = gst_test_env_vars + {
   'GST_DEBUG' : '*:1,divertestsrc:2,fouriergait:2,colorblob:2,diverfuse:2'}
 

@@ -22,6 +22,8 @@ expected=(
   "$prefix/$libdir/libgstdivertrack-1.0.so.0"
   "$prefix/$libdir/libgstdivertrack-1.0.so"
   "$prefix/$includedir/gstreamer-1.0/gst/divertrack/gstdivermeta.h"
+  "$prefix/$includedir/gstreamer-1.0/gst/divertrack/gstdivercontrol.h"
+  "$prefix/$includedir/gstreamer-1.0/gst/divertrack/gstdivertrack-prelude.h"
   "$prefix/$libdir/pkgconfig/gstreamer-divertrack-1.0.pc"
 )
 [ -n "$gi_typelib_dir" ] && expected+=(

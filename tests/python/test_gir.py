@@ -52,6 +52,16 @@ class TypelibTest(unittest.TestCase):
     def test_buffer_without_meta_gives_none(self):
         self.assertIsNone(GstDivertrack.buffer_get_diver_meta(Gst.Buffer.new_allocate(None, 16)))
 
+    def test_control_event_round_trip(self):
+        event = GstDivertrack.diver_control_event_new(0.25, -0.5, 0.75, True, 40 * Gst.MSECOND)
+        self.assertEqual(event.type, Gst.EventType.CUSTOM_UPSTREAM)
+        self.assertEqual(event.get_structure().get_name(), "diver-control")
+        ok, yaw, pitch, surge, valid, pts = GstDivertrack.diver_control_event_parse(event)
+        self.assertTrue(ok)
+        self.assertEqual((yaw, pitch, surge, valid, pts), (0.25, -0.5, 0.75, True, 40 * Gst.MSECOND))
+        other = Gst.Event.new_custom(Gst.EventType.CUSTOM_UPSTREAM, Gst.Structure.new_empty("x"))
+        self.assertFalse(GstDivertrack.diver_control_event_parse(other)[0])
+
     def test_gait_grid_and_spectrum(self):
         meta = self.metas()[-1]
         self.assertTrue(meta.has_section(GstDivertrack.DiverMetaSections.GAIT))
