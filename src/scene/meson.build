@@ -9,6 +9,7 @@ divertrack_scene_sources = files(
   'scene_random.cpp',
   'seafloor.cpp',
   'surface_waves.cpp',
+  'vehicle_model.cpp',
   'water_effects.cpp',
   'water_optics.cpp',
 )

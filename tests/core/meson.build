@@ -7,7 +7,7 @@ core_tests = {
   'fusion' : ['cue_agreement', 'diver_tracker'],
   'control' : ['failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
     'track_record', 'udp_opener', 'udp_sender'],
-  'scene' : ['dive_scene'],
+  'scene' : ['dive_scene', 'vehicle_model'],
 }
 
 if gtest_dep.found()
