@@ -5,12 +5,15 @@
 //   diver_contrast --random-seed S --random-dives N [--random-dive I]...
 //   diver_contrast --scenario NAME [--seed K] [--frames F]
 //
-// Each dive runs three times through divertestsrc at its drawn size and rate, and GRAY8
-// frames are compared on 8 frames spread over the dive where the fins kick in view:
+// Each dive runs three times through divertestsrc at its drawn size and rate, and RGB frames
+// are compared on 8 frames spread over the dive where the fins kick in view:
 // - with the diver and without sensor noise, against the same without the diver: the mean
-//   |delta Y'| over the truth fins box is the diver's contrast, in grey levels;
-// - with the sensor noise (as the eval runs it) against without: its RMS over the fins box
-//   is the noise the contrast competes with.
+//   |delta Y'| (BT.601 luma) over the truth fins box is the diver's contrast, in grey levels;
+//   the pixels the diver changes there have the fins' mean colour as the camera sees it, and
+//   those it leaves alone in the box grown by half its size, the water's (or floor's) beside
+//   them (raw R'G'B', before any white balance);
+// - with the sensor noise (as the eval runs it) against without: the RMS of its luma over the
+//   fins box is the noise the contrast competes with.
 // The run with noise also goes through fouriergait at its defaults: of the frames where the
 // fins kick in view and the gait reports candidates, the share where the best candidate's
 // centre lies in the truth diver box, and where any of its candidates' does.
@@ -49,9 +52,9 @@ struct Dive {
 // What one run collects: the truth of every frame, the luma of the sampled frames, and the
 // gait's hits.
 struct Run {
-  std::vector<int> sampled;  // frame indexes, ascending
-  std::vector<std::vector<uint8_t>> luma;
-  std::vector<GstVideoRectangle> fins;  // per sampled frame
+  std::vector<int> sampled;               // frame indexes, ascending
+  std::vector<std::vector<uint8_t>> rgb;  // packed R'G'B'
+  std::vector<GstVideoRectangle> fins;    // per sampled frame
   int width = 0, height = 0;
   int64_t frame = 0;
   long analysed = 0, best_on_diver = 0, any_on_diver = 0;
@@ -97,12 +100,12 @@ GstPadProbeReturn OnBuffer(GstPad *pad, GstPadProbeInfo *info, gpointer user_dat
     run->height = GST_VIDEO_FRAME_HEIGHT(&frame);
     const int stride = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0);
     const auto *data = static_cast<const uint8_t *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0));
-    std::vector<uint8_t> &luma = run->luma[s];
-    luma.resize(static_cast<size_t>(run->width) * run->height);
+    const size_t row = static_cast<size_t>(run->width) * 3;
+    std::vector<uint8_t> &rgb = run->rgb[s];
+    rgb.resize(row * run->height);
     for (int y = 0; y < run->height; ++y)
       std::copy(data + static_cast<size_t>(y) * stride,
-                data + static_cast<size_t>(y) * stride + run->width,
-                luma.begin() + static_cast<size_t>(y) * run->width);
+                data + static_cast<size_t>(y) * stride + row, rgb.begin() + y * row);
     run->fins[s] = kicking ? t->fins : GstVideoRectangle{0, 0, 0, 0};
     gst_video_frame_unmap(&frame);
   }
@@ -112,7 +115,7 @@ GstPadProbeReturn OnBuffer(GstPad *pad, GstPadProbeInfo *info, gpointer user_dat
 bool Play(const Dive &dive, const std::string &extra, bool gait, Run *run) {
   const std::string desc = "divertestsrc " + dive.source_properties + extra +
                            " num-buffers=" + std::to_string(dive.frames) + " ! " + dive.caps +
-                           " ! videoconvert ! video/x-raw,format=GRAY8" +
+                           " ! videoconvert ! video/x-raw,format=RGB" +
                            (gait ? " ! fouriergait post-messages=false" : "") +
                            " ! fakesink name=sink sync=false";
   GError *err = nullptr;
@@ -148,26 +151,43 @@ void Measure(const Dive &dive) {
   Run clean, empty, noisy;
   for (Run *r : {&clean, &empty, &noisy}) {
     r->sampled = SampledFrames(dive.frames);
-    r->luma.resize(r->sampled.size());
+    r->rgb.resize(r->sampled.size());
     r->fins.resize(r->sampled.size());
   }
   if (!Play(dive, " noise=false", false, &clean) ||
       !Play(dive, " noise=false diver=false", false, &empty) || !Play(dive, "", true, &noisy))
     return;
-  double contrast = 0.0, noise = 0.0;
+  double contrast = 0.0, noise = 0.0, fin[3] = {0, 0, 0}, beside[3] = {0, 0, 0};
+  long fin_pixels = 0, beside_pixels = 0;
   int measured = 0;
+  auto luma = [](const uint8_t *p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; };
   for (size_t s = 0; s < clean.sampled.size(); ++s) {
     const GstVideoRectangle &f = clean.fins[s];
-    if (f.w <= 0 || clean.luma[s].empty() || empty.luma[s].empty() || noisy.luma[s].empty())
+    if (f.w <= 0 || clean.rgb[s].empty() || empty.rgb[s].empty() || noisy.rgb[s].empty())
       continue;
     double diff = 0.0, square = 0.0;
     long n = 0;
-    for (int y = std::max(0, f.y); y < std::min(clean.height, f.y + f.h); ++y)
-      for (int x = std::max(0, f.x); x < std::min(clean.width, f.x + f.w); ++x, ++n) {
-        const size_t i = static_cast<size_t>(y) * clean.width + x;
-        diff += std::abs(int(clean.luma[s][i]) - int(empty.luma[s][i]));
-        const int d = int(noisy.luma[s][i]) - int(clean.luma[s][i]);
-        square += d * d;
+    const GstVideoRectangle grown{f.x - f.w / 2, f.y - f.h / 2, 2 * f.w, 2 * f.h};
+    for (int y = std::max(0, grown.y); y < std::min(clean.height, grown.y + grown.h); ++y)
+      for (int x = std::max(0, grown.x); x < std::min(clean.width, grown.x + grown.w); ++x) {
+        const size_t i = (static_cast<size_t>(y) * clean.width + x) * 3;
+        const uint8_t *c = &clean.rgb[s][i], *e = &empty.rgb[s][i], *z = &noisy.rgb[s][i];
+        const int changed = std::abs(c[0] - e[0]) + std::abs(c[1] - e[1]) + std::abs(c[2] - e[2]);
+        if (Inside(f, x, y)) {
+          diff += std::fabs(luma(c) - luma(e));
+          const double d = luma(z) - luma(c);
+          square += d * d;
+          ++n;
+          if (changed > 6) {  // a pixel the diver shows through the water
+            for (int k = 0; k < 3; ++k)
+              fin[k] += c[k];
+            ++fin_pixels;
+          }
+        } else if (changed == 0) {
+          for (int k = 0; k < 3; ++k)
+            beside[k] += c[k];
+          ++beside_pixels;
+        }
       }
     if (n == 0)
       continue;
@@ -180,12 +200,17 @@ void Measure(const Dive &dive) {
     printf("%s: the fins never kick in view on the sampled frames\n", dive.name.c_str());
     return;
   }
+  auto mean = [](const double *sum, long n, int k) { return n > 0 ? sum[k] / n : 0.0; };
   printf(
-      "%s: diver contrast %.1f grey levels, sensor noise %.1f (%d frames); gait: best "
-      "candidate on the diver %.0f%%, any %.0f%% of %ld frames\n",
-      dive.name.c_str(), contrast / measured, noise / measured, measured,
+      "%s: diver contrast %.1f grey levels, sensor noise %.1f (%d frames); fins seen "
+      "(%.0f, %.0f, %.0f) beside (%.0f, %.0f, %.0f); gait: best candidate on the diver "
+      "%.0f%%, any %.0f%% of %ld frames\n",
+      dive.name.c_str(), contrast / measured, noise / measured, measured, mean(fin, fin_pixels, 0),
+      mean(fin, fin_pixels, 1), mean(fin, fin_pixels, 2), mean(beside, beside_pixels, 0),
+      mean(beside, beside_pixels, 1), mean(beside, beside_pixels, 2),
       pct(noisy.best_on_diver, noisy.analysed), pct(noisy.any_on_diver, noisy.analysed),
       noisy.analysed);
+  fflush(stdout);
 }
 
 void Usage() {
