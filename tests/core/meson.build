@@ -5,8 +5,8 @@ core_tests = {
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'fin_colour_model', 'hsv_box', 'hsv_calibration', 'veiling_light', 'water_model'],
   'fusion' : ['cue_agreement', 'diver_tracker'],
-  'control' : ['failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
-    'track_record', 'udp_opener', 'udp_sender'],
+  'control' : ['command_datagram', 'failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
+    'track_record', 'udp_opener', 'udp_receiver', 'udp_sender'],
   'scene' : ['dive_scene', 'vehicle_model'],
 }
 

@@ -8,6 +8,7 @@ fuzz_targets = {
   # name : [sources, iterations of the fixed-seed run, largest generated input]
   'analysis' : [files('fuzz_analysis.cpp', 'fuzz_frame.cpp'), '300', '8192'],
   'writers' : [files('fuzz_writers.cpp', 'json_value.cpp'), '20000', '2048'],
+  'commands' : [files('fuzz_commands.cpp', 'json_value.cpp'), '20000', '512'],
 }
 
 fuzzing = get_option('fuzzing')
