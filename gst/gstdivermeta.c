@@ -252,13 +252,17 @@ static void gst_diver_meta_copy_into(GstDiverMeta *dst, const GstDiverMeta *src,
   }
 
   if (src->sections & GST_DIVER_META_SECTION_TRACK) {
-    dst->track = src->track;
-    if (scale) {
-      scale_rect(&dst->track.box, sx, sy);
-      dst->track.cx *= sx;
-      dst->track.cy *= sy;
-      dst->track.vx *= sx;
-      dst->track.vy *= sy;
+    dst->n_tracks = src->n_tracks;
+    for (i = 0; i < src->n_tracks; i++) {
+      GstDiverTrack *t = &dst->tracks[i];
+      *t = src->tracks[i];
+      if (scale) {
+        scale_rect(&t->box, sx, sy);
+        t->cx *= sx;
+        t->cy *= sy;
+        t->vx *= sx;
+        t->vy *= sy;
+      }
     }
   }
 
@@ -709,29 +713,84 @@ GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta, guint *width, gui
 /**
  * gst_diver_meta_set_track:
  * @meta: a #GstDiverMeta
- * @track: the fused track (copied)
+ * @track: the followed diver's track (copied)
  *
- * Sets the track section and marks it present.
+ * Sets the track section to this one track and marks it present: the followed diver. Further
+ * divers' tracks go after it with gst_diver_meta_add_track().
  *
  * Since: 0.1
  */
 void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track) {
   g_return_if_fail(meta != NULL && track != NULL);
   meta->sections |= GST_DIVER_META_SECTION_TRACK;
-  meta->track = *track;
+  meta->tracks[0] = *track;
+  meta->n_tracks = 1;
+}
+
+/**
+ * gst_diver_meta_add_track:
+ * @meta: a #GstDiverMeta
+ * @track: one more diver's track (copied)
+ *
+ * Appends a track to the track section and marks it present. The first track, set or added,
+ * is the followed diver's, the one gst_diver_meta_get_track() returns.
+ *
+ * Returns: %FALSE (and nothing added) when the section already holds
+ *   %GST_DIVER_META_MAX_TRACKS tracks
+ *
+ * Since: 0.1
+ */
+gboolean gst_diver_meta_add_track(GstDiverMeta *meta, const GstDiverTrack *track) {
+  g_return_val_if_fail(meta != NULL && track != NULL, FALSE);
+  if (!(meta->sections & GST_DIVER_META_SECTION_TRACK))
+    meta->n_tracks = 0;
+  if (meta->n_tracks >= GST_DIVER_META_MAX_TRACKS)
+    return FALSE;
+  meta->sections |= GST_DIVER_META_SECTION_TRACK;
+  meta->tracks[meta->n_tracks++] = *track;
+  return TRUE;
 }
 
 /**
  * gst_diver_meta_get_track:
  * @meta: a #GstDiverMeta
  *
- * Returns: (transfer none) (nullable): the track, or NULL when the section is absent
+ * Returns: (transfer none) (nullable): the followed diver's track (the first), or NULL when
+ *   the section is absent
  *
  * Since: 0.1
  */
 const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta) {
   g_return_val_if_fail(meta != NULL, NULL);
-  return (meta->sections & GST_DIVER_META_SECTION_TRACK) ? &meta->track : NULL;
+  return (meta->sections & GST_DIVER_META_SECTION_TRACK) && meta->n_tracks > 0 ? &meta->tracks[0]
+                                                                               : NULL;
+}
+
+/**
+ * gst_diver_meta_get_n_tracks:
+ * @meta: a #GstDiverMeta
+ *
+ * Returns: how many divers' tracks the track section holds (0 when it is absent)
+ *
+ * Since: 0.1
+ */
+guint gst_diver_meta_get_n_tracks(const GstDiverMeta *meta) {
+  g_return_val_if_fail(meta != NULL, 0);
+  return (meta->sections & GST_DIVER_META_SECTION_TRACK) ? meta->n_tracks : 0;
+}
+
+/**
+ * gst_diver_meta_get_nth_track:
+ * @meta: a #GstDiverMeta
+ * @index: 0 (the followed diver) .. gst_diver_meta_get_n_tracks() - 1
+ *
+ * Returns: (transfer none) (nullable): that track, or NULL when there is none at @index
+ *
+ * Since: 0.1
+ */
+const GstDiverTrack *gst_diver_meta_get_nth_track(const GstDiverMeta *meta, guint index) {
+  g_return_val_if_fail(meta != NULL, NULL);
+  return index < gst_diver_meta_get_n_tracks(meta) ? &meta->tracks[index] : NULL;
 }
 
 /**

@@ -58,6 +58,14 @@ G_BEGIN_DECLS
  * Since: 0.1
  */
 #define GST_DIVER_META_MAX_BLOBS 32
+/**
+ * GST_DIVER_META_MAX_TRACKS:
+ *
+ * The most diver tracks a #GstDiverMeta holds (one per diver followed, the followed first).
+ *
+ * Since: 0.1
+ */
+#define GST_DIVER_META_MAX_TRACKS 8
 
 /**
  * GstDiverMetaSections:
@@ -270,7 +278,8 @@ typedef struct {
   guint blob_mask_stride;
   guint8 *blob_mask; /* owned; blob_mask_stride x blob_mask_height bytes, or NULL */
 
-  GstDiverTrack track;
+  guint n_tracks;
+  GstDiverTrack tracks[GST_DIVER_META_MAX_TRACKS]; /* the followed diver's first */
   GstDiverTruth truth;
 
   gpointer _gst_reserved[GST_PADDING];
@@ -330,6 +339,11 @@ GST_DIVERTRACK_API GBytes *gst_diver_meta_dup_blob_mask(const GstDiverMeta *meta
 /* track */
 GST_DIVERTRACK_API void gst_diver_meta_set_track(GstDiverMeta *meta, const GstDiverTrack *track);
 GST_DIVERTRACK_API const GstDiverTrack *gst_diver_meta_get_track(const GstDiverMeta *meta);
+GST_DIVERTRACK_API gboolean gst_diver_meta_add_track(GstDiverMeta *meta,
+                                                     const GstDiverTrack *track);
+GST_DIVERTRACK_API guint gst_diver_meta_get_n_tracks(const GstDiverMeta *meta);
+GST_DIVERTRACK_API const GstDiverTrack *gst_diver_meta_get_nth_track(const GstDiverMeta *meta,
+                                                                     guint index);
 
 /* truth */
 GST_DIVERTRACK_API void gst_diver_meta_set_truth(GstDiverMeta *meta, const GstDiverTruth *truth);

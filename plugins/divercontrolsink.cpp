@@ -58,6 +58,7 @@ constexpr guint kDefaultTargetSystem = 1;  // ArduSub's SYSID_THISMAV default
 constexpr guint kDefaultTimeout = 500;     // ms
 constexpr gboolean kDefaultPostMessages = TRUE;
 constexpr gboolean kDefaultUpstreamEvents = TRUE;
+constexpr guint kDefaultTargetId = 0;  // the diver the tracker follows
 
 using divertrack::MonotonicNs;
 constexpr MonotonicNs kHeartbeatIntervalNs = divertrack::kNsPerSecond;
@@ -78,6 +79,7 @@ struct Settings {
   guint timeout_ms = kDefaultTimeout;
   gboolean post_messages = kDefaultPostMessages;
   gboolean upstream_events = kDefaultUpstreamEvents;
+  guint target_id = kDefaultTargetId;
 };
 
 // What the caps and the stream create; touched by the streaming thread only.
@@ -94,6 +96,7 @@ struct State {
   State() {
     record.analysis.gait.reserve(GST_DIVER_META_MAX_GAIT_CANDIDATES);
     record.analysis.blobs.reserve(GST_DIVER_META_MAX_BLOBS);
+    record.analysis.tracks.reserve(GST_DIVER_META_MAX_TRACKS);
   }
 };
 
@@ -161,6 +164,7 @@ enum {
   PROP_TIMEOUT,
   PROP_POST_MESSAGES,
   PROP_UPSTREAM_EVENTS,
+  PROP_TARGET_ID,
 };
 
 GType gst_diver_control_protocol_get_type(void) {
@@ -263,6 +267,9 @@ static void gst_diver_control_sink_set_property(GObject *object, guint prop_id, 
     case PROP_UPSTREAM_EVENTS:
       s.upstream_events = g_value_get_boolean(value);
       break;
+    case PROP_TARGET_ID:
+      s.target_id = g_value_get_uint(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -310,6 +317,9 @@ static void gst_diver_control_sink_get_property(GObject *object, guint prop_id, 
       break;
     case PROP_UPSTREAM_EVENTS:
       g_value_set_boolean(value, s.upstream_events);
+      break;
+    case PROP_TARGET_ID:
+      g_value_set_uint(value, s.target_id);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -705,6 +715,7 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
 
   divertrack::TrackRecord &r = st->record;
   divertrack::FillRecord(buf, st->frame, st->width, st->height, &r);
+  divertrack::FollowDiver(s.target_id, &r.analysis);
   const divertrack::DiverFrame &found = r.analysis;
   const bool following = r.has_diver() && st->width > 0 && st->height > 0;
   const divertrack::LostLatch::Change lost_change = st->lost_latch.Update(
@@ -881,6 +892,13 @@ static void gst_diver_control_sink_class_init(GstDiverControlSinkClass *klass) {
           "valid, pts) for a source that simulates the vehicle (divertestsrc); other sources "
           "ignore it",
           kDefaultUpstreamEvents, playing));
+  g_object_class_install_property(
+      gobject_class, PROP_TARGET_ID,
+      g_param_spec_uint("target-id", "Target id",
+                        "The track id of the diver to follow, among the divers diverfuse tracks "
+                        "(the record's 'divers'); while that diver is not tracked, neutral "
+                        "commands, never another diver's. 0: the diver diverfuse follows",
+                        0, G_MAXUINT, kDefaultTargetId, playing));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver control sink", "Sink/Analyzer",

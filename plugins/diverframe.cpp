@@ -76,10 +76,15 @@ void ReadDiverMeta(const GstDiverMeta *meta, DiverFrame *f) {
     ReadGait(meta, f);
   if (gst_diver_meta_has_section(meta, GST_DIVER_META_SECTION_BLOBS))
     ReadBlobs(meta, f);
-  if (const GstDiverTrack *t = gst_diver_meta_get_track(meta)) {
+  const guint tracks = gst_diver_meta_get_n_tracks(meta);
+  for (guint i = 0; i < tracks; ++i) {
+    const GstDiverTrack *t = gst_diver_meta_get_nth_track(meta, i);
+    f->tracks.push_back({ToTrackState(t->state), ToBox(t->box), t->cx, t->cy, t->vx, t->vy,
+                         t->confidence, ToTrackSource(t->source), t->id});
+  }
+  if (tracks > 0) {
     f->has_track = true;
-    f->track = {ToTrackState(t->state),   ToBox(t->box), t->cx, t->cy, t->vx, t->vy, t->confidence,
-                ToTrackSource(t->source), t->id};
+    f->track = f->tracks.front();
   }
   if (const GstDiverTruth *t = gst_diver_meta_get_truth(meta)) {
     f->has_truth = true;

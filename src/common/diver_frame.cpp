@@ -45,6 +45,7 @@ void DiverFrame::Clear() {
   mask_width = mask_height = 0;
   mask_stride = 0;
   track = TrackOutput();
+  tracks.clear();
   truth = FrameTruth();
 }
 

@@ -80,7 +80,8 @@ struct DiverFrame {
   int mask_width = 0, mask_height = 0;
   long mask_stride = 0;
 
-  TrackOutput track;
+  TrackOutput track;                // the followed diver's (the first of `tracks`)
+  std::vector<TrackOutput> tracks;  // every diver's, in the meta's order
   FrameTruth truth;
 
   // Empties every section, keeping the vectors' capacity.

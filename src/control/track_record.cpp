@@ -80,6 +80,41 @@ void TrackRecordWriter::BoxFields(const Box &b) {
   Int(b.height);
 }
 
+void FollowDiver(unsigned target_id, DiverFrame *frame) {
+  if (target_id == 0 || !frame->has_track)
+    return;
+  for (const TrackOutput &t : frame->tracks)
+    if (t.id == target_id) {
+      frame->track = t;
+      return;
+    }
+  frame->track = TrackOutput();  // searching: the chosen diver is not in view
+}
+
+void TrackRecordWriter::TrackFields(const TrackOutput &d) {
+  line_ += '{';
+  Key("state");
+  String(TrackStateName(d.state));
+  line_ += ", ";
+  BoxFields(d.box);
+  line_ += ", ";
+  Key("cx");
+  Double(d.cx);
+  line_ += ", ";
+  Key("cy");
+  Double(d.cy);
+  line_ += ", ";
+  Key("confidence");
+  Double(d.confidence);
+  line_ += ", ";
+  Key("source");
+  String(TrackSourceName(d.source));
+  line_ += ", ";
+  Key("id");
+  Uint(d.id);
+  line_ += '}';
+}
+
 const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
   line_.clear();
   line_ += '{';
@@ -101,33 +136,27 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
 
   const DiverFrame &a = r.analysis;
   Key("diver");
-  if (r.has_diver()) {
-    const TrackOutput &d = a.track;
-    line_ += '{';
-    Key("state");
-    String(TrackStateName(d.state));
-    line_ += ", ";
-    BoxFields(d.box);
-    line_ += ", ";
-    Key("cx");
-    Double(d.cx);
-    line_ += ", ";
-    Key("cy");
-    Double(d.cy);
-    line_ += ", ";
-    Key("confidence");
-    Double(d.confidence);
-    line_ += ", ";
-    Key("source");
-    String(TrackSourceName(d.source));
-    line_ += ", ";
-    Key("id");
-    Uint(d.id);
-    line_ += '}';
-  } else {
+  if (r.has_diver())
+    TrackFields(a.track);
+  else
     line_ += "null";
-  }
   line_ += ", ";
+  // When several divers are tracked (DESIGN.md), each with a position worth acting on, in
+  // the meta's order; absent with one, so that a one-diver record is DESIGN.md's exactly.
+  if (a.tracks.size() > 1) {
+    Key("divers");
+    line_ += '[';
+    bool first = true;
+    for (const TrackOutput &t : a.tracks) {
+      if (!t.valid())
+        continue;
+      if (!first)
+        line_ += ", ";
+      first = false;
+      TrackFields(t);
+    }
+    line_ += "], ";
+  }
 
   Key("gait");
   line_ += '[';

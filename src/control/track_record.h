@@ -34,6 +34,11 @@ struct TrackRecord {
   }
 };
 
+// Which diver the record (and the controller) follows: with a target id, that diver's track,
+// or none (state searching) while it is not in the frame's tracks, so that the vehicle holds
+// rather than follow someone else; with 0, the first track, the diver the tracker follows.
+void FollowDiver(unsigned target_id, DiverFrame *frame);
+
 // Formats records as single JSON lines ending in '\n', numbers locale-independent
 // (std::to_chars), non-finite numbers as null. The line buffer is reused: once it has grown
 // to the longest line, writing allocates nothing.
@@ -51,6 +56,7 @@ class TrackRecordWriter {
   void String(const char *s);  // nullptr: null
   void Bool(bool v);
   void BoxFields(const Box &b);
+  void TrackFields(const TrackOutput &t);
 
   std::string line_;
 };

@@ -10,6 +10,7 @@ namespace {
 
 constexpr Rgb kTrackColor{255, 40, 40};  // the paper's red marker
 constexpr Rgb kCoastColor{255, 170, 0};
+constexpr Rgb kOtherDiverColor{120, 255, 120};  // divers tracked but not followed
 constexpr Rgb kGaitColor{0, 230, 255};
 constexpr Rgb kBlobColor{255, 255, 0};
 constexpr Rgb kMaskColor{255, 0, 255};
@@ -133,6 +134,19 @@ void PaintOverlay(Canvas &c, const DiverFrame &s, const OverlayLayers &layers, i
     }
   }
   const TrackOutput &track = s.track;
+  if (layers.track) {
+    // The other divers first, thinner, so that the followed one is drawn over them.
+    for (const TrackOutput &other : s.tracks) {
+      if (other.id == track.id || !other.valid())
+        continue;
+      c.Rectangle(other.box, kOtherDiverColor, std::max(1, st.line / 2));
+      c.Circle(other.cx, other.cy, st.line + 2, kOtherDiverColor, -1);
+      if (layers.labels) {
+        std::snprintf(text, sizeof text, "#%u", other.id);
+        Label(c, st, other.box.x, other.box.y - 4, text, kOtherDiverColor);
+      }
+    }
+  }
   if (layers.track && s.has_track && track.valid()) {
     const Rgb color = track.state == TrackState::kCoasting ? kCoastColor : kTrackColor;
     c.Rectangle(track.box, color, st.line);

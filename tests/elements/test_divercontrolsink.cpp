@@ -596,6 +596,61 @@ GST_START_TEST(test_commands_go_upstream) {
 }
 GST_END_TEST;
 
+// Two divers in the meta: by default the sink follows the first (the one diverfuse follows);
+// with target-id the chosen one; while the chosen one is not tracked, it holds (neutral),
+// never steering on the other. The record lists both in `divers`.
+GST_START_TEST(test_target_id_follows_the_chosen_diver) {
+  const std::string path = TempPath("buddy.jsonl");
+  GstElement *e = Sink();
+  g_object_set(e, "location", path.c_str(), NULL);
+  GstHarness *h = Harness(e);
+  auto push = [&](int i, bool both) {
+    GstBuffer *buf = Buffer(i);
+    GstDiverMeta *meta = gst_buffer_add_diver_meta(buf);
+    GstDiverTrack t = {};
+    t.state = GST_DIVER_TRACK_STATE_TRACKING;
+    t.source = GST_DIVER_TRACK_SOURCE_FUSED;
+    t.confidence = 0.9;
+    t.id = 1;  // left of the centre
+    t.box = {100, 200, 90, 70};
+    t.cx = 145;
+    t.cy = 235;
+    gst_diver_meta_add_track(meta, &t);
+    if (both) {
+      t.id = 2;  // right of the centre
+      t.box = {560, 200, 90, 70};
+      t.cx = 605;
+      gst_diver_meta_add_track(meta, &t);
+    }
+    fail_unless_equals_int(gst_harness_push(h, buf), GST_FLOW_OK);
+    UpstreamCommand c;
+    fail_unless(PullUpstreamCommand(h, &c));
+    return c;
+  };
+  UpstreamCommand c = push(0, true);
+  fail_unless(c.valid && c.yaw < 0, "default: the first diver, on the left (yaw %f)", c.yaw);
+  g_object_set(e, "target-id", 2u, NULL);
+  c = push(1, true);
+  fail_unless(c.valid && c.yaw > 0, "target-id 2: the diver on the right (yaw %f)", c.yaw);
+  c = push(2, false);
+  fail_unless(!c.valid && c.yaw == 0, "diver 2 not tracked: hold, not the other diver");
+  gst_harness_teardown(h);
+
+  const std::vector<std::string> lines = ReadLines(path);
+  fail_unless_equals_int(int(lines.size()), 3);
+  fail_unless(Contains(lines[0], "\"diver\": {\"state\": \"tracking\", \"x\": 100") &&
+                  Contains(lines[0], "\"divers\": [{\"state\": \"tracking\", \"x\": 100") &&
+                  Contains(lines[0], "\"id\": 1}, {\"state\": \"tracking\", \"x\": 560"),
+              "%s", lines[0].c_str());
+  fail_unless(Contains(lines[1], "\"diver\": {\"state\": \"tracking\", \"x\": 560"), "%s",
+              lines[1].c_str());
+  fail_unless(Contains(lines[2], "\"diver\": null") && !Contains(lines[2], "\"divers\"") &&
+                  Contains(lines[2], "\"state\": \"searching\""),
+              "%s", lines[2].c_str());
+  RemoveTemp(path);
+}
+GST_END_TEST;
+
 // The parser takes only well-formed diver-control events.
 GST_START_TEST(test_control_event_parse_rejects_other_events) {
   double yaw = 7;
@@ -682,6 +737,7 @@ static Suite *divercontrolsink_suite(void) {
   tcase_add_test(tc, test_unreachable_host_never_blocks);
   tcase_add_test(tc, test_dead_pipe_reader_is_a_warning_and_udp_goes_on);
   tcase_add_test(tc, test_commands_go_upstream);
+  tcase_add_test(tc, test_target_id_follows_the_chosen_diver);
   tcase_add_test(tc, test_control_event_parse_rejects_other_events);
   tcase_add_test(tc, test_commands_reach_the_source_through_the_pipeline);
   return s;

@@ -91,6 +91,33 @@ GST_START_TEST(test_draws_the_track_in_every_format) {
 }
 GST_END_TEST;
 
+// With two divers in the meta, the other one is drawn too (green, under the followed red).
+GST_START_TEST(test_draws_every_divers_track) {
+  GstHarness *h = gst_harness_new("diveroverlay");
+  gst_harness_set_src_caps_str(h, "video/x-raw,format=RGB,width=320,height=240,framerate=30/1");
+  GstVideoInfo info;
+  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_RGB, kW, kH);
+  GstBuffer *in = GreyFrameWithTrack(&info, true);
+  GstDiverTrack t = *gst_diver_meta_get_track(gst_buffer_get_diver_meta(in));
+  t.id = 2;
+  t.box = {30, 30, 60, 50};
+  t.cx = 60;
+  t.cy = 55;
+  fail_unless(gst_diver_meta_add_track(gst_buffer_get_diver_meta(in), &t));
+  GstBuffer *out = gst_harness_push_and_pull(h, in);
+  gst_harness_teardown(h);
+  GstVideoFrame frame;
+  fail_unless(gst_video_frame_map(&frame, &info, out, GST_MAP_READ));
+  const guint8 *px = static_cast<const guint8 *>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0)) +
+                     55 * GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0) + 60 * 3;
+  const int greenness = px[1] - px[0];
+  gst_video_frame_unmap(&frame);
+  fail_unless(greenness > 60, "the other diver's marker is missing (%d)", greenness);
+  fail_unless(Redness(out, &info, kCx, kCy) > 60, "the followed diver's marker is missing");
+  gst_buffer_unref(out);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_no_meta_or_layer_off_leaves_pixels) {
   GstVideoInfo info;
   gst_video_info_set_format(&info, GST_VIDEO_FORMAT_BGRx, kW, kH);
@@ -152,6 +179,7 @@ static Suite *diveroverlay_suite(void) {
   TCase *tc = tcase_create("general");
   suite_add_tcase(s, tc);
   tcase_add_test(tc, test_draws_the_track_in_every_format);
+  tcase_add_test(tc, test_draws_every_divers_track);
   tcase_add_test(tc, test_no_meta_or_layer_off_leaves_pixels);
   tcase_add_test(tc, test_nothing_to_draw_makes_no_copy);
   tcase_add_test(tc, test_properties_round_trip);

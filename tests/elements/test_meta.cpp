@@ -181,6 +181,55 @@ GST_START_TEST(test_videoscale_scales_every_box) {
 }
 GST_END_TEST;
 
+// Several divers' tracks: the first is the followed diver's (what a one-track reader gets),
+// set replaces them all, add stops at the maximum, and COPY and SCALE carry every one.
+GST_START_TEST(test_several_tracks) {
+  GstHarness *h = videoscale_halving();
+  GstBuffer *in = grey_frame_720x480();
+  GstDiverMeta *meta = gst_buffer_add_diver_meta(in);
+  fail_unless_equals_int(gst_diver_meta_get_n_tracks(meta), 0);
+  fail_unless(gst_diver_meta_get_nth_track(meta, 0) == NULL);
+  GstDiverTrack t = {};
+  t.state = GST_DIVER_TRACK_STATE_TRACKING;
+  for (guint i = 0; i < GST_DIVER_META_MAX_TRACKS; i++) {
+    t.id = 10 + i;
+    t.box = {int(100 * i), 40, 80, 60};
+    t.cx = 100.0 * i + 40;
+    fail_unless(gst_diver_meta_add_track(meta, &t));
+  }
+  t.id = 99;
+  fail_if(gst_diver_meta_add_track(meta, &t), "more than GST_DIVER_META_MAX_TRACKS");
+  fail_unless_equals_int(gst_diver_meta_get_n_tracks(meta), GST_DIVER_META_MAX_TRACKS);
+  fail_unless_equals_int(gst_diver_meta_get_track(meta)->id, 10);
+
+  fail_unless_equals_int(gst_harness_push(h, in), GST_FLOW_OK);
+  GstBuffer *out = gst_harness_pull(h);
+  const GstDiverMeta *scaled = gst_buffer_get_diver_meta(out);
+  fail_unless_equals_int(gst_diver_meta_get_n_tracks(scaled), GST_DIVER_META_MAX_TRACKS);
+  for (guint i = 0; i < GST_DIVER_META_MAX_TRACKS; i++) {
+    const GstDiverTrack *s = gst_diver_meta_get_nth_track(scaled, i);
+    fail_unless_equals_int(s->id, 10 + i);
+    check_box(&s->box, 50 * i, 20, 40, 30);
+    fail_unless_equals_float(s->cx, 50.0 * i + 20);
+  }
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+
+  GstBuffer *buf = gst_buffer_new_allocate(NULL, 16, NULL);
+  meta = gst_buffer_add_diver_meta(buf);
+  fail_unless(gst_diver_meta_add_track(meta, &t));
+  fail_unless(gst_diver_meta_add_track(meta, &t));
+  t.id = 5;
+  gst_diver_meta_set_track(meta, &t);
+  fail_unless_equals_int(gst_diver_meta_get_n_tracks(meta), 1);
+  fail_unless_equals_int(gst_diver_meta_get_track(meta)->id, 5);
+  GstBuffer *copy = gst_buffer_copy(buf);
+  fail_unless_equals_int(gst_diver_meta_get_n_tracks(gst_buffer_get_diver_meta(copy)), 1);
+  gst_buffer_unref(copy);
+  gst_buffer_unref(buf);
+}
+GST_END_TEST;
+
 // A coasting track may reach past the frame's edge: its edges round like the others.
 GST_START_TEST(test_videoscale_rounds_edges_past_the_frame) {
   GstHarness *h = videoscale_halving();
@@ -340,6 +389,7 @@ static Suite *diver_meta_suite(void) {
   tcase_add_test(tc, test_copy);
   tcase_add_test(tc, test_videoscale_scales_every_box);
   tcase_add_test(tc, test_videoscale_rounds_edges_past_the_frame);
+  tcase_add_test(tc, test_several_tracks);
   tcase_add_test(tc, test_videoconvert_keeps_meta);
   tcase_add_test(tc, test_api_tags);
   tcase_add_test(tc, test_add_needs_a_writable_buffer);

@@ -79,6 +79,28 @@ void ExpectBox(const JsonValue *v, const Box &b) {
   ExpectInt(v->Find("h"), b.height);
 }
 
+void ExpectTrack(const JsonValue *v, const TrackOutput &t) {
+  ExpectBox(v, t.box);
+  ExpectString(v->Find("state"), TrackStateName(t.state));
+  ExpectDouble(v->Find("cx"), t.cx);
+  ExpectDouble(v->Find("cy"), t.cy);
+  ExpectDouble(v->Find("confidence"), t.confidence);
+  ExpectString(v->Find("source"), TrackSourceName(t.source));
+  ExpectUint(v->Find("id"), t.id);
+}
+
+TrackOutput ReadTrack(FuzzInput &in) {
+  TrackOutput t;
+  t.state = TrackState(in.Byte() % 4);
+  t.box = ReadBox(in);
+  t.cx = in.MostlyIn(-1e4, 1e4);
+  t.cy = in.MostlyIn(-1e4, 1e4);
+  t.confidence = in.MostlyIn(0.0, 1.0);
+  t.source = TrackSource(in.Byte() % 3);
+  t.id = in.U32();
+  return t;
+}
+
 void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
   std::vector<std::string> strings;
   strings.reserve(16);  // PickString hands out c_str() pointers: no reallocation
@@ -90,13 +112,7 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
   r.height = int(in.U32());
   DiverFrame &a = r.analysis;
   a.has_track = in.Bool();
-  a.track.state = TrackState(in.Byte() % 4);
-  a.track.box = ReadBox(in);
-  a.track.cx = in.MostlyIn(-1e4, 1e4);
-  a.track.cy = in.MostlyIn(-1e4, 1e4);
-  a.track.confidence = in.MostlyIn(0.0, 1.0);
-  a.track.source = TrackSource(in.Byte() % 3);
-  a.track.id = in.U32();
+  a.track = ReadTrack(in);
   a.gait.resize(in.Byte() % 12);
   for (GaitCandidate &g : a.gait) {
     g.box = ReadBox(in);
@@ -116,6 +132,12 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
   a.truth.kicking = in.Bool();
   a.truth.diver = ReadBox(in);
   a.truth.fins = ReadBox(in);
+  // Other divers' tracks (read last, so the corpus's earlier fields keep their bytes).
+  a.tracks.resize(in.Byte() % 4);
+  for (TrackOutput &t : a.tracks)
+    t = ReadTrack(in);
+  if (!a.tracks.empty())
+    a.tracks[0] = a.track;
 
   const std::string &line = writer.Write(r);
   FUZZ_CHECK(!line.empty() && line.back() == '\n');
@@ -139,16 +161,24 @@ void FuzzRecord(FuzzInput &in, TrackRecordWriter &writer) {
 
   const JsonValue *diver = v.Find("diver");
   FUZZ_CHECK(diver);
-  if (a.has_track && a.track.valid()) {
-    ExpectBox(diver, a.track.box);
-    ExpectString(diver->Find("state"), TrackStateName(a.track.state));
-    ExpectDouble(diver->Find("cx"), a.track.cx);
-    ExpectDouble(diver->Find("cy"), a.track.cy);
-    ExpectDouble(diver->Find("confidence"), a.track.confidence);
-    ExpectString(diver->Find("source"), TrackSourceName(a.track.source));
-    ExpectUint(diver->Find("id"), a.track.id);
-  } else {
+  if (a.has_track && a.track.valid())
+    ExpectTrack(diver, a.track);
+  else
     FUZZ_CHECK(diver->type == Type::kNull);
+  // Several divers: every valid one listed, in order; one or none: no list.
+  const JsonValue *divers = v.Find("divers");
+  if (a.tracks.size() > 1) {
+    FUZZ_CHECK(divers && divers->type == Type::kArray);
+    size_t listed = 0;
+    for (const TrackOutput &t : a.tracks) {
+      if (!t.valid())
+        continue;
+      FUZZ_CHECK(listed < divers->items.size());
+      ExpectTrack(&divers->items[listed++], t);
+    }
+    FUZZ_CHECK(listed == divers->items.size());
+  } else {
+    FUZZ_CHECK(!divers);
   }
 
   const JsonValue *gait = v.Find("gait");

@@ -69,6 +69,41 @@ TEST(TrackRecord, TheDesignExampleExactly) {
   EXPECT_EQ(w.Write(Example()), kExample);
 }
 
+TEST(TrackRecord, SeveralDiversAreListedAndTheFollowedOneIsTheDiver) {
+  TrackRecord r = Example();
+  DiverFrame &a = r.analysis;
+  divertrack::TrackOutput lost = a.track, other = a.track;
+  lost.state = TrackState::kLost;
+  lost.id = 2;
+  other.id = 3;
+  other.box = {500, 100, 60, 50};
+  other.cx = 530;
+  other.cy = 125;
+  a.tracks = {a.track, lost, other};
+  TrackRecordWriter w;
+  std::string line = w.Write(r);
+  const std::string first =
+      "{\"state\": \"tracking\", \"x\": 300, \"y\": 180, \"w\": 90, \"h\": 70, \"cx\": 345, "
+      "\"cy\": 215, \"confidence\": 0.93, \"source\": \"fused\", \"id\": 1}";
+  const std::string third =
+      "{\"state\": \"tracking\", \"x\": 500, \"y\": 100, \"w\": 60, \"h\": 50, \"cx\": 530, "
+      "\"cy\": 125, \"confidence\": 0.93, \"source\": \"fused\", \"id\": 3}";
+  // The lost diver has no position worth acting on: not listed.
+  EXPECT_NE(line.find("\"diver\": " + first + ", \"divers\": [" + first + ", " + third + "], "),
+            std::string::npos)
+      << line;
+
+  divertrack::FollowDiver(0, &a);  // the tracker's own choice
+  EXPECT_EQ(a.track.id, 1u);
+  divertrack::FollowDiver(3, &a);
+  line = w.Write(r);
+  EXPECT_NE(line.find("\"diver\": " + third), std::string::npos) << line;
+  divertrack::FollowDiver(7, &a);  // not in view: nobody, never another diver
+  line = w.Write(r);
+  EXPECT_NE(line.find("\"diver\": null"), std::string::npos) << line;
+  EXPECT_NE(line.find("\"state\": \"searching\""), std::string::npos) << line;
+}
+
 TEST(TrackRecord, NullsAndEmptyArrays) {
   TrackRecord r;
   r.frame = 3;
