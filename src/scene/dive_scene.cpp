@@ -74,7 +74,11 @@ bool DiveScene::Configure(const SceneConfig &config, int width, int height, int 
   margin_ = config.surge ? int(std::ceil(0.09 * height)) + 2 : 0;
   background_.create(height + 2 * margin_, width + 2 * margin_, CV_8UC3);
   background_surface_.create(background_.size(), CV_8UC1);
-  SceneCamera bg_cam = FrameCamera(0.0, 0.0);
+  SceneCamera bg_cam;
+  bg_cam.f = focal_;
+  bg_cam.cx = 0.5 * width_;
+  bg_cam.cy = 0.5 * height_;
+  bg_cam.SetPitch(layout_.pitch);
   bg_cam.cx += margin_;
   bg_cam.cy += margin_;
   RenderSeafloor(config, layout_, optics_, bg_cam, background_, background_surface_);
@@ -103,7 +107,15 @@ SceneCamera DiveScene::FrameCamera(double dx, double dy) const {
   cam.cx = 0.5 * width_ + dx;
   cam.cy = 0.5 * height_ + dy;
   cam.SetPitch(layout_.pitch);
+  if (posed_)
+    cam.SetPose(pose_position_, pose_yaw_);
   return cam;
+}
+
+void DiveScene::SetCameraPose(const Vec3 &position, double yaw) {
+  posed_ = true;
+  pose_position_ = position;
+  pose_yaw_ = yaw;
 }
 
 SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam) {
@@ -111,6 +123,10 @@ SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam
   if (!config_.diver)
     return truth;
   truth.distance = pose.hips.z;
+  if (cam.posed) {  // ahead of the moving camera, along its heading
+    const Vec3 d = pose.hips - cam.position;
+    truth.distance = d.x * cam.sin_yaw + d.z * cam.cos_yaw;
+  }
   cv::Rect2f all, fins;
   for (const DiverPart &p : parts_) {
     const cv::Rect2f b = ProjectBounds(cam, p.pts, &scratch_);
@@ -142,8 +158,11 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   SurgeAt(t, &dx, &dy, &dz);
   const SceneCamera cam = FrameCamera(dx, dy);
 
-  // Background (moved with the view under surge) and its caustics weight.
-  if (margin_ == 0) {
+  // Background (moved with the view under surge) and its caustics weight; from a moving
+  // camera, rendered afresh from where it is.
+  if (posed_) {
+    RenderSeafloor(config_, layout_, optics_, cam, canvas_, surface_);
+  } else if (margin_ == 0) {
     background_.copyTo(canvas_);
     background_surface_.copyTo(surface_);
   } else {

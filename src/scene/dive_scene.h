@@ -48,11 +48,22 @@ class DiveScene {
   const cv::Mat &RenderRgb(int64_t frame, SceneTruth *truth);
   // The truth alone, without drawing.
   SceneTruth Truth(int64_t frame);
+  // A camera on a moving vehicle (issue 17): frames from now on are seen from `position` (m,
+  // in the world of the first frame's camera: x right, y down, z ahead) turned by `yaw` (rad,
+  // positive to the right). The background is then rendered afresh for every frame, so the
+  // floor, rocks and sponges stay where they are in the world. The diver, plants and fish keep
+  // their paths in that world. ClearCameraPose() returns to the fixed camera. Rendering the
+  // background per frame costs (measured, AMD EPYC, one core) ~10 ms at 320x213 and ~44 ms at
+  // 720x480, against 0.7 and 2.6 ms for the fixed camera. Water effects (caustics, shimmer,
+  // flicker) stay in screen space.
+  void SetCameraPose(const Vec3 &position, double yaw);
+  void ClearCameraPose() { posed_ = false; }
   DiverPose Pose(int64_t frame) const { return diver_.Pose(TimeOf(frame)); }
   const Distractors &distractors() const { return distractors_; }
 
  private:
   void SurgeAt(double t, double *dx, double *dy, double *dz) const;
+  // The frame's camera: the surge offset (dx, dy), and the vehicle's pose when there is one.
   SceneCamera FrameCamera(double dx, double dy) const;
   SceneTruth ComputeTruth(const DiverPose &pose, const SceneCamera &cam);
 
@@ -68,6 +79,9 @@ class DiveScene {
   Distractors distractors_;
   SmoothSignal surge_wander_;
   double surge_phase_ = 0.0;
+  bool posed_ = false;
+  Vec3 pose_position_;
+  double pose_yaw_ = 0.0;
 
   cv::Mat background_, background_surface_;  // with margin_ on every side, for surge
   cv::Mat canvas_, surface_;                 // this frame

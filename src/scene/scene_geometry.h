@@ -32,18 +32,33 @@ inline double Norm(Vec3 a) {
 }
 
 // World: x right, y down, z forward (horizontal). The camera sits at the origin looking along
-// z, pitched down by `pitch`; (cx, cy) include the surge offset and any render margin.
+// z, pitched down by `pitch`; (cx, cy) include the surge offset and any render margin. A camera
+// on a moving vehicle (SetPose) sits at `position` instead, turned by `yaw` about the vertical
+// (positive to the right, towards +x), then pitched as before.
 struct SceneCamera {
   double f = 500, cx = 0, cy = 0;
   double cos_pitch = 1, sin_pitch = 0;
+  Vec3 position;
+  double cos_yaw = 1, sin_yaw = 0;
+  bool posed = false;  // false: at the origin, unturned (the arithmetic of a fixed camera)
   static constexpr double kNear = 0.15;  // m: points closer than this are not drawn
 
   void SetPitch(double pitch) {
     cos_pitch = std::cos(pitch);
     sin_pitch = std::sin(pitch);
   }
+  void SetPose(Vec3 p, double yaw) {
+    position = p;
+    cos_yaw = std::cos(yaw);
+    sin_yaw = std::sin(yaw);
+    posed = true;
+  }
   // World point to camera coordinates (z = depth along the optical axis).
   Vec3 ToCamera(Vec3 w) const {
+    if (posed) {
+      const Vec3 d = w - position;
+      w = {d.x * cos_yaw - d.z * sin_yaw, d.y, d.x * sin_yaw + d.z * cos_yaw};
+    }
     return {w.x, w.y * cos_pitch - w.z * sin_pitch, w.y * sin_pitch + w.z * cos_pitch};
   }
   bool Project(Vec3 w, cv::Point2f *p) const {
@@ -53,10 +68,12 @@ struct SceneCamera {
     *p = cv::Point2f(float(cx + f * c.x / c.z), float(cy + f * c.y / c.z));
     return true;
   }
-  // Unit world direction of the ray through pixel (u, v).
+  // Unit world direction of the ray through pixel (u, v); it starts at `position`.
   Vec3 Ray(double u, double v) const {
     const Vec3 c{(u - cx) / f, (v - cy) / f, 1.0};
-    const Vec3 w{c.x, c.y * cos_pitch + c.z * sin_pitch, -c.y * sin_pitch + c.z * cos_pitch};
+    Vec3 w{c.x, c.y * cos_pitch + c.z * sin_pitch, -c.y * sin_pitch + c.z * cos_pitch};
+    if (posed)
+      w = {w.x * cos_yaw + w.z * sin_yaw, w.y, -w.x * sin_yaw + w.z * cos_yaw};
     return w * (1.0 / Norm(w));
   }
 };

@@ -195,15 +195,18 @@ void RenderSeafloor(const SceneConfig &c, const SceneLayout &l, const WaterOptic
       float lin[3];
       double t = -1.0;
       bool wall = false;
-      if (d.y > 1e-4)
-        t = l.floor_depth / d.y;
-      if (l.wall_z > 0.0 && d.z > 1e-4) {
-        const double tw = l.wall_z / d.z;
+      // The floor and the pool's end wall, as seen from where the camera is.
+      const double floor_below = l.floor_depth - cam.position.y;
+      const double wall_ahead = l.wall_z - cam.position.z;
+      if (d.y > 1e-4 && floor_below > 0.0)
+        t = floor_below / d.y;
+      if (l.wall_z > 0.0 && d.z > 1e-4 && wall_ahead > 0.0) {
+        const double tw = wall_ahead / d.z;
         if (t < 0.0 || tw < t)
           t = tw, wall = true;
       }
       if (t > 0.0 && t < 200.0) {
-        const Vec3 p = d * t;
+        const Vec3 p = cam.position + d * t;
         // The wall's tiles lie in x-y; its light is dimmer than the floor's.
         const Albedo a = wall ? FloorAlbedo(c.backdrop, float(p.x), float(p.y) + 0.1f, tex_seed)
                               : FloorAlbedo(c.backdrop, float(p.x), float(p.z), tex_seed);
