@@ -7,15 +7,26 @@
 // turbidity and the distractor switches); properties set after it override single values.
 // seed, kick-frequency and kick-jitter are never touched by `scenario`; fin-color only by the
 // scenarios whose condition it is (caustic-pool, near-hue).
+//
+// With `vehicle`, the camera rides a simulated vehicle (src/scene/vehicle_model.h) that applies
+// the `diver-control` events divercontrolsink sends upstream (src/scene/command_link.h: in a
+// file-based run each frame waits for the command of `vehicle-latency` frames before, so the
+// loop is the same for the same seed; live, the newest command is taken).
 #include "divertestsrc.h"
 
 #include <gst/video/video.h>
 
 #include <new>
 
+#include <chrono>
+#include <cmath>
+
 #include "diverframe.h"
+#include "gstdivercontrol.h"
 #include "gstdivermeta.h"
+#include "scene/command_link.h"
 #include "scene/dive_scene.h"
+#include "scene/vehicle_model.h"
 
 GST_DEBUG_CATEGORY_STATIC(gst_diver_test_src_debug);
 #define GST_CAT_DEFAULT gst_diver_test_src_debug
@@ -30,7 +41,13 @@ constexpr divertrack::Scenario kDefaultScenario = divertrack::Scenario::kOpenWat
 struct Settings {
   divertrack::Scenario scenario = kDefaultScenario;
   divertrack::SceneConfig scene = divertrack::ScenarioConfig(kDefaultScenario);
+  gboolean vehicle = FALSE;
+  divertrack::VehicleParams vehicle_params;
+  double vehicle_yaw_deg = 0.0;  // the vehicle's heading at the start, from the diver's line
+  guint command_timeout_ms = 1000;
 };
+
+constexpr double kDegree = M_PI / 180.0;
 
 // What the caps and the stream create. Rebuilt on caps, reset in start/stop and on seek.
 struct State {
@@ -43,6 +60,10 @@ struct State {
   GstClockTime running_time = 0;
   GstClockTime accum_rtime = 0;
   bool warned_nyquist = false;
+  // The simulated vehicle, (re)started on the first frame after start, caps or a seek.
+  divertrack::VehicleModel vehicle;
+  bool vehicle_started = false;
+  bool warned_starved = false;
 };
 
 }  // namespace
@@ -51,6 +72,9 @@ struct _GstDiverTestSrc {
   GstPushSrc parent;
   Settings settings;
   State *state;
+  // Written by the thread an upstream event comes on, read by the streaming thread: outlives
+  // the State that stop() replaces.
+  divertrack::CommandLink *link;
 };
 
 enum {
@@ -87,6 +111,17 @@ enum {
   PROP_NOISE,
   PROP_BLOCKING,
   PROP_IS_LIVE,
+  PROP_VEHICLE,
+  PROP_VEHICLE_LATENCY,
+  PROP_VEHICLE_YAW,
+  PROP_VEHICLE_MAX_YAW_RATE,
+  PROP_VEHICLE_YAW_TIME_CONSTANT,
+  PROP_VEHICLE_MAX_YAW_ACCELERATION,
+  PROP_VEHICLE_MAX_SPEED,
+  PROP_VEHICLE_ACCELERATION,
+  PROP_VEHICLE_MAX_HEAVE_SPEED,
+  PROP_VEHICLE_HEAVE_ACCELERATION,
+  PROP_COMMAND_TIMEOUT,
 };
 
 #define gst_diver_test_src_parent_class parent_class
@@ -294,6 +329,39 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
     case PROP_BLOCKING:
       c.blocking = g_value_get_boolean(value);
       break;
+    case PROP_VEHICLE:
+      self->settings.vehicle = g_value_get_boolean(value);
+      break;
+    case PROP_VEHICLE_LATENCY:
+      self->settings.vehicle_params.latency_frames = int(g_value_get_uint(value));
+      break;
+    case PROP_VEHICLE_YAW:
+      self->settings.vehicle_yaw_deg = g_value_get_double(value);
+      break;
+    case PROP_VEHICLE_MAX_YAW_RATE:
+      self->settings.vehicle_params.max_yaw_rate = g_value_get_double(value) * kDegree;
+      break;
+    case PROP_VEHICLE_YAW_TIME_CONSTANT:
+      self->settings.vehicle_params.yaw_time_constant = g_value_get_double(value);
+      break;
+    case PROP_VEHICLE_MAX_YAW_ACCELERATION:
+      self->settings.vehicle_params.max_yaw_acceleration = g_value_get_double(value) * kDegree;
+      break;
+    case PROP_VEHICLE_MAX_SPEED:
+      self->settings.vehicle_params.max_surge_speed = g_value_get_double(value);
+      break;
+    case PROP_VEHICLE_ACCELERATION:
+      self->settings.vehicle_params.surge_acceleration = g_value_get_double(value);
+      break;
+    case PROP_VEHICLE_MAX_HEAVE_SPEED:
+      self->settings.vehicle_params.max_heave_speed = g_value_get_double(value);
+      break;
+    case PROP_VEHICLE_HEAVE_ACCELERATION:
+      self->settings.vehicle_params.heave_acceleration = g_value_get_double(value);
+      break;
+    case PROP_COMMAND_TIMEOUT:
+      self->settings.command_timeout_ms = g_value_get_uint(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -403,6 +471,39 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
       break;
     case PROP_BLOCKING:
       g_value_set_boolean(value, c.blocking);
+      break;
+    case PROP_VEHICLE:
+      g_value_set_boolean(value, self->settings.vehicle);
+      break;
+    case PROP_VEHICLE_LATENCY:
+      g_value_set_uint(value, guint(self->settings.vehicle_params.latency_frames));
+      break;
+    case PROP_VEHICLE_YAW:
+      g_value_set_double(value, self->settings.vehicle_yaw_deg);
+      break;
+    case PROP_VEHICLE_MAX_YAW_RATE:
+      g_value_set_double(value, self->settings.vehicle_params.max_yaw_rate / kDegree);
+      break;
+    case PROP_VEHICLE_YAW_TIME_CONSTANT:
+      g_value_set_double(value, self->settings.vehicle_params.yaw_time_constant);
+      break;
+    case PROP_VEHICLE_MAX_YAW_ACCELERATION:
+      g_value_set_double(value, self->settings.vehicle_params.max_yaw_acceleration / kDegree);
+      break;
+    case PROP_VEHICLE_MAX_SPEED:
+      g_value_set_double(value, self->settings.vehicle_params.max_surge_speed);
+      break;
+    case PROP_VEHICLE_ACCELERATION:
+      g_value_set_double(value, self->settings.vehicle_params.surge_acceleration);
+      break;
+    case PROP_VEHICLE_MAX_HEAVE_SPEED:
+      g_value_set_double(value, self->settings.vehicle_params.max_heave_speed);
+      break;
+    case PROP_VEHICLE_HEAVE_ACCELERATION:
+      g_value_set_double(value, self->settings.vehicle_params.heave_acceleration);
+      break;
+    case PROP_COMMAND_TIMEOUT:
+      g_value_set_uint(value, self->settings.command_timeout_ms);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -620,8 +721,62 @@ static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment
   }
   state->accum_frames = 0;
   state->accum_rtime = 0;
+  state->vehicle_started = false;  // a new run of the loop from the start pose
   GST_OBJECT_UNLOCK(self);
+  self->link->Reset();
   return TRUE;
+}
+
+// One frame of the vehicle: the command the loop sent for it (waiting for it in a file-based
+// run), applied for one frame time; the scene is then seen from where the vehicle is.
+static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
+                                  const divertrack::VehicleParams &params, double start_yaw,
+                                  std::chrono::milliseconds timeout, double frame_seconds,
+                                  double start_depth) {
+  State *state = self->state;
+  const bool live = gst_base_src_is_live(GST_BASE_SRC(self));
+  if (!state->vehicle_started) {
+    // In lockstep the link holds the commands back by the latency; live, the model does.
+    divertrack::VehicleParams p = params;
+    if (!live)
+      p.latency_frames = 0;
+    state->vehicle.Configure(p);
+    divertrack::VehicleState start;
+    start.heading = start_yaw;
+    start.depth = start_depth;  // the scene's depth: the vehicle can rise to the surface
+    state->vehicle.Reset(start);
+    state->vehicle_started = true;
+  }
+  divertrack::VehicleCommand command;
+  switch (self->link->Await(frame_index, params.latency_frames, !live, timeout, &command)) {
+    case divertrack::CommandLink::Wait::kFlushing:
+      return GST_FLOW_FLUSHING;
+    case divertrack::CommandLink::Wait::kTimedOut:
+      if (!state->warned_starved) {
+        state->warned_starved = true;
+        GST_ELEMENT_WARNING(self, STREAM, FAILED, ("No vehicle commands"),
+                            ("vehicle=true, but no diver-control event came within %d ms (is "
+                             "there a divercontrolsink with upstream-events downstream?): the "
+                             "vehicle goes on with the last command, without waiting",
+                             int(timeout.count())));
+      }
+      break;
+    case divertrack::CommandLink::Wait::kReady:
+      break;
+  }
+  state->vehicle.Command(command);
+  state->vehicle.Step(frame_seconds);
+  const divertrack::VehicleState &v = state->vehicle.state();
+  // The vehicle's world (x east, y north, depth down) is the scene's (x right, z ahead, y
+  // down) of the first frame's camera, which the vehicle carries.
+  state->scene.SetCameraPose(divertrack::Vec3{v.x, v.depth - start_depth, v.y}, v.heading);
+  GST_LOG_OBJECT(self,
+                 "frame %" G_GINT64_FORMAT
+                 " command yaw %.3f heave %.3f surge %.3f%s: x %.2f "
+                 "y %.2f depth %.2f heading %.1f deg",
+                 frame_index, command.yaw, command.heave, command.surge,
+                 command.valid ? "" : " (not valid)", v.x, v.y, v.depth, v.heading / kDegree);
+  return GST_FLOW_OK;
 }
 
 static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer) {
@@ -634,6 +789,10 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
     return GST_FLOW_NOT_NEGOTIATED;
   }
   const divertrack::SceneConfig config = self->settings.scene;
+  const bool vehicle = self->settings.vehicle;
+  const divertrack::VehicleParams vehicle_params = self->settings.vehicle_params;
+  const double vehicle_yaw = self->settings.vehicle_yaw_deg * kDegree;
+  const std::chrono::milliseconds command_timeout(self->settings.command_timeout_ms);
   const GstClockTime pts = state->accum_rtime + state->running_time;
   const gint64 frame_index = state->accum_frames + state->n_frames;
   const gint fps_n = state->info.fps_n, fps_d = state->info.fps_d;
@@ -655,6 +814,15 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
     GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("Frame too small for a dive scene"),
                       ("%dx%d", state->out.width, state->out.height));
     return GST_FLOW_ERROR;
+  }
+
+  if (vehicle) {
+    const GstFlowReturn ret = move_vehicle(self, frame_index, vehicle_params, vehicle_yaw,
+                                           command_timeout, double(fps_d) / fps_n, config.depth);
+    if (ret != GST_FLOW_OK)
+      return ret;
+  } else {
+    state->scene.ClearCameraPose();
   }
 
   GstVideoFrame frame;
@@ -680,6 +848,8 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
 
   GST_BUFFER_PTS(buffer) = pts;
   GST_BUFFER_DTS(buffer) = GST_CLOCK_TIME_NONE;
+  if (vehicle)
+    self->link->Rendered(frame_index, pts);
   GST_BUFFER_OFFSET(buffer) = guint64(frame_index);
   GST_BUFFER_OFFSET_END(buffer) = guint64(frame_index) + 1;
 
@@ -696,6 +866,34 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
   return GST_FLOW_OK;
 }
 
+// divercontrolsink's commands, for the vehicle (they come on the sink's thread).
+static gboolean gst_diver_test_src_event(GstBaseSrc *bsrc, GstEvent *event) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
+  gdouble yaw, pitch, surge;
+  gboolean valid;
+  GstClockTime pts;
+  if (gst_diver_control_event_parse(event, &yaw, &pitch, &surge, &valid, &pts)) {
+    divertrack::VehicleCommand c;
+    c.yaw = yaw;
+    c.heave = pitch;  // divercontrolsink's vertical command (ArduSub's heave throttle)
+    c.surge = surge;
+    c.valid = valid;
+    self->link->DeliverForPts(c, GST_CLOCK_TIME_IS_VALID(pts), pts);
+    return TRUE;
+  }
+  return GST_BASE_SRC_CLASS(parent_class)->event(bsrc, event);
+}
+
+static gboolean gst_diver_test_src_unlock(GstBaseSrc *bsrc) {
+  GST_DIVER_TEST_SRC(bsrc)->link->SetFlushing(true);
+  return TRUE;
+}
+
+static gboolean gst_diver_test_src_unlock_stop(GstBaseSrc *bsrc) {
+  GST_DIVER_TEST_SRC(bsrc)->link->SetFlushing(false);
+  return TRUE;
+}
+
 static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
   GstDiverTestSrc *self = GST_DIVER_TEST_SRC(bsrc);
   GST_OBJECT_LOCK(self);
@@ -703,8 +901,10 @@ static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
   state->n_frames = state->accum_frames = 0;
   state->running_time = state->accum_rtime = 0;
   state->have_info = false;
+  state->vehicle_started = false;
   gst_video_info_init(&state->info);
   GST_OBJECT_UNLOCK(self);
+  self->link->Reset();
   return TRUE;
 }
 
@@ -723,6 +923,8 @@ static void gst_diver_test_src_finalize(GObject *object) {
   GstDiverTestSrc *self = GST_DIVER_TEST_SRC(object);
   delete self->state;
   self->state = nullptr;
+  delete self->link;
+  self->link = nullptr;
   self->settings.~Settings();
   G_OBJECT_CLASS(parent_class)->finalize(object);
 }
@@ -896,6 +1098,77 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
                            "Act as a live source: buffers are pushed at their clock time", FALSE,
                            GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS)));
 
+  // The vehicle: set before the stream starts (READY); its defaults are those of a small
+  // diver-following vehicle (src/scene/vehicle_model.h).
+  const auto ready =
+      GParamFlags(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
+  const divertrack::VehicleParams v;
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE,
+      g_param_spec_boolean("vehicle", "Vehicle",
+                           "The camera rides a simulated vehicle that applies the diver-control "
+                           "events divercontrolsink sends upstream (yaw, vertical, surge). Not "
+                           "live, each frame waits for the command of vehicle-latency frames "
+                           "before (the loop is the same for the same seed); live, the newest "
+                           "command acts after vehicle-latency frames",
+                           FALSE, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_LATENCY,
+      g_param_spec_uint("vehicle-latency", "Vehicle latency",
+                        "Frames between the frame a command was computed on and the frame it "
+                        "first moves the vehicle for (tether, autopilot loop, thrusters)",
+                        1, 60, guint(v.latency_frames), ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_YAW,
+      g_param_spec_double("vehicle-yaw", "Vehicle yaw",
+                          "The vehicle's heading at the start, degrees right of the line to "
+                          "the diver (the diver then appears on the left)",
+                          -180.0, 180.0, 0.0, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_MAX_YAW_RATE,
+      g_param_spec_double("vehicle-max-yaw-rate", "Vehicle max yaw rate",
+                          "Turn rate at a yaw command of 1, degrees per second", 0.0, 720.0,
+                          v.max_yaw_rate / kDegree, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_YAW_TIME_CONSTANT,
+      g_param_spec_double("vehicle-yaw-time-constant", "Vehicle yaw time constant",
+                          "Seconds for the turn rate to reach 63% of a new command (first-order "
+                          "response; 0: at once)",
+                          0.0, 10.0, v.yaw_time_constant, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_MAX_YAW_ACCELERATION,
+      g_param_spec_double("vehicle-max-yaw-acceleration", "Vehicle max yaw acceleration",
+                          "How fast the turn rate may change, degrees per second squared (the "
+                          "thrusters' torque; 0: no limit)",
+                          0.0, 36000.0, v.max_yaw_acceleration / kDegree, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_MAX_SPEED,
+      g_param_spec_double("vehicle-max-speed", "Vehicle max speed",
+                          "Forward speed at a surge command of 1, m/s (thrust against quadratic "
+                          "drag: half thrust gives 0.71 of it)",
+                          0.0, 10.0, v.max_surge_speed, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_ACCELERATION,
+      g_param_spec_double("vehicle-acceleration", "Vehicle acceleration",
+                          "Forward acceleration at full thrust from rest, m/s^2", 0.0, 20.0,
+                          v.surge_acceleration, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_MAX_HEAVE_SPEED,
+      g_param_spec_double("vehicle-max-heave-speed", "Vehicle max heave speed",
+                          "Vertical speed at a vertical command of 1, m/s", 0.0, 10.0,
+                          v.max_heave_speed, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_VEHICLE_HEAVE_ACCELERATION,
+      g_param_spec_double("vehicle-heave-acceleration", "Vehicle heave acceleration",
+                          "Vertical acceleration at full thrust from rest, m/s^2", 0.0, 20.0,
+                          v.heave_acceleration, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_COMMAND_TIMEOUT,
+      g_param_spec_uint("command-timeout", "Command timeout",
+                        "Not live, how long a frame waits for its vehicle command (ms); when "
+                        "none comes, a warning, and frames stop waiting until one does",
+                        1, 600000, 1000, ready));
+
   gst_element_class_set_static_metadata(
       element_class, "Diver test source", "Source/Video",
       "Deterministic synthetic underwater scenes of a kicking scuba diver, with ground truth "
@@ -912,6 +1185,9 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   base_class->do_seek = GST_DEBUG_FUNCPTR(gst_diver_test_src_do_seek);
   base_class->start = GST_DEBUG_FUNCPTR(gst_diver_test_src_start);
   base_class->stop = GST_DEBUG_FUNCPTR(gst_diver_test_src_stop);
+  base_class->event = GST_DEBUG_FUNCPTR(gst_diver_test_src_event);
+  base_class->unlock = GST_DEBUG_FUNCPTR(gst_diver_test_src_unlock);
+  base_class->unlock_stop = GST_DEBUG_FUNCPTR(gst_diver_test_src_unlock_stop);
   push_class->fill = GST_DEBUG_FUNCPTR(gst_diver_test_src_fill);
 
   gst_type_mark_as_plugin_api(GST_TYPE_DIVER_TEST_SRC_SCENARIO, GstPluginAPIFlags(0));
@@ -927,6 +1203,7 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
 static void gst_diver_test_src_init(GstDiverTestSrc *self) {
   new (&self->settings) Settings();
   self->state = new State();
+  self->link = new divertrack::CommandLink();
   gst_video_info_init(&self->state->info);
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
   gst_base_src_set_live(GST_BASE_SRC(self), FALSE);

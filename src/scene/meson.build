@@ -1,5 +1,6 @@
 # scene/: the synthetic dive that divertestsrc renders, with its ground truth.
 divertrack_scene_sources = files(
+  'command_link.cpp',
   'distractors.cpp',
   'dive_scene.cpp',
   'diver_model.cpp',
@@ -13,4 +14,5 @@ divertrack_scene_sources = files(
   'water_effects.cpp',
   'water_optics.cpp',
 )
-divertrack_areas += [['scene', divertrack_scene_sources, [opencv_dep]]]
+# thread_dep: command_link's lock and condition variable.
+divertrack_areas += [['scene', divertrack_scene_sources, [opencv_dep, thread_dep]]]

@@ -1,0 +1,71 @@
+// How the control loop's commands reach a simulated vehicle, frame by frame (issue 17): the
+// commands come from another thread (divercontrolsink's, through the pipeline's upstream
+// events), each computed on one of the frames the source rendered.
+//
+// In lockstep (a file-based run, not live), the command that moves the vehicle before frame M
+// is rendered is the one computed on frame M - latency, and the source waits for it: the loop
+// then does the same for the same seed however the threads are scheduled. A command never
+// arriving (no control sink in the pipeline, or one with upstream-events off) ends the wait
+// after a timeout, and from then on the link stops waiting (starved) until a command comes.
+// Without lockstep (live), the newest command is taken at once.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+
+#include "scene/vehicle_model.h"
+
+namespace divertrack {
+
+class CommandLink {
+ public:
+  // A command computed on `frame` (the index of the frame it was computed on), or on no frame
+  // (-1: a failsafe's, one from another process).
+  void Deliver(const VehicleCommand &command, int64_t frame);
+  // The source rendered `frame` with timestamp `pts`: a command that carries the pts is then
+  // that frame's (DeliverForPts).
+  void Rendered(int64_t frame, uint64_t pts);
+  // A command computed on the frame rendered with `pts` (one not among the last kKept
+  // rendered, or without a pts, counts as on no frame).
+  void DeliverForPts(const VehicleCommand &command, bool has_pts, uint64_t pts);
+
+  enum class Wait { kReady, kTimedOut, kFlushing };
+  // The command to apply before rendering `frame`. In lockstep, the one computed on frame -
+  // latency (latency >= 1), waiting up to `timeout` for it unless starved; frames before the
+  // first command can exist have none (neutral). Otherwise the newest. *out is always set.
+  Wait Await(int64_t frame, int latency, bool lockstep, std::chrono::milliseconds timeout,
+             VehicleCommand *out);
+
+  // Wakes a waiting Await and makes it return kFlushing until SetFlushing(false) (GstBaseSrc's
+  // unlock and unlock_stop).
+  void SetFlushing(bool flushing);
+  // Forgets every command (a new stream, a seek).
+  void Reset();
+  bool starved() const;
+
+ private:
+  // Commands kept by frame, in a ring indexed by frame: enough for any latency a vehicle has.
+  static constexpr int kKept = 256;
+  struct Slot {
+    int64_t frame = -1;
+    VehicleCommand command;
+  };
+  const Slot *Find(int64_t frame) const;
+
+  mutable std::mutex mutex_;
+  std::condition_variable arrived_;
+  std::array<Slot, kKept> by_frame_;
+  struct RenderedFrame {
+    int64_t frame = -1;
+    uint64_t pts = 0;
+  };
+  std::array<RenderedFrame, kKept> rendered_;
+  VehicleCommand newest_;
+  bool flushing_ = false;
+  bool starved_ = false;
+};
+
+}  // namespace divertrack
