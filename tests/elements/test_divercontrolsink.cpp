@@ -670,9 +670,10 @@ GST_START_TEST(test_control_event_parse_rejects_other_events) {
   e = gst_diver_control_event_new(NAN, 0, 0, TRUE, 0);
   fail_if(gst_diver_control_event_parse(e, NULL, NULL, NULL, NULL, NULL), "NaN command");
   gst_event_unref(e);
-  e = gst_event_new_custom(
-      GST_EVENT_CUSTOM_DOWNSTREAM,
-      gst_structure_copy(gst_event_get_structure(gst_diver_control_event_new(0, 0, 0, TRUE, 0))));
+  GstEvent *upstream = gst_diver_control_event_new(0, 0, 0, TRUE, 0);
+  e = gst_event_new_custom(GST_EVENT_CUSTOM_DOWNSTREAM,
+                           gst_structure_copy(gst_event_get_structure(upstream)));
+  gst_event_unref(upstream);
   fail_if(gst_diver_control_event_parse(e, NULL, NULL, NULL, NULL, NULL), "not upstream");
   gst_event_unref(e);
 }

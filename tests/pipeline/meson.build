@@ -8,6 +8,15 @@ test('pipelines', pipeline_exe, args : [meson.current_build_dir()], suite : 'pip
   }),
   timeout : 600, depends : gstdivertrack_plugin)
 
+# The closed loop: divertestsrc as a vehicle driven by divercontrolsink (issue 17).
+closed_loop_exe = executable('test_closed_loop', 'test_closed_loop.cpp',
+  dependencies : [gst_check_dep, gstdivertrack_dep])
+test('closed-loop', closed_loop_exe, suite : 'pipeline',
+  env : environment(gst_test_env_vars + {
+    'GST_REGISTRY' : meson.current_build_dir() / 'test_closed_loop.registry',
+  }),
+  timeout : 600, depends : gstdivertrack_plugin)
+
 # The examples that need no camera or network, run as users would run them.
 test('examples', find_program('bash'),
   args : [files('run_examples.sh'), meson.project_source_root() / 'examples',
