@@ -91,6 +91,7 @@ struct State {
   divertrack::TrackRecordWriter writer;
   uint64_t frame = 0;  // buffers rendered since start
   divertrack::LostLatch lost_latch;
+  unsigned followed_id = 0;  // the track the controller's history belongs to
   std::atomic<bool> reset_pending{false};
 
   State() {
@@ -721,6 +722,11 @@ static GstFlowReturn gst_diver_control_sink_render(GstBaseSink *bsink, GstBuffer
   const divertrack::LostLatch::Change lost_change = st->lost_latch.Update(
       following, found.has_track && found.track.state == divertrack::TrackState::kLost);
   divertrack::ServoCommand cmd;
+  if (following && found.track.id != st->followed_id) {
+    // Another diver (target-id changed) or a new track: the PID's history is not this one's.
+    st->controller.Reset();
+    st->followed_id = found.track.id;
+  }
   if (following) {
     divertrack::ServoTarget target;
     target.cx = found.track.cx;

@@ -60,7 +60,7 @@ struct State {
   GstClockTime running_time = 0;
   GstClockTime accum_rtime = 0;
   bool warned_nyquist = false;
-  // The simulated vehicle, (re)started on the first frame after start, caps or a seek.
+  // The simulated vehicle, (re)started on the first frame after start or a seek.
   divertrack::VehicleModel vehicle;
   bool vehicle_started = false;
   bool warned_starved = false;
@@ -722,8 +722,9 @@ static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment
   state->accum_frames = 0;
   state->accum_rtime = 0;
   state->vehicle_started = false;  // a new run of the loop from the start pose
+  const gint64 first_frame = state->n_frames;
   GST_OBJECT_UNLOCK(self);
-  self->link->Reset();
+  self->link->Reset(first_frame);
   return TRUE;
 }
 
@@ -882,6 +883,21 @@ static gboolean gst_diver_test_src_event(GstBaseSrc *bsrc, GstEvent *event) {
     return TRUE;
   }
   return GST_BASE_SRC_CLASS(parent_class)->event(bsrc, event);
+}
+
+// The vehicle's wait for a command counts down only while playing: a pause or a long preroll is
+// not a missing command.
+static GstStateChangeReturn gst_diver_test_src_change_state(GstElement *element,
+                                                            GstStateChange transition) {
+  GstDiverTestSrc *self = GST_DIVER_TEST_SRC(element);
+  // Before the base class starts or pauses the streaming thread (a bin changes its sinks
+  // first, so the control sink plays before this source does).
+  if (transition == GST_STATE_CHANGE_READY_TO_PAUSED ||
+      transition == GST_STATE_CHANGE_PLAYING_TO_PAUSED)
+    self->link->SetPlaying(false);
+  else if (transition == GST_STATE_CHANGE_PAUSED_TO_PLAYING)
+    self->link->SetPlaying(true);
+  return GST_ELEMENT_CLASS(parent_class)->change_state(element, transition);
 }
 
 static gboolean gst_diver_test_src_unlock(GstBaseSrc *bsrc) {
@@ -1185,6 +1201,7 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   base_class->do_seek = GST_DEBUG_FUNCPTR(gst_diver_test_src_do_seek);
   base_class->start = GST_DEBUG_FUNCPTR(gst_diver_test_src_start);
   base_class->stop = GST_DEBUG_FUNCPTR(gst_diver_test_src_stop);
+  element_class->change_state = GST_DEBUG_FUNCPTR(gst_diver_test_src_change_state);
   base_class->event = GST_DEBUG_FUNCPTR(gst_diver_test_src_event);
   base_class->unlock = GST_DEBUG_FUNCPTR(gst_diver_test_src_unlock);
   base_class->unlock_stop = GST_DEBUG_FUNCPTR(gst_diver_test_src_unlock_stop);

@@ -35,13 +35,17 @@ bool DecodeManualControl(const uint8_t *data, size_t size, ManualControl *out) {
     }
     const bool v2 = stx == kStxV2;
     const size_t header = v2 ? kHeaderLength : kV1HeaderLength;
-    if (at + header > size)
-      break;
+    if (at + header > size) {
+      ++at;  // too short for a header: a stray start byte, or a cut packet
+      continue;
+    }
     const size_t length = data[at + 1];
     const size_t signature = v2 && (data[at + 2] & kSignedFlag) ? kSignatureLength : 0;
     const size_t total = header + length + kChecksumLength + signature;
-    if (at + total > size)
-      break;
+    if (at + total > size) {
+      ++at;  // runs past the end: a stray start byte (a real packet may follow)
+      continue;
+    }
     const uint32_t msgid =
         v2 ? uint32_t(data[at + 7]) | (uint32_t(data[at + 8]) << 8) | (uint32_t(data[at + 9]) << 16)
            : data[at + 5];
@@ -66,7 +70,9 @@ bool DecodeManualControl(const uint8_t *data, size_t size, ManualControl *out) {
       ++at;  // a bad checksum: this was not a packet start after all
       continue;
     }
-    at += total;  // another message: skipped whole (its CRC_EXTRA is not ours to know)
+    // Another message, or a stray start byte: its CRC_EXTRA is not ours to know, so its
+    // claimed length cannot be trusted to skip by; go on a byte at a time.
+    ++at;
   }
   return found;
 }

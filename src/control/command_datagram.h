@@ -4,7 +4,8 @@
 // - MAVLink MANUAL_CONTROL, v2 or v1 framing, its checksum checked with the message's
 //   CRC_EXTRA; the axes read back as ArduSub reads them (ArduSubManualControl's inverse:
 //   surge = x / 1000, pitch = (z - 500) / 500, yaw = r / 1000). A datagram may hold several
-//   packets; the last MANUAL_CONTROL counts, and other messages are skipped. MANUAL_CONTROL
+//   packets; the last MANUAL_CONTROL counts. Packets are found by their checksum, scanning a
+//   byte at a time past anything else (other messages, stray start bytes). MANUAL_CONTROL
 //   has no validity: every one is a command (ArduSub's neutral is x = r = 0, z = 500).
 // - JSON: the sink's record (its "command" object) or a bare object with the same fields,
 //   {"yaw": .., "pitch": .., "surge": .., "valid": ..}; "valid" defaults to true.

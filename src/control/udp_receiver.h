@@ -23,8 +23,8 @@ class UdpReceiver {
   int port() const { return port_; }
   int fd() const { return fd_; }
 
-  // One datagram into `buffer` (truncated to `size`): its length, 0 when none is waiting, or
-  // -errno on an error.
+  // One datagram into `buffer` (truncated to `size`, as recv does): its length, 0 when none is
+  // waiting (an empty datagram reads the same), or -errno on an error.
   long Receive(void *buffer, size_t size);
 
   const std::string &error() const { return error_; }

@@ -1,5 +1,7 @@
 #include "scene/command_link.h"
 
+#include <algorithm>
+
 namespace divertrack {
 
 void CommandLink::Deliver(const VehicleCommand &command, int64_t frame) {
@@ -7,10 +9,12 @@ void CommandLink::Deliver(const VehicleCommand &command, int64_t frame) {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = command;
     starved_ = false;
-    if (frame >= 0)
+    if (frame >= 0) {
       by_frame_[size_t(frame % kKept)] = Slot{frame, command};
+      latest_frame_ = std::max(latest_frame_, frame);
+    }
   }
-  arrived_.notify_all();
+  changed_.notify_all();
 }
 
 void CommandLink::Rendered(int64_t frame, uint64_t pts) {
@@ -31,6 +35,15 @@ void CommandLink::DeliverForPts(const VehicleCommand &command, bool has_pts, uin
   Deliver(command, frame);
 }
 
+const CommandLink::Slot *CommandLink::AtOrBefore(int64_t frame) const {
+  for (int64_t f = frame; f >= std::max<int64_t>(first_frame_, frame - kKept + 1); --f) {
+    const Slot &slot = by_frame_[size_t(f % kKept)];
+    if (slot.frame == f)
+      return &slot;
+  }
+  return nullptr;
+}
+
 CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
                                      std::chrono::milliseconds timeout, VehicleCommand *out) {
   std::unique_lock<std::mutex> lock(mutex_);
@@ -38,24 +51,38 @@ CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
     *out = newest_;
     return flushing_ ? Wait::kFlushing : Wait::kReady;
   }
-  const int64_t wanted = frame - (latency < 1 ? 1 : latency);
-  if (wanted < 0) {
-    *out = VehicleCommand();  // no frame has been seen by the loop yet
+  const int64_t wanted = frame - std::max(1, latency);
+  if (wanted < first_frame_) {
+    *out = VehicleCommand();  // the loop has seen no frame of this run yet
     return Wait::kReady;
   }
-  auto have = [&] { return flushing_ || starved_ || Find(wanted) != nullptr; };
-  if (!have() && !arrived_.wait_for(lock, timeout, have))
-    starved_ = true;
+  // The loop has passed `wanted` once a command of that frame or a later one has come.
+  auto passed = [&] { return flushing_ || starved_ || latest_frame_ >= wanted; };
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point deadline = Clock::now() + timeout;
+  bool was_playing = playing_;
+  while (!passed()) {
+    if (!playing_) {
+      changed_.wait(lock);
+    } else if (changed_.wait_until(lock, deadline) == std::cv_status::timeout && !passed() &&
+               playing_ && was_playing) {
+      starved_ = true;
+    }
+    if (playing_ && !was_playing)
+      deadline = Clock::now() + timeout;  // the countdown starts when the pipeline plays
+    was_playing = playing_;
+  }
   if (flushing_) {
     *out = newest_;
     return Wait::kFlushing;
   }
-  if (const Slot *slot = Find(wanted)) {
-    *out = slot->command;
-    return Wait::kReady;
+  if (latest_frame_ < wanted) {  // starved: the newest the loop sent, without waiting
+    *out = newest_;
+    return Wait::kTimedOut;
   }
-  *out = newest_;
-  return starved_ ? Wait::kTimedOut : Wait::kReady;
+  const Slot *slot = AtOrBefore(wanted);
+  *out = slot ? slot->command : VehicleCommand();
+  return Wait::kReady;
 }
 
 void CommandLink::SetFlushing(bool flushing) {
@@ -63,20 +90,25 @@ void CommandLink::SetFlushing(bool flushing) {
     std::lock_guard<std::mutex> lock(mutex_);
     flushing_ = flushing;
   }
-  arrived_.notify_all();
+  changed_.notify_all();
 }
 
-void CommandLink::Reset() {
+void CommandLink::SetPlaying(bool playing) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    playing_ = playing;
+  }
+  changed_.notify_all();
+}
+
+void CommandLink::Reset(int64_t first_frame) {
   std::lock_guard<std::mutex> lock(mutex_);
   by_frame_.fill(Slot());
   rendered_.fill(RenderedFrame());
   newest_ = VehicleCommand();
+  first_frame_ = first_frame;
+  latest_frame_ = -1;
   starved_ = false;
-}
-
-const CommandLink::Slot *CommandLink::Find(int64_t frame) const {
-  const Slot &slot = by_frame_[size_t(frame % kKept)];
-  return slot.frame == frame ? &slot : nullptr;
 }
 
 bool CommandLink::starved() const {

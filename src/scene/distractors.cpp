@@ -121,8 +121,8 @@ void Distractors::KelpEnds(size_t i, double t, Vec3 *root, Vec3 *tip) const {
   *tip = joints[kKelpSegments];
 }
 
-void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawable> *out,
-                        size_t *used) const {
+void Distractors::Build(double t, const WaterOptics &optics, const Vec3 &eye,
+                        std::vector<Drawable> *out, size_t *used) const {
   const SceneConfig &c = config_;
   if (c.plant) {
     // Each frond is a chain of segments whose bend grows towards the tip and travels up it:
@@ -146,7 +146,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
           d.pts.push_back(p + Vec3{0, 0, sgn * width * 0.3});
           d.pts.push_back(q + Vec3{0, 0, sgn * width * 0.3});
         }
-        d.range = Norm(q);
+        d.range = Norm(q - eye);
         d.color = optics.Shade(Albedo{plant_albedo_.r * float(0.8 + 0.3 * k),
                                       plant_albedo_.g * float(0.8 + 0.3 * k), plant_albedo_.b},
                                d.range, 0.8);
@@ -169,7 +169,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
         d.pts.push_back(p + Vec3{sgn * width, 0, 0});
         d.pts.push_back(q + Vec3{sgn * width, 0, 0});
       }
-      d.range = Norm(q);
+      d.range = Norm(q - eye);
       const float tone = float(0.8 + 0.3 * h);  // the upper blades catch more light
       d.color = optics.Shade(
           Albedo{plant_albedo_.r * tone, plant_albedo_.g * tone, plant_albedo_.b}, d.range, 0.8);
@@ -215,7 +215,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
       {
         Drawable &d = NextDrawable(out, used);
         AddEllipsoid(centre, fwd, Vec3{0, -1, 0}, side, len * 0.5, len * 0.18, len * 0.08, &d.pts);
-        d.range = Norm(centre);
+        d.range = Norm(centre - eye);
         d.color = optics.Shade(a, d.range, 0.55);
         d.highlight = optics.Shade(a, d.range, 1.1);
         d.shaded = true;
@@ -230,7 +230,7 @@ void Distractors::Build(double t, const WaterOptics &optics, std::vector<Drawabl
         d.pts.push_back(root + Vec3{0, 0.03 * len, 0});
         d.pts.push_back(root + back * (len * 0.3) + Vec3{0, -0.16 * len, 0});
         d.pts.push_back(root + back * (len * 0.3) + Vec3{0, 0.16 * len, 0});
-        d.range = Norm(centre) + 0.01;
+        d.range = Norm(centre - eye) + 0.01;
         d.color = optics.Shade(Albedo{a.r * 0.8f, a.g * 0.8f, a.b * 0.8f}, d.range, 0.8);
         d.surface = 0.0;
         d.group = 2 + int(i);

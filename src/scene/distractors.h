@@ -34,7 +34,9 @@ class Distractors {
   void Configure(const SceneConfig &config, const SceneLayout &layout, double half_view,
                  double aspect);
   // Appends this frame's plant, kelp and fish solids to `out` (storage reused from `*used` on).
-  void Build(double t, const WaterOptics &optics, std::vector<Drawable> *out, size_t *used) const;
+  // Ranges (shading, drawing order) are from `eye`, the camera's position.
+  void Build(double t, const WaterOptics &optics, const Vec3 &eye, std::vector<Drawable> *out,
+             size_t *used) const;
   // Where kelp stalk `i` has its root and its tip at time t (world), for tests.
   size_t kelp_count() const { return kelp_.size(); }
   void KelpEnds(size_t i, double t, Vec3 *root, Vec3 *tip) const;

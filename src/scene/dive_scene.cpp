@@ -23,6 +23,14 @@ Box ClipBox(const cv::Rect2f &r, int w, int h) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
+// How far ahead of the camera, along its heading, a world point is (its z for the fixed camera).
+double DistanceAhead(const SceneCamera &cam, const Vec3 &p) {
+  if (!cam.posed)
+    return p.z;
+  const Vec3 d = p - cam.position;
+  return d.x * cam.sin_yaw + d.z * cam.cos_yaw;
+}
+
 cv::Rect2f Union(const cv::Rect2f &a, const cv::Rect2f &b) {
   if (a.width <= 0 && a.height <= 0)
     return b;
@@ -122,11 +130,7 @@ SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam
   SceneTruth truth;
   if (!config_.diver)
     return truth;
-  truth.distance = pose.hips.z;
-  if (cam.posed) {  // ahead of the moving camera, along its heading
-    const Vec3 d = pose.hips - cam.position;
-    truth.distance = d.x * cam.sin_yaw + d.z * cam.cos_yaw;
-  }
+  truth.distance = DistanceAhead(cam, pose.hips);
   cv::Rect2f all, fins;
   for (const DiverPart &p : parts_) {
     const cv::Rect2f b = ProjectBounds(cam, p.pts, &scratch_);
@@ -189,7 +193,8 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
       Vec3 c;
       for (const Vec3 &q : p.pts)
         c = c + q;
-      const double range = Norm(c * (1.0 / double(std::max<size_t>(1, p.pts.size()))));
+      const double range =
+          Norm(c * (1.0 / double(std::max<size_t>(1, p.pts.size()))) - cam.position);
       d.color = optics_.Shade(p.albedo, range, 0.6 * p.light);
       d.highlight = optics_.Shade(p.albedo, range, 1.15 * p.light);
       d.shaded = p.kind == DiverPartKind::kBody;
@@ -198,7 +203,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
       d.group = 0;
     }
   }
-  distractors_.Build(t, optics_, &drawables_, &used);
+  distractors_.Build(t, optics_, cam.position, &drawables_, &used);
 
   order_.resize(used);
   for (size_t i = 0; i < used; ++i)
@@ -220,8 +225,8 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   }
 
   // The water softens moving objects as it softened the background, more with distance.
-  const double sigma =
-      0.5 + 1.2 * std::clamp(config_.turbidity, 0.0, 1.0) * std::min(2.0, pose.hips.z / 4.0 + 0.5);
+  const double sigma = 0.5 + 1.2 * std::clamp(config_.turbidity, 0.0, 1.0) *
+                                 std::min(2.0, DistanceAhead(cam, pose.hips) / 4.0 + 0.5);
   const int pad = int(std::ceil(3.0 * sigma)) + 1;
   for (const cv::Rect2f &g : group_bounds_) {
     if (g.width <= 0 || g.height <= 0)

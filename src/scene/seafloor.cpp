@@ -101,7 +101,7 @@ void AddSponges(const SceneConfig &c, const SceneLayout &l, const SceneCamera &c
         AddCapsule(base, top, r * 0.8, r, Vec3{1, 0, 0}, &p.pts);
         p.albedo = Scale(a, float(rng.Uniform(0.85, 1.0)));
         p.light = 0.9;
-        p.range = Norm(top);
+        p.range = Norm(top - cam.position);
         props->push_back(std::move(p));
       }
     } else {
@@ -112,7 +112,7 @@ void AddSponges(const SceneConfig &c, const SceneLayout &l, const SceneCamera &c
                    Vec3{0, -1, 0}, r, r * 0.9, r * 0.7, &p.pts);
       p.albedo = a;
       p.light = 0.95;
-      p.range = Norm(Vec3{x, l.floor_depth, z});
+      p.range = Norm(Vec3{x, l.floor_depth, z} - cam.position);
       props->push_back(std::move(p));
     }
   }
@@ -137,7 +137,7 @@ void AddReefRocks(const SceneLayout &l, const SceneCamera &cam, int w, double z_
                  r * rng.Uniform(0.8, 1.4), r, r * rng.Uniform(0.4, 0.9), &p.pts);
     p.albedo = Scale(kColours[int(rng.Uniform() * 5.0) % 5], float(rng.Uniform(0.7, 1.1)));
     p.light = 0.8;
-    p.range = Norm(Vec3{x, l.floor_depth, z});
+    p.range = Norm(Vec3{x, l.floor_depth, z} - cam.position);
     props->push_back(std::move(p));
   }
 }

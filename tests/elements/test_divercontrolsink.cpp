@@ -1,6 +1,7 @@
 // divercontrolsink through GstHarness: JSON lines, UDP (JSON and MAVLink), failsafe timing,
 // lost track, bad configuration, a JSON-lines reader that goes away.
 // The C++ streams come first: gstcheck.h defines a `fail` macro that breaks <ios>.
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -651,6 +652,33 @@ GST_START_TEST(test_target_id_follows_the_chosen_diver) {
 }
 GST_END_TEST;
 
+// When the followed track changes (a new id: target-id changed, a handover), the PID starts
+// afresh: its integral and derivative were another track's.
+GST_START_TEST(test_a_new_followed_track_restarts_the_controller) {
+  auto first_yaw = [](int frames_of_other) {
+    GstElement *e = Sink();
+    GstHarness *h = Harness(e);
+    UpstreamCommand c;
+    for (int i = 0; i <= frames_of_other; ++i) {
+      GstBuffer *buf = Buffer(i);
+      AddTrack(buf, GST_DIVER_TRACK_STATE_TRACKING, 620, 240);
+      GstDiverMeta *meta = gst_buffer_get_diver_meta(buf);
+      GstDiverTrack t = *gst_diver_meta_get_track(meta);
+      t.id = i < frames_of_other ? 1 : 2;
+      gst_diver_meta_set_track(meta, &t);
+      fail_unless_equals_int(gst_harness_push(h, buf), GST_FLOW_OK);
+      fail_unless(PullUpstreamCommand(h, &c));
+    }
+    gst_harness_teardown(h);
+    return c.yaw;
+  };
+  const double fresh = first_yaw(0), after_other = first_yaw(20);
+  fail_unless(fresh > 0, "yaw %f", fresh);
+  fail_unless(std::fabs(after_other - fresh) < 1e-9, "%f after 20 frames of track 1, %f fresh",
+              after_other, fresh);
+}
+GST_END_TEST;
+
 // The parser takes only well-formed diver-control events.
 GST_START_TEST(test_control_event_parse_rejects_other_events) {
   double yaw = 7;
@@ -685,7 +713,9 @@ GST_END_TEST;
 GstPadProbeReturn CountControlEvents(GstPad *, GstPadProbeInfo *info, gpointer user_data) {
   auto *seen = static_cast<std::vector<GstClockTime> *>(user_data);
   GstClockTime pts;
-  if (gst_diver_control_event_parse(GST_PAD_PROBE_INFO_EVENT(info), NULL, NULL, NULL, NULL, &pts))
+  // The stall failsafe's command (no pts) may come too on a slow machine: not a frame's.
+  if (gst_diver_control_event_parse(GST_PAD_PROBE_INFO_EVENT(info), NULL, NULL, NULL, NULL, &pts) &&
+      GST_CLOCK_TIME_IS_VALID(pts))
     seen->push_back(pts);
   return GST_PAD_PROBE_OK;
 }
@@ -739,6 +769,7 @@ static Suite *divercontrolsink_suite(void) {
   tcase_add_test(tc, test_dead_pipe_reader_is_a_warning_and_udp_goes_on);
   tcase_add_test(tc, test_commands_go_upstream);
   tcase_add_test(tc, test_target_id_follows_the_chosen_diver);
+  tcase_add_test(tc, test_a_new_followed_track_restarts_the_controller);
   tcase_add_test(tc, test_control_event_parse_rejects_other_events);
   tcase_add_test(tc, test_commands_reach_the_source_through_the_pipeline);
   return s;

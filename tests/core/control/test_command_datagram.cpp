@@ -67,6 +67,21 @@ TEST(CommandDatagram, OtherMessagesAreSkippedAndTheLastManualControlCounts) {
   EXPECT_FALSE(Decode(h, &c));
 }
 
+TEST(CommandDatagram, StrayStartBytesDoNotHideAPacketAfterThem) {
+  Encoder e;
+  const std::vector<uint8_t> good = Packet(&e, mavlink::ArduSubManualControl(0.4, 0, 0, 1));
+  RecordCommand c;
+  // A v2 start byte claiming 200 bytes, and one claiming another message of 5 bytes that
+  // would swallow the real packet's start: the packet is still found.
+  for (std::vector<uint8_t> junk : {std::vector<uint8_t>{0xFD, 200, 0, 0},
+                                    std::vector<uint8_t>{0xFD, 5, 0, 0, 0, 1, 1, 0, 0, 0}}) {
+    std::vector<uint8_t> d = junk;
+    d.insert(d.end(), good.begin(), good.end());
+    ASSERT_TRUE(Decode(d, &c)) << junk.size();
+    EXPECT_NEAR(c.yaw, 0.4, 1e-3);
+  }
+}
+
 TEST(CommandDatagram, ACorruptedOrTruncatedPacketIsRefused) {
   Encoder e;
   const std::vector<uint8_t> good = Packet(&e, mavlink::ArduSubManualControl(0.5, 0, 0.5, 1));

@@ -81,6 +81,42 @@ TEST(CommandLink, ACommandCarryingARenderedFramesPtsIsThatFrames) {
   EXPECT_DOUBLE_EQ(c.yaw, 0.9);
 }
 
+TEST(CommandLink, AFrameTheLoopDroppedTakesTheCommandBeforeIt) {
+  CommandLink link;
+  for (int f : {0, 1, 3})  // frame 2 never reached the sink (videorate, QoS, a leaky queue)
+    link.Deliver(Yaw(0.1 * f), f);
+  VehicleCommand c;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(link.Await(5, 3, true, milliseconds(5000), &c), CommandLink::Wait::kReady);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, milliseconds(1000)) << "frame 3 passed it";
+  EXPECT_DOUBLE_EQ(c.yaw, 0.1);  // frame 1's: the last before the dropped one
+}
+
+TEST(CommandLink, TheWaitCountsDownOnlyWhilePlaying) {
+  CommandLink link;
+  link.SetPlaying(false);  // prerolled, or paused
+  std::thread play([&] {
+    std::this_thread::sleep_for(milliseconds(150));
+    link.SetPlaying(true);
+  });
+  VehicleCommand c;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(link.Await(4, 1, true, milliseconds(50), &c), CommandLink::Wait::kTimedOut);
+  // 150 ms paused, then the 50 ms countdown: not 50 ms from the call.
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, milliseconds(190));
+  play.join();
+}
+
+TEST(CommandLink, AfterASeekTheFirstFramesHaveNoCommandToWaitFor) {
+  CommandLink link;
+  link.Reset(150);  // the run now starts at frame 150
+  VehicleCommand c;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(link.Await(152, 3, true, milliseconds(5000), &c), CommandLink::Wait::kReady);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, milliseconds(1000));
+  EXPECT_FALSE(c.valid);
+}
+
 TEST(CommandLink, FlushingWakesAWaitAndResetForgets) {
   CommandLink link;
   std::thread unlock([&] {
