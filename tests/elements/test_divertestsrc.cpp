@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gstdivermeta.h"
+#include "run_pipeline.h"
 
 namespace {
 
@@ -357,31 +358,13 @@ GST_START_TEST(test_vehicle_without_commands_warns_once) {
       "! video/x-raw,width=160,height=120,framerate=30/1 ! fakesink",
       NULL);
   fail_unless(pipeline != NULL);
-  fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
-  GstBus *bus = gst_element_get_bus(pipeline);
-  int warnings = 0;
-  for (;;) {
-    GstMessage *m = gst_bus_timed_pop_filtered(
-        bus, 600 * GST_SECOND,
-        GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_WARNING));
-    fail_unless(m != NULL);
-    const GstMessageType type = GST_MESSAGE_TYPE(m);
-    if (type == GST_MESSAGE_WARNING) {
-      GError *e = NULL;
-      gst_message_parse_warning(m, &e, NULL);
-      fail_unless(strstr(e->message, "No vehicle commands") != NULL, "%s", e->message);
-      g_error_free(e);
-      ++warnings;
-    }
-    gst_message_unref(m);
-    fail_if(type == GST_MESSAGE_ERROR);
-    if (type == GST_MESSAGE_EOS)
-      break;
-  }
-  fail_unless_equals_int(warnings, 1);
-  gst_object_unref(bus);
-  gst_element_set_state(pipeline, GST_STATE_NULL);
+  std::vector<std::string> warnings;
+  fail_unless(divertrack_test::PlayToEosKeepingWarnings(pipeline, "divertestsrc", 600 * GST_SECOND,
+                                                        &warnings));
   gst_object_unref(pipeline);
+  fail_unless_equals_int(int(warnings.size()), 1);
+  fail_unless(warnings[0].find("No vehicle commands") != std::string::npos, "%s",
+              warnings[0].c_str());
 }
 GST_END_TEST;
 

@@ -10,7 +10,7 @@ test('pipelines', pipeline_exe, args : [meson.current_build_dir()], suite : 'pip
 
 # The closed loop: divertestsrc as a vehicle driven by divercontrolsink (issue 17).
 closed_loop_exe = executable('test_closed_loop', 'test_closed_loop.cpp',
-  dependencies : [gst_check_dep, gstdivertrack_dep])
+  dependencies : [gst_check_dep, gstdivertrack_dep], include_directories : test_common_inc)
 test('closed-loop', closed_loop_exe, suite : 'pipeline',
   env : environment(gst_test_env_vars + {
     'GST_REGISTRY' : meson.current_build_dir() / 'test_closed_loop.registry',

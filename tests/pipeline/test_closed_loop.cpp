@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gstdivermeta.h"
+#include "run_pipeline.h"
 
 namespace {
 
@@ -43,28 +44,11 @@ LoopRun RunLoop(const char *source_properties, const char *sink_properties, int 
   gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_BUFFER, CollectTruth, &run, NULL);
   gst_object_unref(pad);
   gst_object_unref(sink);
-  fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
-  GstBus *bus = gst_element_get_bus(pipeline);
-  for (;;) {
-    GstMessage *m = gst_bus_timed_pop_filtered(
-        bus, 600 * GST_SECOND,
-        GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_WARNING));
-    fail_unless(m != NULL, "the loop hung");
-    const GstMessageType type = GST_MESSAGE_TYPE(m);
-    if (type == GST_MESSAGE_WARNING) {
-      GError *e = NULL;
-      gst_message_parse_warning(m, &e, NULL);
-      run.warnings.push_back(e->message);
-      g_error_free(e);
-    }
-    fail_if(type == GST_MESSAGE_ERROR, "the loop failed");
-    gst_message_unref(m);
-    if (type == GST_MESSAGE_EOS)
-      break;
-  }
-  gst_object_unref(bus);
-  gst_element_set_state(pipeline, GST_STATE_NULL);
+  // The pipeline stops before `run` goes out of scope, whatever happens.
+  const bool ok = divertrack_test::PlayToEosKeepingWarnings(pipeline, "closed_loop",
+                                                            600 * GST_SECOND, &run.warnings);
   gst_object_unref(pipeline);
+  fail_unless(ok, "the loop failed or hung");
   return run;
 }
 
@@ -99,6 +83,8 @@ GST_END_TEST;
 GST_START_TEST(test_vehicle_loop_is_the_same_for_the_same_seed) {
   LoopRun a = RunLoop("vehicle=true vehicle-yaw=-12 seed=4", "", 150);
   LoopRun b = RunLoop("vehicle=true vehicle-yaw=-12 seed=4", "", 150);
+  fail_unless(a.warnings.empty() && b.warnings.empty(), "the loop waited in vain");
+  fail_unless_equals_int(int(a.centre_x.size()), 150);
   fail_unless(a.centre_x == b.centre_x, "two runs of the loop differ");
 }
 GST_END_TEST;
