@@ -10,6 +10,20 @@
 
 namespace divertrack_test {
 
+// The pipeline `desc` describes, or nullptr after printing why not (with `who` in front).
+inline GstElement *Launch(const std::string &desc, const char *who) {
+  GError *err = nullptr;
+  GstElement *pipeline = gst_parse_launch(desc.c_str(), &err);
+  if (!pipeline || err) {
+    fprintf(stderr, "%s: cannot build \"%s\": %s\n", who, desc.c_str(), err ? err->message : "?");
+    g_clear_error(&err);
+    if (pipeline)
+      gst_object_unref(pipeline);
+    return nullptr;
+  }
+  return pipeline;
+}
+
 inline bool PlayToEos(GstElement *pipeline, const char *who) {
   bool ok = true;
   if (gst_element_set_state(pipeline, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE) {

@@ -118,16 +118,9 @@ bool Play(const Dive &dive, const std::string &extra, bool gait, Run *run) {
                            " ! videoconvert ! video/x-raw,format=RGB" +
                            (gait ? " ! fouriergait post-messages=false" : "") +
                            " ! fakesink name=sink sync=false";
-  GError *err = nullptr;
-  GstElement *pipeline = gst_parse_launch(desc.c_str(), &err);
-  if (!pipeline || err) {
-    fprintf(stderr, "diver_contrast: cannot build \"%s\": %s\n", desc.c_str(),
-            err ? err->message : "?");
-    g_clear_error(&err);
-    if (pipeline)
-      gst_object_unref(pipeline);
+  GstElement *pipeline = divertrack_test::Launch(desc, "diver_contrast");
+  if (!pipeline)
     return false;
-  }
   GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
   GstPad *pad = gst_element_get_static_pad(sink, "sink");
   gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_BUFFER, OnBuffer, run, nullptr);

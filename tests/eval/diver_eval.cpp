@@ -509,16 +509,9 @@ std::string PipelineDesc(const Options &o, const std::vector<int> &modes) {
 
 bool RunPipeline(const std::string &desc, const std::vector<int> &modes,
                  std::vector<FrameRecord> records[kNumModes]) {
-  GError *err = nullptr;
-  GstElement *pipeline = gst_parse_launch(desc.c_str(), &err);
-  if (!pipeline || err) {
-    fprintf(stderr, "diver_eval: cannot build \"%s\": %s\n", desc.c_str(),
-            err ? err->message : "?");
-    g_clear_error(&err);
-    if (pipeline)
-      gst_object_unref(pipeline);
+  GstElement *pipeline = divertrack_test::Launch(desc, "diver_eval");
+  if (!pipeline)
     return false;
-  }
   for (int m : modes) {
     std::string name = "sink" + std::to_string(m);
     GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), name.c_str());

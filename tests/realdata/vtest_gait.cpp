@@ -112,16 +112,9 @@ std::string GaitPipeline(const std::string &video, const Setting &s) {
 
 bool RunGait(const std::string &video, const Setting &s, std::vector<GaitFrame> *frames) {
   std::string desc = GaitPipeline(video, s);
-  GError *err = nullptr;
-  GstElement *pipeline = gst_parse_launch(desc.c_str(), &err);
-  if (!pipeline || err) {
-    fprintf(stderr, "vtest_gait: cannot build \"%s\": %s\n", desc.c_str(),
-            err ? err->message : "?");
-    g_clear_error(&err);
-    if (pipeline)
-      gst_object_unref(pipeline);
+  GstElement *pipeline = divertrack_test::Launch(desc, "vtest_gait");
+  if (!pipeline)
     return false;
-  }
   GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
   g_signal_connect(sink, "handoff", G_CALLBACK(OnHandoff), frames);
   gst_object_unref(sink);
