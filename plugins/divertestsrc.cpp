@@ -21,6 +21,10 @@
 #include <chrono>
 #include <cmath>
 
+#include <string>
+
+#include "control/command_datagram.h"
+#include "control/udp_receiver.h"
 #include "diverframe.h"
 #include "gstdivercontrol.h"
 #include "gstdivermeta.h"
@@ -45,6 +49,10 @@ struct Settings {
   divertrack::VehicleParams vehicle_params;
   double vehicle_yaw_deg = 0.0;  // the vehicle's heading at the start, from the diver's line
   guint command_timeout_ms = 1000;
+  // Commands from another process (UDP, JSON or MAVLink MANUAL_CONTROL); port 0: none. Read
+  // in start() only.
+  gint command_port = 0;
+  std::string command_address = "127.0.0.1";
 };
 
 constexpr double kDegree = M_PI / 180.0;
@@ -64,6 +72,8 @@ struct State {
   divertrack::VehicleModel vehicle;
   bool vehicle_started = false;
   bool warned_starved = false;
+  divertrack::UdpReceiver commands;  // open while command-port is set
+  bool warned_datagram = false;
 };
 
 }  // namespace
@@ -122,6 +132,8 @@ enum {
   PROP_VEHICLE_MAX_HEAVE_SPEED,
   PROP_VEHICLE_HEAVE_ACCELERATION,
   PROP_COMMAND_TIMEOUT,
+  PROP_COMMAND_PORT,
+  PROP_COMMAND_ADDRESS,
 };
 
 #define gst_diver_test_src_parent_class parent_class
@@ -362,6 +374,14 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
     case PROP_COMMAND_TIMEOUT:
       self->settings.command_timeout_ms = g_value_get_uint(value);
       break;
+    case PROP_COMMAND_PORT:
+      self->settings.command_port = g_value_get_int(value);
+      break;
+    case PROP_COMMAND_ADDRESS: {
+      const gchar *a = g_value_get_string(value);
+      self->settings.command_address = a ? a : "127.0.0.1";
+      break;
+    }
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -504,6 +524,12 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
       break;
     case PROP_COMMAND_TIMEOUT:
       g_value_set_uint(value, self->settings.command_timeout_ms);
+      break;
+    case PROP_COMMAND_PORT:
+      g_value_set_int(value, self->settings.command_port);
+      break;
+    case PROP_COMMAND_ADDRESS:
+      g_value_set_string(value, self->settings.command_address.c_str());
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -728,6 +754,37 @@ static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment
   return TRUE;
 }
 
+// Every datagram waiting on command-port, decoded and handed to the link; one that is neither
+// a JSON command nor a MAVLink MANUAL_CONTROL is a warning (once) and is dropped.
+static void receive_commands(GstDiverTestSrc *self) {
+  State *state = self->state;
+  uint8_t datagram[2048];
+  for (;;) {
+    const long n = state->commands.Receive(datagram, sizeof datagram);
+    if (n <= 0)
+      break;
+    divertrack::RecordCommand c;
+    if (!divertrack::DecodeCommandDatagram(datagram, size_t(n), &c)) {
+      GST_DEBUG_OBJECT(self, "dropped a %ld-byte datagram that is no command", n);
+      if (!state->warned_datagram) {
+        state->warned_datagram = true;
+        GST_ELEMENT_WARNING(self, STREAM, DECODE, ("A datagram on command-port is no command"),
+                            ("%ld bytes that are neither a JSON command ({\"yaw\", \"pitch\", "
+                             "\"surge\"[, \"valid\"]}) nor a MAVLink MANUAL_CONTROL; dropped "
+                             "(and any more like it)",
+                             n));
+      }
+      continue;
+    }
+    divertrack::VehicleCommand v;
+    v.yaw = c.yaw;
+    v.heave = c.pitch;
+    v.surge = c.surge;
+    v.valid = c.valid;
+    self->link->Deliver(v, -1);
+  }
+}
+
 // One frame of the vehicle: the command the loop sent for it (waiting for it in a file-based
 // run), applied for one frame time; the scene is then seen from where the vehicle is.
 static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
@@ -748,8 +805,13 @@ static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
     state->vehicle.Reset(start);
     state->vehicle_started = true;
   }
+  // Commands from another process, as they came (they carry no frame of ours).
+  const bool remote = state->commands.is_open();
+  if (remote)
+    receive_commands(self);
   divertrack::VehicleCommand command;
-  switch (self->link->Await(frame_index, params.latency_frames, !live, timeout, &command)) {
+  switch (
+      self->link->Await(frame_index, params.latency_frames, !live && !remote, timeout, &command)) {
     case divertrack::CommandLink::Wait::kFlushing:
       return GST_FLOW_FLUSHING;
     case divertrack::CommandLink::Wait::kTimedOut:
@@ -919,8 +981,16 @@ static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
   state->have_info = false;
   state->vehicle_started = false;
   gst_video_info_init(&state->info);
+  const int port = self->settings.vehicle ? self->settings.command_port : 0;
+  const std::string address = self->settings.command_address;
   GST_OBJECT_UNLOCK(self);
   self->link->Reset();
+  if (port > 0 && !state->commands.Open(address, port)) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ, ("Cannot listen for vehicle commands"),
+                      ("command-address %s, command-port %d: %s", address.c_str(), port,
+                       state->commands.error().c_str()));
+    return FALSE;
+  }
   return TRUE;
 }
 
@@ -1184,6 +1254,19 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
                         "Not live, how long a frame waits for its vehicle command (ms); when "
                         "none comes, a warning, and frames stop waiting until one does",
                         1, 600000, 1000, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_COMMAND_PORT,
+      g_param_spec_int("command-port", "Command port",
+                       "With vehicle: also take commands from another process, as UDP datagrams "
+                       "on this port (JSON, as divercontrolsink's records or {\"yaw\", "
+                       "\"pitch\", \"surge\", \"valid\"}, or MAVLink MANUAL_CONTROL); the "
+                       "newest is applied, without waiting. 0: none",
+                       0, 65535, 0, ready));
+  g_object_class_install_property(
+      gobject_class, PROP_COMMAND_ADDRESS,
+      g_param_spec_string("command-address", "Command address",
+                          "The numeric address command-port listens on (0.0.0.0: any)", "127.0.0.1",
+                          ready));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver test source", "Source/Video",

@@ -1,5 +1,6 @@
 // divertestsrc through GstHarness: caps negotiation per format, default fixation,
 // num-buffers, timestamps, truth meta on every buffer, determinism, properties and scenarios.
+#include <arpa/inet.h>
 #include <gst/check/gstcheck.h>
 #include <gst/check/gstharness.h>
 #include <gst/video/video.h>
@@ -8,6 +9,12 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "gstdivermeta.h"
 #include "run_pipeline.h"
@@ -28,6 +35,49 @@ std::vector<guint8> Bytes(GstBuffer *buf) {
   std::vector<guint8> v(map.data, map.data + map.size);
   gst_buffer_unmap(buf, &map);
   return v;
+}
+
+// A free UDP port on 127.0.0.1 (bound, read, released: another process could take it in
+// between, which a test run on one machine does not see).
+int FreeUdpPort() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  fail_unless(bind(fd, reinterpret_cast<sockaddr *>(&a), sizeof(a)) == 0);
+  socklen_t len = sizeof(a);
+  getsockname(fd, reinterpret_cast<sockaddr *>(&a), &len);
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+// Another process that sends `first` once, then `datagram` every 5 ms, to 127.0.0.1:port.
+pid_t StartSender(int port, const std::string &first, const std::string &datagram) {
+  const pid_t child = fork();
+  fail_unless(child >= 0);
+  if (child == 0) {
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(uint16_t(port));
+    if (!first.empty())
+      sendto(fd, first.data(), first.size(), 0, reinterpret_cast<sockaddr *>(&a), sizeof(a));
+    for (int i = 0; i < 2000; ++i) {  // at most 10 s; the test kills it sooner
+      sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr *>(&a), sizeof(a));
+      usleep(5000);
+    }
+    _exit(0);
+  }
+  return child;
+}
+
+GstPadProbeReturn CollectCentre(GstPad *, GstPadProbeInfo *info, gpointer user_data) {
+  auto *centres = static_cast<std::vector<double> *>(user_data);
+  const GstDiverMeta *m = gst_buffer_get_diver_meta(GST_PAD_PROBE_INFO_BUFFER(info));
+  const GstDiverTruth *t = m ? gst_diver_meta_get_truth(m) : NULL;
+  centres->push_back(t && t->visible ? t->diver.x + 0.5 * t->diver.w : -1.0);
+  return GST_PAD_PROBE_OK;
 }
 
 }  // namespace
@@ -368,6 +418,64 @@ GST_START_TEST(test_vehicle_without_commands_warns_once) {
 }
 GST_END_TEST;
 
+// Commands from another process on 127.0.0.1 (command-port): a controller turning right at
+// full rate turns the vehicle, and the diver leaves the middle of the view to the left; a
+// datagram that is no command is one warning and is dropped.
+GST_START_TEST(test_vehicle_takes_commands_from_another_process) {
+  auto run = [](bool send) {
+    const int port = FreeUdpPort();
+    gchar *desc = g_strdup_printf(
+        "divertestsrc vehicle=true command-port=%d num-buffers=45 "
+        "! video/x-raw,width=160,height=120,framerate=30/1 ! fakesink name=sink",
+        port);
+    GstElement *pipeline = gst_parse_launch(desc, NULL);
+    g_free(desc);
+    fail_unless(pipeline != NULL);
+    std::vector<double> centres;
+    GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
+    GstPad *pad = gst_element_get_static_pad(sink, "sink");
+    gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_BUFFER, CollectCentre, &centres, NULL);
+    gst_object_unref(pad);
+    gst_object_unref(sink);
+    // Listening from READY to PAUSED: the controller starts once the port is open.
+    fail_unless(gst_element_set_state(pipeline, GST_STATE_PAUSED) != GST_STATE_CHANGE_FAILURE);
+    const pid_t sender =
+        send ? StartSender(port, "not a command", "{\"yaw\": 1, \"pitch\": 0, \"surge\": 0}") : -1;
+    g_usleep(100000);
+    std::vector<std::string> warnings;
+    const bool ok = divertrack_test::PlayToEosKeepingWarnings(pipeline, "divertestsrc",
+                                                              600 * GST_SECOND, &warnings);
+    gst_object_unref(pipeline);
+    if (sender > 0) {
+      kill(sender, SIGKILL);
+      waitpid(sender, NULL, 0);
+    }
+    fail_unless(ok);
+    fail_unless_equals_int(int(centres.size()), 45);
+    return std::make_pair(centres, warnings);
+  };
+  const auto [turned, warnings] = run(true);
+  fail_unless(turned.front() > 60 && turned.front() < 100, "starts near the middle (%.0f)",
+              turned.front());
+  // 1.5 s at up to 45 deg/s: the diver is far left, or out of view.
+  fail_unless(turned.back() < turned.front() - 30, "the vehicle did not turn (%.0f -> %.0f)",
+              turned.front(), turned.back());
+  fail_unless_equals_int(int(warnings.size()), 1);
+  fail_unless(warnings[0].find("no command") != std::string::npos, "%s", warnings[0].c_str());
+
+  const auto [still, none] = run(false);
+  fail_unless(std::fabs(still.back() - still.front()) < 5, "moved without commands");
+  fail_unless(none.empty());
+
+  // A port that cannot be had is a clear error when the stream starts.
+  GstElement *busy = gst_parse_launch(
+      "divertestsrc vehicle=true command-address=localhost command-port=1 ! fakesink", NULL);
+  fail_unless(gst_element_set_state(busy, GST_STATE_PAUSED) == GST_STATE_CHANGE_FAILURE);
+  gst_element_set_state(busy, GST_STATE_NULL);
+  gst_object_unref(busy);
+}
+GST_END_TEST;
+
 static Suite *divertestsrc_suite(void) {
   Suite *s = suite_create("divertestsrc");
   TCase *tc = tcase_create("general");
@@ -385,6 +493,7 @@ static Suite *divertestsrc_suite(void) {
   tcase_add_test(tc, test_properties_change_the_picture);
   tcase_add_test(tc, test_live_source_reports_latency);
   tcase_add_test(tc, test_vehicle_without_commands_warns_once);
+  tcase_add_test(tc, test_vehicle_takes_commands_from_another_process);
   return s;
 }
 
