@@ -53,9 +53,9 @@ class DiveScene {
   // positive to the right). The background is then rendered afresh for every frame, so the
   // floor, rocks and sponges stay where they are in the world. The diver, plants and fish keep
   // their paths in that world. ClearCameraPose() returns to the fixed camera. Rendering the
-  // background per frame costs (measured, AMD EPYC, one core) ~10 ms at 320x213 and ~44 ms at
-  // 720x480, against 0.7 and 2.6 ms for the fixed camera. Water effects (caustics, shimmer,
-  // flicker) stay in screen space.
+  // background per frame costs ~10 ms at 320x240 and ~44 ms at 720x480, against 0.8 and 2.6 ms
+  // for the fixed camera (tests/bench/bench_dive_scene.cpp, one AMD EPYC core). Water effects
+  // (caustics, shimmer, flicker) stay in screen space.
   void SetCameraPose(const Vec3 &position, double yaw);
   void ClearCameraPose() { posed_ = false; }
   DiverPose Pose(int64_t frame) const { return diver_.Pose(TimeOf(frame)); }

@@ -10,6 +10,14 @@ if benchmark_dep.found()
     args : ['--benchmark_min_time=1'])
 endif
 
+# divertestsrc's renderer, fixed camera and vehicle=true (ms per frame, 320x240 and 720x480).
+if benchmark_dep.found()
+  bench_dive_scene = executable('bench_dive_scene', 'bench_dive_scene.cpp',
+    dependencies : [divertrack_core_dep, benchmark_dep])
+  benchmark('dive-scene', bench_dive_scene, suite : 'divertestsrc', timeout : 600,
+    args : ['--benchmark_min_time=1'])
+endif
+
 bench_element_pipeline = executable('bench_element_pipeline', 'bench_element_pipeline.cpp',
   dependencies : [gst_dep, gst_video_dep, gst_app_dep])
 bench_env = environment(gst_test_env_vars + {

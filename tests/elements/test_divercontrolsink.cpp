@@ -17,6 +17,7 @@
 
 #include "gstdivercontrol.h"
 #include "gstdivermeta.h"
+#include "loopback_udp.h"
 
 namespace {
 
@@ -27,14 +28,8 @@ struct Receiver {
   int fd = -1;
   int port = 0;
   Receiver() {
-    fd = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    fail_unless(bind(fd, reinterpret_cast<sockaddr *>(&a), sizeof(a)) == 0);
-    socklen_t len = sizeof(a);
-    getsockname(fd, reinterpret_cast<sockaddr *>(&a), &len);
-    port = ntohs(a.sin_port);
+    fd = divertrack_test::BindLoopbackUdp(&port);
+    fail_unless(fd >= 0);
   }
   ~Receiver() { close(fd); }
   bool Receive(std::string *out, int timeout_ms = 2000) {

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "gstdivermeta.h"
+#include "loopback_udp.h"
 #include "run_pipeline.h"
 
 namespace {
@@ -40,15 +41,11 @@ std::vector<guint8> Bytes(GstBuffer *buf) {
 // A free UDP port on 127.0.0.1 (bound, read, released: another process could take it in
 // between, which a test run on one machine does not see).
 int FreeUdpPort() {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  fail_unless(bind(fd, reinterpret_cast<sockaddr *>(&a), sizeof(a)) == 0);
-  socklen_t len = sizeof(a);
-  getsockname(fd, reinterpret_cast<sockaddr *>(&a), &len);
+  int port = 0;
+  const int fd = divertrack_test::BindLoopbackUdp(&port);
+  fail_unless(fd >= 0);
   close(fd);
-  return ntohs(a.sin_port);
+  return port;
 }
 
 // Another process that sends `first` once, then `datagram` every 5 ms, to 127.0.0.1:port.
@@ -57,14 +54,12 @@ pid_t StartSender(int port, const std::string &first, const std::string &datagra
   fail_unless(child >= 0);
   if (child == 0) {
     const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(uint16_t(port));
+    const sockaddr_in a = divertrack_test::LoopbackAddress(port);
     if (!first.empty())
-      sendto(fd, first.data(), first.size(), 0, reinterpret_cast<sockaddr *>(&a), sizeof(a));
+      sendto(fd, first.data(), first.size(), 0, reinterpret_cast<const sockaddr *>(&a), sizeof(a));
     for (int i = 0; i < 2000; ++i) {  // at most 10 s; the test kills it sooner
-      sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr *>(&a), sizeof(a));
+      sendto(fd, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr *>(&a),
+             sizeof(a));
       usleep(5000);
     }
     _exit(0);

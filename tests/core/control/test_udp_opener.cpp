@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "control/udp_opener.h"
+#include "loopback_udp.h"
 
 using divertrack::UdpOpener;
 using divertrack::UdpSender;
@@ -63,16 +64,12 @@ bool TakeWithin(UdpOpener *opener, UdpSender *sender, std::chrono::milliseconds 
 }  // namespace
 
 TEST(UdpOpener, OpensInTheBackground) {
-  int rx = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(bind(rx, reinterpret_cast<sockaddr *>(&a), sizeof(a)), 0);
-  socklen_t len = sizeof(a);
-  getsockname(rx, reinterpret_cast<sockaddr *>(&a), &len);
+  int port = 0;
+  const int rx = divertrack_test::BindLoopbackUdp(&port);
+  ASSERT_GE(rx, 0);
 
   UdpOpener opener;
-  ASSERT_TRUE(opener.Start("127.0.0.1", ntohs(a.sin_port)));  // "localhost" may be ::1 first
+  ASSERT_TRUE(opener.Start("127.0.0.1", port));  // "localhost" may be ::1 first
   EXPECT_TRUE(opener.busy());
   UdpSender sender;
   ASSERT_TRUE(TakeWithin(&opener, &sender, std::chrono::milliseconds(5000)));

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "control/udp_sender.h"
+#include "loopback_udp.h"
 
 using divertrack::UdpSender;
 
@@ -19,16 +20,7 @@ namespace {
 struct Receiver {
   int fd = -1;
   int port = 0;
-  Receiver() {
-    fd = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    bind(fd, reinterpret_cast<sockaddr *>(&a), sizeof(a));
-    socklen_t len = sizeof(a);
-    getsockname(fd, reinterpret_cast<sockaddr *>(&a), &len);
-    port = ntohs(a.sin_port);
-  }
+  Receiver() { fd = divertrack_test::BindLoopbackUdp(&port); }
   ~Receiver() { close(fd); }
   std::string Receive(int timeout_ms = 1000) {
     pollfd p{fd, POLLIN, 0};
