@@ -6,9 +6,9 @@
  * divercontrolsink sends each command it computes upstream as a custom upstream event whose
  * structure is named `diver-control`, with the fields `yaw`, `pitch`, `surge` (gdouble,
  * -1..1), `valid` (gboolean: false for the failsafe's neutral commands) and `pts` (guint64,
- * the PTS of the buffer it was computed on, in nanoseconds, or GST_CLOCK_TIME_NONE for a command with no
- * buffer behind it, as the stall failsafe's). Elements in between forward it, as they forward
- * any custom upstream event; a source that simulates the vehicle (divertestsrc) applies it,
+ * the PTS of the buffer it was computed on, in nanoseconds, or GST_CLOCK_TIME_NONE for a command
+ * with no buffer behind it, as the stall failsafe's). Elements in between forward it, as they
+ * forward any custom upstream event; a source that simulates the vehicle (divertestsrc) applies it,
  * and any other source ignores it.
  *
  * Since: 0.1

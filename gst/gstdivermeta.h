@@ -234,11 +234,37 @@ typedef struct {
 } GstDiverTrack;
 
 /**
+ * GstDiverWorldPose:
+ * @x: metres east of where the first frame's camera was
+ * @y: metres north of it (the first frame's camera looks north)
+ * @depth: metres below the surface
+ * @heading: radians from north towards east
+ *
+ * Where something is in the world of a synthetic dive.
+ *
+ * Since: 0.1
+ */
+typedef struct {
+  gdouble x;
+  gdouble y;
+  gdouble depth;
+  gdouble heading;
+} GstDiverWorldPose;
+
+/**
  * GstDiverTruth:
  * @diver: the whole diver's box, fins included
  * @fins: the fins' box
  * @kicking: the diver is kicking in this frame
- * @visible: any part of the diver is in the frame
+ * @visible: any part of the diver is in the frame (and not behind a rock)
+ * @has_poses: @camera, @diver_pose and @distance are set
+ * @vehicle: the camera rides a simulated vehicle (divertestsrc vehicle=true)
+ * @camera: the camera's pose: the vehicle's, or the fixed camera's
+ * @diver_pose: the diver's hips and heading (when the scene has a diver)
+ * @distance: metres from the camera to the diver's hips along the camera's heading
+ *
+ * The fields from @has_poses on were appended for the closed loop: a reader built before
+ * them sees the same first four.
  *
  * Since: 0.1
  */
@@ -247,6 +273,11 @@ typedef struct {
   GstVideoRectangle fins;
   gboolean kicking;
   gboolean visible;
+  gboolean has_poses;
+  gboolean vehicle;
+  GstDiverWorldPose camera;
+  GstDiverWorldPose diver_pose;
+  gdouble distance;
 } GstDiverTruth;
 
 /**

@@ -88,7 +88,16 @@ void ReadDiverMeta(const GstDiverMeta *meta, DiverFrame *f) {
   }
   if (const GstDiverTruth *t = gst_diver_meta_get_truth(meta)) {
     f->has_truth = true;
-    f->truth = {bool(t->visible), bool(t->kicking), ToBox(t->diver), ToBox(t->fins)};
+    f->truth.visible = t->visible;
+    f->truth.kicking = t->kicking;
+    f->truth.diver = ToBox(t->diver);
+    f->truth.fins = ToBox(t->fins);
+    f->truth.has_poses = t->has_poses;
+    f->truth.vehicle = t->vehicle;
+    f->truth.camera = {t->camera.x, t->camera.y, t->camera.depth, t->camera.heading};
+    f->truth.diver_pose = {t->diver_pose.x, t->diver_pose.y, t->diver_pose.depth,
+                           t->diver_pose.heading};
+    f->truth.distance = t->distance;
   }
 }
 
@@ -135,8 +144,18 @@ void WriteTrack(GstDiverMeta *meta, const TrackOutput &o) {
 }
 
 void WriteTruth(GstDiverMeta *meta, const FrameTruth &truth) {
-  const GstDiverTruth t = {ToRectangle(truth.diver), ToRectangle(truth.fins), truth.kicking,
-                           truth.visible};
+  const auto pose = [](const WorldPose &p) {
+    return GstDiverWorldPose{p.x, p.y, p.depth, p.heading};
+  };
+  const GstDiverTruth t = {ToRectangle(truth.diver),
+                           ToRectangle(truth.fins),
+                           truth.kicking,
+                           truth.visible,
+                           truth.has_poses,
+                           truth.vehicle,
+                           pose(truth.camera),
+                           pose(truth.diver_pose),
+                           truth.distance};
   gst_diver_meta_set_truth(meta, &t);
 }
 

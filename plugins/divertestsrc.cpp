@@ -99,6 +99,7 @@ enum {
   PROP_TURNING,
   PROP_GLIDE,
   PROP_EXIT,
+  PROP_ROUTE,
   PROP_DISTANCE,
   PROP_DISTANCE_SWING,
   PROP_BACKDROP,
@@ -278,6 +279,9 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
     case PROP_EXIT:
       c.exit = g_value_get_boolean(value);
       break;
+    case PROP_ROUTE:
+      c.route = g_value_get_boolean(value);
+      break;
     case PROP_DISTANCE:
       c.distance = g_value_get_double(value);
       break;
@@ -428,6 +432,9 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
       break;
     case PROP_EXIT:
       g_value_set_boolean(value, c.exit);
+      break;
+    case PROP_ROUTE:
+      g_value_set_boolean(value, c.route);
       break;
     case PROP_DISTANCE:
       g_value_set_double(value, c.distance);
@@ -907,6 +914,13 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
   t.kicking = truth.kicking;
   t.diver = truth.diver;
   t.fins = truth.fins;
+  // The scene's world (x right, y down, z ahead of the first camera) as east, north, depth.
+  t.has_poses = true;
+  t.vehicle = vehicle;
+  t.camera = {truth.camera.x, truth.camera.z, config.depth + truth.camera.y, truth.camera_yaw};
+  if (config.diver)
+    t.diver_pose = {truth.hips.x, truth.hips.z, config.depth + truth.hips.y, truth.heading};
+  t.distance = truth.distance;
   divertrack::WriteTruth(gst_buffer_get_or_add_diver_meta(buffer), t);
 
   GST_BUFFER_PTS(buffer) = pts;
@@ -1081,6 +1095,16 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
       g_param_spec_boolean("exit", "Exit",
                            "The diver leaves the view for 2-5 s every 5-10 s and comes back",
                            d.exit, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_ROUTE,
+      g_param_spec_boolean(
+          "route", "Route",
+          "The diver swims a long route through the world, the same for the same seed: turns "
+          "of up to 180 degrees, changes of depth and speed, pauses and glides, and turns round "
+          "boulders that hide them for a while. For a camera that follows (vehicle=true); with "
+          "a fixed camera the diver swims away. lateral, turning, glide, exit and "
+          "distance-swing do not apply; scenario leaves it as it is",
+          d.route, flags));
   g_object_class_install_property(
       gobject_class, PROP_DISTANCE,
       g_param_spec_double("distance", "Distance",

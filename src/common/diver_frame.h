@@ -57,11 +57,21 @@ struct TrackOutput {
 };
 
 // Ground truth of a synthetic scene.
+// Where something is in a synthetic dive's world: x east and y north of the first frame's
+// camera (which looks north), depth below the surface (m), heading from north towards east.
+struct WorldPose {
+  double x = 0.0, y = 0.0, depth = 0.0, heading = 0.0;
+};
+
 struct FrameTruth {
-  bool visible = false;  // some part of the diver is inside the frame
-  bool kicking = false;  // the fins oscillate in this frame
-  Box diver;             // the visible diver, fins included
-  Box fins;              // both fins (empty when no fin is in the frame)
+  bool visible = false;    // some part of the diver is inside the frame (not behind a rock)
+  bool kicking = false;    // the fins oscillate in this frame
+  Box diver;               // the visible diver, fins included
+  Box fins;                // both fins (empty when no fin is in the frame)
+  bool has_poses = false;  // the poses and distance below are set
+  bool vehicle = false;    // the camera rides a simulated vehicle
+  WorldPose camera, diver_pose;
+  double distance = 0.0;  // m, camera to the diver's hips along the camera's heading
 };
 
 // One frame's sections. The pointers borrow the meta's arrays: valid while the buffer is.

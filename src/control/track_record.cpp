@@ -66,6 +66,22 @@ void TrackRecordWriter::Bool(bool v) {
   line_ += v ? "true" : "false";
 }
 
+void TrackRecordWriter::PoseFields(const WorldPose &p) {
+  line_ += "{";
+  Key("x");
+  Double(p.x);
+  line_ += ", ";
+  Key("y");
+  Double(p.y);
+  line_ += ", ";
+  Key("depth");
+  Double(p.depth);
+  line_ += ", ";
+  Key("heading");
+  Double(p.heading);
+  line_ += "}";
+}
+
 void TrackRecordWriter::BoxFields(const Box &b) {
   Key("x");
   Int(b.x);
@@ -231,7 +247,22 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
     Key("fins");
     line_ += "{";
     BoxFields(a.truth.fins);
-    line_ += "}}";
+    line_ += "}";
+    if (a.truth.has_poses) {
+      line_ += ", ";
+      Key("vehicle");
+      Bool(a.truth.vehicle);
+      line_ += ", ";
+      Key("camera");
+      PoseFields(a.truth.camera);
+      line_ += ", ";
+      Key("diver_pose");
+      PoseFields(a.truth.diver_pose);
+      line_ += ", ";
+      Key("distance");
+      Double(a.truth.distance);
+    }
+    line_ += "}";
   } else {
     line_ += "null";
   }

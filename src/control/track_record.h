@@ -55,6 +55,7 @@ class TrackRecordWriter {
   void Double(double v);
   void String(const char *s);  // nullptr: null
   void Bool(bool v);
+  void PoseFields(const WorldPose &p);
   void BoxFields(const Box &b);
   void TrackFields(const TrackOutput &t);
 

@@ -23,7 +23,8 @@ struct Drawable {
   bool shaded = false;
   double range = 0.0;
   double surface = 0.0;  // caustics weight 0..255
-  int group = 0;  // which object (0 diver, 1 plant, then fish, then kelp stalks): blurred together
+  int group = 0;  // which object (0 diver, 1 plant, then fish, then kelp stalks): blurred together;
+                  // -1: static, not blurred
 };
 
 class Distractors {

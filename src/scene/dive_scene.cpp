@@ -31,6 +31,29 @@ double DistanceAhead(const SceneCamera &cam, const Vec3 &p) {
   return d.x * cam.sin_yaw + d.z * cam.cos_yaw;
 }
 
+// Whether the segment from `eye` to `p` passes through the boulder (an ellipsoid; its half
+// under the floor never lies between two points above it).
+bool Hides(const RouteBoulder &b, const Vec3 &eye, const Vec3 &p) {
+  auto unit = [&](const Vec3 &w) {
+    return Vec3{(w.x - b.centre.x) / b.radius, (w.y - b.centre.y) / b.height,
+                (w.z - b.centre.z) / b.radius};
+  };
+  const Vec3 a = unit(eye), d = unit(p) - a;
+  const double dd = Dot(d, d);
+  if (dd < 1e-12)
+    return false;
+  const double s = std::clamp(-Dot(a, d) / dd, 0.0, 1.0);
+  const Vec3 closest = a + d * s;
+  return Dot(closest, closest) < 1.0;
+}
+
+bool CameraInside(const RouteBoulder &b, const Vec3 &eye) {
+  const double dx = (eye.x - b.centre.x) / (b.radius + 0.3);
+  const double dy = (eye.y - b.centre.y) / (b.height + 0.3);
+  const double dz = (eye.z - b.centre.z) / (b.radius + 0.3);
+  return dx * dx + dy * dy + dz * dz < 1.0;
+}
+
 cv::Rect2f Union(const cv::Rect2f &a, const cv::Rect2f &b) {
   if (a.width <= 0 && a.height <= 0)
     return b;
@@ -47,7 +70,7 @@ bool operator==(const SceneConfig &a, const SceneConfig &b) {
   return a.seed == b.seed && a.diver == b.diver && a.kick_frequency == b.kick_frequency &&
          a.kick_jitter == b.kick_jitter && a.fin_color == b.fin_color && a.lateral == b.lateral &&
          a.turning == b.turning && a.glide == b.glide && a.exit == b.exit &&
-         a.distance == b.distance && a.distance_swing == b.distance_swing &&
+         a.distance == b.distance && a.distance_swing == b.distance_swing && a.route == b.route &&
          a.backdrop == b.backdrop && a.depth == b.depth && a.turbidity == b.turbidity &&
          a.coral == b.coral && a.plant == b.plant && a.kelp == b.kelp &&
          a.plant_frequency == b.plant_frequency && a.plant_color == b.plant_color &&
@@ -128,12 +151,19 @@ void DiveScene::SetCameraPose(const Vec3 &position, double yaw) {
 
 SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam) {
   SceneTruth truth;
+  truth.camera = cam.position;
+  truth.camera_yaw = posed_ ? pose_yaw_ : 0.0;
   if (!config_.diver)
     return truth;
   truth.distance = DistanceAhead(cam, pose.hips);
+  truth.hips = pose.hips;
+  truth.heading = pose.yaw;
   cv::Rect2f all, fins;
+  const bool boulders = !diver_.route().boulders().empty();
   for (const DiverPart &p : parts_) {
-    const cv::Rect2f b = ProjectBounds(cam, p.pts, &scratch_);
+    if (boulders)
+      Unoccluded(cam, p.pts, &visible_pts_);
+    const cv::Rect2f b = ProjectBounds(cam, boulders ? visible_pts_ : p.pts, &scratch_);
     all = Union(all, b);
     if (p.kind == DiverPartKind::kFin)
       fins = Union(fins, b);
@@ -143,6 +173,47 @@ SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam
   truth.visible = !truth.diver.empty();
   truth.kicking = pose.kicking && !truth.fins.empty();
   return truth;
+}
+
+void DiveScene::Unoccluded(const SceneCamera &cam, const std::vector<Vec3> &pts,
+                           std::vector<Vec3> *out) {
+  out->clear();
+  for (const Vec3 &p : pts) {
+    bool hidden = false;
+    for (const RouteBoulder &b : diver_.route().boulders())
+      if (!CameraInside(b, cam.position) && Hides(b, cam.position, p)) {
+        hidden = true;
+        break;
+      }
+    if (!hidden)
+      out->push_back(p);
+  }
+}
+
+void DiveScene::BuildBoulders(const SceneCamera &cam, size_t *used) {
+  // Weathered rock, darker than the sand; the camera of a vehicle that drives into one sees
+  // through it (a real one would rise over it).
+  constexpr Albedo kRock{0.24f, 0.22f, 0.18f};
+  constexpr double kFarthest = 40.0;  // m: beyond this the water hides it anyway
+  for (const RouteBoulder &b : diver_.route().boulders()) {
+    const double range = Norm(b.centre - cam.position);
+    if (range - b.radius > kFarthest || CameraInside(b, cam.position))
+      continue;
+    if (drawables_.size() <= *used)
+      drawables_.resize(*used + 1);
+    Drawable &d = drawables_[(*used)++];
+    d.pts.clear();
+    AddEllipsoid(b.centre, Vec3{1, 0, 0}, Vec3{0, 0, 1}, Vec3{0, -1, 0}, b.radius, b.radius,
+                 b.height, &d.pts);
+    for (Vec3 &q : d.pts)  // the half under the floor flattened onto it: the rock's footprint
+      q.y = std::min(q.y, b.centre.y);
+    d.color = optics_.Shade(kRock, range, 0.6 * 0.8);
+    d.highlight = optics_.Shade(kRock, range, 1.15 * 0.8);
+    d.shaded = true;
+    d.range = range;
+    d.surface = 180.0 * effects_.solid_caustics() * optics_.Transmission(range) * 0.8;
+    d.group = -1;  // static: the floor behind it was not blurred either
+  }
 }
 
 SceneTruth DiveScene::Truth(int64_t frame) {
@@ -204,6 +275,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
     }
   }
   distractors_.Build(t, optics_, cam.position, &drawables_, &used);
+  BuildBoulders(cam, &used);
 
   order_.resize(used);
   for (size_t i = 0; i < used; ++i)
@@ -220,6 +292,8 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
       FillSolid(canvas_, cam, d.pts, d.color, &scratch_, &bounds);
     if (d.surface > 0.0)
       FillSolid(surface_, cam, d.pts, cv::Scalar(d.surface), &scratch_, &bounds);
+    if (d.group < 0)
+      continue;
     const size_t g = std::min<size_t>(size_t(d.group), group_bounds_.size() - 1);
     group_bounds_[g] = Union(group_bounds_[g], bounds);
   }

@@ -28,7 +28,13 @@ struct SceneTruth {
   bool kicking = false;   // the fins oscillate in this frame (and some fin is in the frame)
   Box diver;              // the visible diver, fins included, clipped to the frame
   Box fins;               // union of both fins, clipped (empty when no fin is in the frame)
-  double distance = 0.0;  // m, camera to the diver's hips
+  double distance = 0.0;  // m, camera to the diver's hips along the camera's heading
+  // World (x right, y down, z ahead of the first frame's camera): the diver's hips and heading
+  // (when the scene has a diver), the camera's position and yaw.
+  Vec3 hips;
+  double heading = 0.0;
+  Vec3 camera;
+  double camera_yaw = 0.0;
 };
 
 class DiveScene {
@@ -66,6 +72,10 @@ class DiveScene {
   // The frame's camera: the surge offset (dx, dy), and the vehicle's pose when there is one.
   SceneCamera FrameCamera(double dx, double dy) const;
   SceneTruth ComputeTruth(const DiverPose &pose, const SceneCamera &cam);
+  // The route's boulders as solids to draw (storage reused from `*used` on).
+  void BuildBoulders(const SceneCamera &cam, size_t *used);
+  // Drops from `pts` the points a boulder hides from the camera.
+  void Unoccluded(const SceneCamera &cam, const std::vector<Vec3> &pts, std::vector<Vec3> *out);
 
   SceneConfig config_;
   bool configured_ = false;
@@ -86,6 +96,7 @@ class DiveScene {
   cv::Mat background_, background_surface_;  // with margin_ on every side, for surge
   cv::Mat canvas_, surface_;                 // this frame
   std::vector<DiverPart> parts_;
+  std::vector<Vec3> visible_pts_;
   std::vector<Drawable> drawables_;
   std::vector<size_t> order_;
   std::vector<cv::Rect2f> group_bounds_;

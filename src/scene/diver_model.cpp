@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/seafloor.h"
+
 namespace divertrack {
 
 namespace {
@@ -12,6 +14,7 @@ constexpr double kHipSwing = 0.11, kKneeBend = 0.32, kFinFlex = 0.32;  // rad at
 constexpr double kLateralSpeed = 0.45;                                 // m/s when crossing
 constexpr double kTurnTime = 3.0;  // s to turn round at the edge
 constexpr double kDeg = M_PI / 180.0;
+constexpr double kRouteDepth = 0.8;  // m below the first camera, where the diver starts
 
 // Crossing: a triangle wave of the lateral position with rounded turns; yaw follows.
 void Crossing(double t, double range, double *x, double *yaw) {
@@ -57,9 +60,18 @@ void DiverModel::Configure(const SceneConfig &config, double half_view) {
   static const Albedo kTanks[] = {
       {0.45f, 0.45f, 0.46f}, {0.25f, 0.25f, 0.27f}, {0.05f, 0.07f, 0.18f}, {0.08f, 0.08f, 0.08f}};
   tank_ = kTanks[rng.Next() % 4];
+  route_ = DiverRoute();
+  if (config.route) {
+    RouteLimits limits;
+    limits.floor_y = LayoutFor(config).floor_depth;
+    limits.surface_y = -config.depth;
+    route_.Build(HashKeys(config.seed, 1717), Vec3{0.0, kRouteDepth, config.distance}, limits);
+  }
 }
 
 DiverPose DiverModel::Pose(double t) const {
+  if (!route_.empty())
+    return RoutePose(t);
   const SceneConfig &c = config_;
   DiverPose p;
   // Distance: slow approach and recede; never closer than 2 m (the follower keeps clear).
@@ -87,10 +99,29 @@ DiverPose DiverModel::Pose(double t) const {
   p.yaw = yaw;
   p.pitch = 4.0 * kDeg + 4.0 * kDeg * pitch_wander_(t);
 
-  // Kick: phase integrates the wandering frequency; amplitude wanders twice as much.
-  const double jit = std::clamp(c.kick_jitter, 0.0, 0.5);
-  p.phase = 2.0 * M_PI * c.kick_frequency * (t + jit * freq_wander_.Integral(t));
   const double envelope = glide_.empty() ? 1.0 : glide_.Level(t, 0.8, 0.5);
+  Kick(t, envelope, &p);
+  return p;
+}
+
+DiverPose DiverModel::RoutePose(double t) const {
+  const RoutePoint r = route_.At(t);
+  DiverPose p;
+  // The body sways a little about the route's line, as a swimmer's does.
+  const Vec3 right{std::cos(r.heading), 0.0, -std::sin(r.heading)};
+  p.hips = r.hips + right * (0.12 * x_wander_(t));
+  p.hips.y += 0.08 * y_wander_(t);
+  p.yaw = r.heading + 8.0 * kDeg * yaw_wander_(t);
+  p.pitch = r.climb + 4.0 * kDeg + 4.0 * kDeg * pitch_wander_(t);
+  Kick(t, r.effort, &p);
+  return p;
+}
+
+void DiverModel::Kick(double t, double envelope, DiverPose *pose) const {
+  DiverPose &p = *pose;
+  // Kick: phase integrates the wandering frequency; amplitude wanders twice as much.
+  const double jit = std::clamp(config_.kick_jitter, 0.0, 0.5);
+  p.phase = 2.0 * M_PI * config_.kick_frequency * (t + jit * freq_wander_.Integral(t));
   p.amplitude = envelope * std::clamp(1.0 + 2.0 * jit * amp_wander_(t), 0.3, 1.6);
   p.kicking = envelope > 0.33;
   p.roll = 0.05 * p.amplitude * std::sin(p.phase);
@@ -102,7 +133,6 @@ DiverPose DiverModel::Pose(double t) const {
     // The blade lags the foot: it bends against the leg's velocity.
     p.flex[i] = -kFinFlex * p.amplitude * std::cos(ph);
   }
-  return p;
 }
 
 void DiverModel::Build(const DiverPose &p, std::vector<DiverPart> *parts) const {

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "scene/diver_route.h"
 #include "scene/scene_config.h"
 #include "scene/scene_geometry.h"
 #include "scene/scene_random.h"
@@ -43,13 +44,22 @@ class DiverModel {
   DiverPose Pose(double t) const;
   // Fills `parts` (reusing its storage) with the diver's solids for `pose`, unsorted.
   void Build(const DiverPose &pose, std::vector<DiverPart> *parts) const;
+  // The route when config.route is set (empty otherwise).
+  const DiverRoute &route() const { return route_; }
 
  private:
+  // The kick at time t with this envelope (0 gliding, 1 a normal kick): phase, amplitude,
+  // limbs, the roll and bob it gives the body.
+  void Kick(double t, double envelope, DiverPose *p) const;
+  // The pose on the route (config.route).
+  DiverPose RoutePose(double t) const;
+
   SceneConfig config_;
   double half_view_ = 0.7;
   SmoothSignal freq_wander_, amp_wander_, dist_wander_, x_wander_, y_wander_, yaw_wander_,
       pitch_wander_;
   OnOffSchedule glide_, exit_;
+  DiverRoute route_;
   Albedo suit_{0.035f, 0.035f, 0.04f}, bcd_{0.06f, 0.06f, 0.07f}, tank_{0.45f, 0.45f, 0.46f};
 };
 

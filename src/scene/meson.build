@@ -4,6 +4,7 @@ divertrack_scene_sources = files(
   'distractors.cpp',
   'dive_scene.cpp',
   'diver_model.cpp',
+  'diver_route.cpp',
   'pixel_output.cpp',
   'scene_config.cpp',
   'scene_geometry.cpp',

@@ -64,6 +64,11 @@ struct SceneConfig {
   bool exit = false;            // the diver leaves the view for seconds now and then
   double distance = 3.5;        // m, camera to the diver's hips (mean)
   double distance_swing = 1.0;  // m, slow approach/recede amplitude around `distance`
+  // The diver swims a long route through the world (scene/diver_route.h: turns to 180 degrees,
+  // depth and speed changes, pauses, glides, rocks), starting `distance` ahead of the first
+  // frame's camera, instead of keeping ahead of the camera; lateral, turning, glide, exit and
+  // distance_swing then do not apply. For a camera that follows (divertestsrc's vehicle).
+  bool route = false;
 
   // The water.
   Backdrop backdrop = Backdrop::kOpenWater;

@@ -7,7 +7,7 @@ core_tests = {
   'fusion' : ['cue_agreement', 'diver_tracker'],
   'control' : ['command_datagram', 'failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
     'track_record', 'udp_opener', 'udp_receiver', 'udp_sender'],
-  'scene' : ['camera_pose', 'command_link', 'dive_scene', 'vehicle_model'],
+  'scene' : ['camera_pose', 'command_link', 'dive_scene', 'diver_route', 'vehicle_model'],
 }
 
 if gtest_dep.found()

@@ -113,3 +113,9 @@ test('report', diver_eval,
   suite : 'eval', priority : -100, is_parallel : false, timeout : 60,
   env : environment(eval_env + {
     'GST_REGISTRY' : meson.current_build_dir() / 'eval-report.registry'}))
+
+# The closed loop (issue 17): the vehicle following the diver's route, scored with the fused
+# tracker, with the truth as tracker and with no control (closed_loop.cpp, loop_score.h).
+closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
+  dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep, divertrack_core_dep],
+  include_directories : test_common_inc)

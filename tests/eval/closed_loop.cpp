@@ -1,0 +1,378 @@
+// closed_loop: the robot following its buddy, scored (issue 17, items 5, 6 and 8).
+//
+//   closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] [--modes fused,truth,none]
+//               [--out DIR] [--check]
+//
+// divertestsrc route=true vehicle=true renders the view from the vehicle while the diver swims
+// the seed's route; divercontrolsink's commands go back upstream to it. Each mode is one run:
+// - fused: the trackers (fouriergait, colorblob, diverfuse) find the diver, as on a robot;
+// - truth: the truth diver box is the track (an upper bound: what the controller and the
+//   vehicle can do with a perfect tracker);
+// - none: the camera stays where it started (no control), to show how soon the diver is lost.
+// Every frame's truth and track, and the command sent for it, are scored (loop_score.h). The
+// report goes to stdout and DIR/closed-loop-<scenario>-seed<K>.md, with a top-view plot of
+// the paths (…-paths.png) and one of the centring error over time (…-centring.png). --check
+// asserts the issue's targets on the fused run: in view >= 95%, median centring <= 0.15, no
+// identity switch, every loss re-acquired within 5 s of the diver's return to view, and no
+// command acted on without a track; the exit status says whether they hold.
+#include <gst/gst.h>
+
+#include <gstdivercontrol.h>
+#include <gstdivermeta.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "loop_score.h"
+#include "run_pipeline.h"
+#include "scene/diver_model.h"
+#include "scene/scene_config.h"
+
+namespace {
+
+using divertrack_eval::LoopFrame;
+using divertrack_eval::LoopScore;
+
+constexpr double kTargetSize = 0.2;  // divercontrolsink's default range setpoint
+constexpr double kMinInView = 0.95, kMaxMedianCentring = 0.15, kMaxReacquire = 5.0;
+
+struct Options {
+  std::string scenario = "open-water";
+  unsigned seed = 1;
+  double seconds = 300.0;
+  int width = 320, height = 240;
+  std::vector<std::string> modes{"fused", "truth", "none"};
+  std::string out = ".";
+  bool check = false;
+};
+
+struct Run {
+  std::string mode;
+  std::vector<LoopFrame> frames;
+  std::map<guint64, size_t> by_pts;
+  int width = 0, height = 0;
+  bool truth_track = false;
+};
+
+// The truth diver box as the followed track (mode truth): id 1 while visible, none otherwise.
+void WriteTruthTrack(GstDiverMeta *meta) {
+  const GstDiverTruth *t = gst_diver_meta_get_truth(meta);
+  GstDiverTrack track = {};
+  track.id = 1;
+  track.source = GST_DIVER_TRACK_SOURCE_FUSED;
+  if (t && t->visible) {
+    track.state = GST_DIVER_TRACK_STATE_TRACKING;
+    track.box = t->diver;
+    track.cx = t->diver.x + 0.5 * t->diver.w;
+    track.cy = t->diver.y + 0.5 * t->diver.h;
+    track.confidence = 1.0;
+  } else {
+    track.state = GST_DIVER_TRACK_STATE_SEARCHING;
+  }
+  gst_diver_meta_set_track(meta, &track);
+}
+
+GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
+  Run *run = static_cast<Run *>(data);
+  GstBuffer *buffer = GST_PAD_PROBE_INFO_BUFFER(info);
+  GstDiverMeta *meta = gst_buffer_get_diver_meta(buffer);
+  if (!meta)
+    return GST_PAD_PROBE_OK;
+  if (run->truth_track) {
+    buffer = gst_buffer_make_writable(buffer);
+    GST_PAD_PROBE_INFO_DATA(info) = buffer;
+    meta = gst_buffer_get_diver_meta(buffer);
+    WriteTruthTrack(meta);
+  }
+  LoopFrame f;
+  f.t = double(GST_BUFFER_PTS(buffer)) / GST_SECOND;
+  const double w = run->width, h = run->height;
+  if (const GstDiverTruth *t = gst_diver_meta_get_truth(meta)) {
+    f.in_view = t->visible;
+    if (t->visible) {
+      f.ex = (t->diver.x + 0.5 * t->diver.w - 0.5 * w) / (0.5 * w);
+      f.ey = (t->diver.y + 0.5 * t->diver.h - 0.5 * h) / (0.5 * h);
+      f.size = std::sqrt(double(t->diver.w) * t->diver.h / (w * h));
+    }
+    f.camera_x = t->camera.x;
+    f.camera_y = t->camera.y;
+    f.diver_x = t->diver_pose.x;
+    f.diver_y = t->diver_pose.y;
+    if (gst_diver_meta_get_n_tracks(meta) > 0) {
+      const GstDiverTrack *k = gst_diver_meta_get_nth_track(meta, 0);
+      f.followed =
+          k->state == GST_DIVER_TRACK_STATE_TRACKING || k->state == GST_DIVER_TRACK_STATE_COASTING;
+      f.id = k->id;
+      const double gx = 0.25 * t->diver.w, gy = 0.25 * t->diver.h;
+      f.on_diver = t->visible && k->cx >= t->diver.x - gx &&
+                   k->cx <= t->diver.x + t->diver.w + gx && k->cy >= t->diver.y - gy &&
+                   k->cy <= t->diver.y + t->diver.h + gy;
+    }
+  }
+  run->by_pts[GST_BUFFER_PTS(buffer)] = run->frames.size();
+  run->frames.push_back(f);
+  return GST_PAD_PROBE_OK;
+}
+
+// The commands divercontrolsink sends upstream, matched to their frames by pts.
+GstPadProbeReturn OnUpstreamEvent(GstPad *, GstPadProbeInfo *info, gpointer data) {
+  Run *run = static_cast<Run *>(data);
+  gdouble yaw, pitch, surge;
+  gboolean valid;
+  GstClockTime pts;
+  if (gst_diver_control_event_parse(GST_PAD_PROBE_INFO_EVENT(info), &yaw, &pitch, &surge, &valid,
+                                    &pts) &&
+      GST_CLOCK_TIME_IS_VALID(pts)) {
+    auto it = run->by_pts.find(pts);
+    if (it != run->by_pts.end()) {
+      LoopFrame &f = run->frames[it->second];
+      f.command_valid = valid;
+      f.yaw = yaw;
+      f.pitch = pitch;
+      f.surge = surge;
+    }
+  }
+  return GST_PAD_PROBE_OK;
+}
+
+bool RunMode(const Options &o, const std::string &mode, Run *run) {
+  run->mode = mode;
+  run->width = o.width;
+  run->height = o.height;
+  run->truth_track = mode == "truth";
+  const int frames = int(std::lround(o.seconds * 30.0));
+  const bool vehicle = mode != "none";
+  std::string chain = mode == "truth" ? "" : "queue ! fouriergait ! colorblob ! diverfuse ! ";
+  char desc[1024];
+  std::snprintf(desc, sizeof desc,
+                "divertestsrc route=true vehicle=%s scenario=%s seed=%u num-buffers=%d "
+                "! video/x-raw,width=%d,height=%d,framerate=30/1 ! %sdivercontrolsink name=sink "
+                "upstream-events=%s",
+                vehicle ? "true" : "false", o.scenario.c_str(), o.seed, frames, o.width, o.height,
+                chain.c_str(), vehicle ? "true" : "false");
+  GstElement *pipeline = divertrack_test::Launch(desc, "closed_loop");
+  if (!pipeline)
+    return false;
+  GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
+  GstPad *pad = gst_element_get_static_pad(sink, "sink");
+  gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_BUFFER, OnBuffer, run, nullptr);
+  gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_EVENT_UPSTREAM, OnUpstreamEvent, run, nullptr);
+  gst_object_unref(pad);
+  gst_object_unref(sink);
+  std::vector<std::string> warnings;
+  const bool ok = divertrack_test::PlayToEosKeepingWarnings(pipeline, "closed_loop",
+                                                            1800 * GST_SECOND, &warnings);
+  gst_object_unref(pipeline);
+  for (const std::string &w : warnings)
+    std::fprintf(stderr, "closed_loop: %s: warning: %s\n", mode.c_str(), w.c_str());
+  return ok && !run->frames.empty();
+}
+
+bool ParseScenario(const std::string &name, divertrack::Scenario *s) {
+  for (int i = 0; i <= int(divertrack::Scenario::kReefEmpty); ++i)
+    if (name == divertrack::ScenarioName(divertrack::Scenario(i))) {
+      *s = divertrack::Scenario(i);
+      return true;
+    }
+  return false;
+}
+
+const cv::Scalar kModeColour[] = {cv::Scalar(30, 110, 240), cv::Scalar(60, 170, 60),
+                                  cv::Scalar(150, 150, 150)};  // BGR: fused, truth, none
+
+cv::Scalar ModeColour(const std::string &mode) {
+  return mode == "fused" ? kModeColour[0] : mode == "truth" ? kModeColour[1] : kModeColour[2];
+}
+
+// Top view: the diver's route (black), each run's vehicle path, the boulders (grey discs).
+void PlotPaths(const std::vector<Run> &runs, const std::vector<divertrack::RouteBoulder> &rocks,
+               const std::string &file) {
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const Run &r : runs)
+    for (const LoopFrame &f : r.frames) {
+      x0 = std::min({x0, f.camera_x, f.diver_x}), x1 = std::max({x1, f.camera_x, f.diver_x});
+      y0 = std::min({y0, f.camera_y, f.diver_y}), y1 = std::max({y1, f.camera_y, f.diver_y});
+    }
+  const int size = 800, pad = 50;
+  const double span = std::max({x1 - x0, y1 - y0, 1.0});
+  const double scale = (size - 2 * pad) / span;
+  auto at = [&](double x, double y) {
+    return cv::Point(int(pad + (x - x0) * scale), int(size - pad - (y - y0) * scale));
+  };
+  cv::Mat img(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (const divertrack::RouteBoulder &b : rocks)  // the scene's z is north
+    cv::circle(img, at(b.centre.x, b.centre.z), std::max(2, int(b.radius * scale)),
+               cv::Scalar(190, 190, 190), cv::FILLED, cv::LINE_AA);
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const Run &r = runs[k];
+    for (size_t i = 1; i < r.frames.size(); ++i) {
+      if (k == 0)
+        cv::line(img, at(r.frames[i - 1].diver_x, r.frames[i - 1].diver_y),
+                 at(r.frames[i].diver_x, r.frames[i].diver_y), cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+      cv::line(img, at(r.frames[i - 1].camera_x, r.frames[i - 1].camera_y),
+               at(r.frames[i].camera_x, r.frames[i].camera_y), ModeColour(r.mode), 2, cv::LINE_AA);
+    }
+    cv::putText(img, "vehicle, " + r.mode, cv::Point(pad, 24 + 20 * int(k)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.55, ModeColour(r.mode), 1, cv::LINE_AA);
+  }
+  cv::putText(img, "diver", cv::Point(size - 160, 24), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "rocks", cv::Point(size - 160, 44), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
+  const int bar = int(10.0 * scale);  // a 10 m scale bar
+  cv::line(img, cv::Point(size - pad - bar, size - 20), cv::Point(size - pad, size - 20),
+           cv::Scalar(0, 0, 0), 2);
+  cv::putText(img, "10 m", cv::Point(size - pad - bar, size - 26), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::imwrite(file, img);
+}
+
+// The centring error of every run over time; out of view drawn at the top (2).
+void PlotCentring(const std::vector<Run> &runs, const std::string &file) {
+  const int w = 1000, h = 360, left = 50, bottom = 30, top = 20;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  double seconds = 1.0;
+  for (const Run &r : runs)
+    if (!r.frames.empty())
+      seconds = std::max(seconds, r.frames.back().t);
+  auto at = [&](double t, double e) {
+    return cv::Point(int(left + t / seconds * (w - left - 10)),
+                     int(h - bottom - std::min(e, 2.0) / 2.0 * (h - bottom - top)));
+  };
+  for (double e : {0.15, 0.5, 1.0, 2.0}) {
+    cv::line(img, at(0, e), at(seconds, e), cv::Scalar(220, 220, 220), 1);
+    char label[16];
+    std::snprintf(label, sizeof label, e == 2.0 ? "out" : "%.2f", e);
+    cv::putText(img, label, at(0, e) + cv::Point(-45, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  }
+  for (double t = 0; t <= seconds; t += 60.0) {
+    cv::line(img, at(t, 0), at(t, 0) + cv::Point(0, 5), cv::Scalar(0, 0, 0), 1);
+    cv::putText(img, std::to_string(int(t)) + " s", at(t, 0) + cv::Point(-10, 20),
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  for (size_t k = runs.size(); k-- > 0;) {
+    const Run &r = runs[k];
+    for (size_t i = 1; i < r.frames.size(); ++i) {
+      auto e = [](const LoopFrame &f) { return f.in_view ? std::hypot(f.ex, f.ey) : 2.0; };
+      cv::line(img, at(r.frames[i - 1].t, e(r.frames[i - 1])), at(r.frames[i].t, e(r.frames[i])),
+               ModeColour(r.mode), 1, cv::LINE_AA);
+    }
+    cv::putText(img, r.mode, cv::Point(w - 120, top + 16 + 18 * int(k)), cv::FONT_HERSHEY_SIMPLEX,
+                0.5, ModeColour(r.mode), 1, cv::LINE_AA);
+  }
+  cv::imwrite(file, img);
+}
+
+void Usage() {
+  std::fprintf(stderr,
+               "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
+               "[--modes fused,truth,none] [--out DIR] [--check]\n");
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  gst_init(&argc, &argv);
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool more = i + 1 < argc;
+    if (a == "--scenario" && more) {
+      o.scenario = argv[++i];
+    } else if (a == "--seed" && more) {
+      o.seed = unsigned(std::strtoul(argv[++i], nullptr, 10));
+    } else if (a == "--seconds" && more) {
+      o.seconds = std::strtod(argv[++i], nullptr);
+    } else if (a == "--size" && more) {
+      if (std::sscanf(argv[++i], "%dx%d", &o.width, &o.height) != 2) {
+        Usage();
+        return 2;
+      }
+    } else if (a == "--modes" && more) {
+      o.modes.clear();
+      std::string list = argv[++i];
+      for (size_t p = 0; p <= list.size();) {
+        const size_t q = std::min(list.find(',', p), list.size());
+        o.modes.push_back(list.substr(p, q - p));
+        p = q + 1;
+      }
+    } else if (a == "--out" && more) {
+      o.out = argv[++i];
+    } else if (a == "--check") {
+      o.check = true;
+    } else {
+      Usage();
+      return 2;
+    }
+  }
+  divertrack::Scenario scenario;
+  if (!ParseScenario(o.scenario, &scenario) || o.seconds <= 0.0 || o.width < 16 || o.height < 16) {
+    Usage();
+    return 2;
+  }
+  for (const std::string &m : o.modes)
+    if (m != "fused" && m != "truth" && m != "none") {
+      Usage();
+      return 2;
+    }
+
+  std::vector<Run> runs(o.modes.size());
+  for (size_t i = 0; i < o.modes.size(); ++i)
+    if (!RunMode(o, o.modes[i], &runs[i]))
+      return 1;
+
+  const std::string name = "closed-loop-" + o.scenario + "-seed" + std::to_string(o.seed);
+  std::string report = "### " + o.scenario + ", seed " + std::to_string(o.seed) + ", " +
+                       std::to_string(o.width) + "x" + std::to_string(o.height) + "\n\n" +
+                       divertrack_eval::LoopScoreHeader();
+  std::vector<LoopScore> scores;
+  for (const Run &r : runs) {
+    scores.push_back(divertrack_eval::ScoreLoop(r.frames, kTargetSize));
+    report += divertrack_eval::LoopScoreRow(r.mode, scores.back());
+  }
+  std::fputs(report.c_str(), stdout);
+  std::ofstream(o.out + "/" + name + ".md") << report;
+
+  // The boulders, from the same scene the source rendered.
+  divertrack::SceneConfig config = divertrack::ScenarioConfig(scenario);
+  config.seed = o.seed;
+  config.route = true;
+  divertrack::DiverModel diver;
+  diver.Configure(config, 0.7);
+  PlotPaths(runs, diver.route().boulders(), o.out + "/" + name + "-paths.png");
+  PlotCentring(runs, o.out + "/" + name + "-centring.png");
+
+  if (!o.check)
+    return 0;
+  bool pass = true;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].mode != "fused")
+      continue;
+    const LoopScore &s = scores[i];
+    auto expect = [&](bool ok, const char *what, double value) {
+      if (!ok) {
+        std::fprintf(stderr, "closed_loop: %s: target missed: %s (%.3f)\n", name.c_str(), what,
+                     value);
+        pass = false;
+      }
+    };
+    expect(s.in_view >= kMinInView, "in view >= 95%", s.in_view);
+    expect(s.centring_median <= kMaxMedianCentring, "median centring <= 0.15", s.centring_median);
+    expect(s.id_switches == 0, "no identity switch", s.id_switches);
+    expect(s.not_reacquired == 0 && s.reacquire_max <= kMaxReacquire,
+           "every loss re-acquired within 5 s", s.reacquire_max);
+    expect(s.unsafe_commands == 0, "no command acted on without a track", s.unsafe_commands);
+  }
+  return pass ? 0 : 1;
+}

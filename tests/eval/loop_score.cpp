@@ -1,0 +1,112 @@
+#include "loop_score.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace divertrack_eval {
+
+namespace {
+constexpr double kLossSeconds = 0.5;
+constexpr double kOffDiverSeconds = 1.0;
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty())
+    return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, size_t(std::floor(q * double(v.size() - 1) + 0.5)));
+  return v[i];
+}
+}  // namespace
+
+LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
+  LoopScore s;
+  s.frames = int(frames.size());
+  if (frames.empty())
+    return s;
+  const double dt =
+      frames.size() > 1 ? (frames.back().t - frames.front().t) / (frames.size() - 1) : 1.0 / 30.0;
+  s.seconds = frames.size() * dt;
+  std::vector<double> centring, range;
+  int in_view = 0, followed = 0;
+  const int loss_frames = std::max(1, int(std::lround(kLossSeconds / dt)));
+  const int off_frames = std::max(1, int(std::lround(kOffDiverSeconds / dt)));
+
+  bool had_track = false;      // a track was followed at some point
+  int gap = 0;                 // frames since the track went
+  bool lost = false;           // a loss is open
+  double loss_time = 0.0;      // when the open loss began
+  double back_in_view = -1.0;  // first time in view at or after the loss began
+  unsigned last_id = 0;
+  int off_run = 0;  // consecutive frames followed but off the diver while it is in view
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const LoopFrame &f = frames[i];
+    if (f.in_view) {
+      ++in_view;
+      centring.push_back(std::hypot(f.ex, f.ey));
+      range.push_back(std::fabs(f.size - target_size) / target_size);
+    }
+    if (!f.followed) {
+      if (f.command_valid && (f.yaw != 0.0 || f.pitch != 0.0 || f.surge != 0.0))
+        ++s.unsafe_commands;
+      off_run = 0;
+      if (had_track && ++gap == loss_frames) {
+        lost = true;
+        ++s.losses;
+        loss_time = frames[i + 1 - size_t(loss_frames)].t;
+        back_in_view = -1.0;
+        for (size_t k = i + 1 - size_t(loss_frames); k <= i; ++k)
+          if (frames[k].in_view) {
+            back_in_view = frames[k].t;
+            break;
+          }
+      }
+      if (lost && back_in_view < 0.0 && f.in_view)
+        back_in_view = f.t;
+      continue;
+    }
+    ++followed;
+    if (lost) {
+      ++s.reacquisitions;
+      const double from = std::max(loss_time, back_in_view >= 0.0 ? back_in_view : f.t);
+      s.reacquire_max = std::max(s.reacquire_max, f.t - from);
+      lost = false;
+    } else if (had_track && gap == 0 && f.id != last_id) {
+      ++s.id_switches;
+    }
+    gap = 0;
+    had_track = true;
+    last_id = f.id;
+    off_run = f.in_view && !f.on_diver ? off_run + 1 : 0;
+    if (off_run == off_frames)
+      ++s.id_switches;
+  }
+  if (lost)
+    ++s.not_reacquired;
+  s.in_view = double(in_view) / frames.size();
+  s.followed = double(followed) / frames.size();
+  s.centring_median = Quantile(centring, 0.5);
+  s.centring_p90 = Quantile(centring, 0.9);
+  s.range_median = Quantile(range, 0.5);
+  s.range_p90 = Quantile(range, 0.9);
+  return s;
+}
+
+std::string LoopScoreHeader() {
+  return "| run | s | in view | followed | centring median / p90 | range error median / p90 | "
+         "losses | re-acquired (max s) | not re-acquired | id switches | unsafe commands |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+std::string LoopScoreRow(const std::string &name, const LoopScore &s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "| %s | %.0f | %.1f%% | %.1f%% | %.3f / %.3f | %.2f / %.2f | %d | %d (%.1f) | %d | "
+                "%d | %d |\n",
+                name.c_str(), s.seconds, 100.0 * s.in_view, 100.0 * s.followed, s.centring_median,
+                s.centring_p90, s.range_median, s.range_p90, s.losses, s.reacquisitions,
+                s.reacquire_max, s.not_reacquired, s.id_switches, s.unsafe_commands);
+  return line;
+}
+
+}  // namespace divertrack_eval

@@ -1,0 +1,52 @@
+// How well a closed loop followed its diver (issue 17, item 5), from what every frame's truth
+// and track say. Plain C++: the closed_loop tool fills the frames from a pipeline, the unit test
+// from arrays.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace divertrack_eval {
+
+struct LoopFrame {
+  double t = 0.0;             // s
+  bool in_view = false;       // the followed diver is in the frame and not behind a rock (truth)
+  double ex = 0.0, ey = 0.0;  // the diver's box centre from the frame's, per half frame (truth)
+  double size = 0.0;          // sqrt(diver box area / frame area) (truth)
+  bool followed = false;      // the sink had a track to act on (tracking or coasting)
+  unsigned id = 0;            // its id
+  bool on_diver = false;      // its centre lies in the truth diver box grown by half its size
+  bool command_valid = false;
+  double yaw = 0.0, pitch = 0.0, surge = 0.0;
+  // World poses (m east, m north, m deep, rad), for the plots.
+  double camera_x = 0.0, camera_y = 0.0, diver_x = 0.0, diver_y = 0.0;
+};
+
+struct LoopScore {
+  int frames = 0;
+  double seconds = 0.0;
+  double in_view = 0.0;  // fraction of frames
+  // Over the frames in view: the centring error hypot(ex, ey) (0 centred, 1 at the middle of
+  // an edge) and the range error |size - target| / target.
+  double centring_median = 0.0, centring_p90 = 0.0;
+  double range_median = 0.0, range_p90 = 0.0;
+  double followed = 0.0;  // fraction of frames with a track
+  // A loss: the track gone for 0.5 s or more after being there. A re-acquisition: the track
+  // back after a loss; its delay counts from the later of the loss and the diver's return to
+  // view. Not re-acquired: losses the run ended in.
+  int losses = 0, reacquisitions = 0, not_reacquired = 0;
+  double reacquire_max = 0.0;  // s
+  // An identity switch: the followed id changes without a loss between, or the track stays
+  // off the diver for 1 s or more while the diver is in view.
+  int id_switches = 0;
+  // Frames without a track whose command was valid and not neutral (the vehicle should hold).
+  int unsafe_commands = 0;
+};
+
+LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size);
+
+// One line of a Markdown table, and its header.
+std::string LoopScoreHeader();
+std::string LoopScoreRow(const std::string &name, const LoopScore &s);
+
+}  // namespace divertrack_eval
