@@ -3,6 +3,9 @@
 # pipeline on an embedded synthetic dive (default) or on INPUT (a video file, a /dev/videoN
 # device or an rtsp:// URL), writes an annotated video and the track under out/, and prints
 # a summary. It runs the elements that exist so far and says which.
+#   scripts/demo.sh --follow [SECONDS]: the closed loop instead (docs/closed-loop.md): the
+#   vehicle follows the diver's route for SECONDS (300) with the fused tracker, with the truth
+#   as the tracker and with no control; prints the score and writes the plots under out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 input="${1:-}"
@@ -11,6 +14,14 @@ scripts/install-deps.sh
 scripts/build.sh >/dev/null
 export GST_PLUGIN_PATH="$PWD/build/plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
 mkdir -p out
+
+if [ "$input" = "--follow" ]; then
+  seconds="${2:-300}"
+  echo "demo: the closed loop, ${seconds} s of the open-water route, three ways (a few minutes)"
+  build/tests/eval/closed_loop --scenario open-water --seed 1 --seconds "$seconds" --out out
+  echo "demo: wrote out/closed-loop-open-water-seed1.md, -paths.png and -centring.png"
+  exit 0
+fi
 
 have() { gst-inspect-1.0 "$1" >/dev/null 2>&1; }
 

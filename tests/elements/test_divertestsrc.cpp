@@ -172,6 +172,34 @@ GST_START_TEST(test_num_buffers_timestamps_and_truth) {
 }
 GST_END_TEST;
 
+// The truth's poses: the fixed camera where it started, the diver on the route ahead of it
+// (route=true holds station for 8 s, then swims off north), the depth from the scene's.
+GST_START_TEST(test_truth_carries_the_world_poses) {
+  GstHarness *h = NewSource("divertestsrc route=true depth=12 distance=3.5 num-buffers=400",
+                            "video/x-raw,width=160,height=120,framerate=30/1");
+  double first_north = 0.0, last_north = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    GstBuffer *buf = gst_harness_pull(h);
+    fail_unless(buf != NULL);
+    const GstDiverTruth *t = gst_diver_meta_get_truth(gst_buffer_get_diver_meta(buf));
+    fail_unless(t != NULL && t->has_poses);
+    fail_if(t->vehicle);
+    fail_unless(t->camera.x == 0.0 && t->camera.y == 0.0 && t->camera.heading == 0.0);
+    fail_unless_equals_float(t->camera.depth, 12.0);
+    fail_unless(std::fabs(t->diver_pose.x) < 0.5);
+    fail_unless(t->diver_pose.depth > 12.3 && t->diver_pose.depth < 13.3);
+    fail_unless(std::fabs(t->distance - t->diver_pose.y) < 1e-9);  // straight ahead, unturned
+    if (i == 0)
+      first_north = t->diver_pose.y;
+    last_north = t->diver_pose.y;
+    gst_buffer_unref(buf);
+  }
+  fail_unless(std::fabs(first_north - 3.5) < 0.05);
+  fail_unless(last_north > first_north + 1.5, "%f -> %f", first_north, last_north);
+  gst_harness_teardown(h);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_same_seed_same_frames) {
   const char *launch = "divertestsrc seed=%u scenario=reef";
   std::vector<std::vector<guint8>> runs[3];
@@ -489,6 +517,7 @@ static Suite *divertestsrc_suite(void) {
   tcase_add_test(tc, test_live_source_reports_latency);
   tcase_add_test(tc, test_vehicle_without_commands_warns_once);
   tcase_add_test(tc, test_vehicle_takes_commands_from_another_process);
+  tcase_add_test(tc, test_truth_carries_the_world_poses);
   return s;
 }
 

@@ -1,20 +1,25 @@
 // closed_loop: the robot following its buddy, scored (issue 17, items 5, 6 and 8).
 //
 //   closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] [--modes fused,truth,none]
-//               [--out DIR] [--check]
+//               [--out DIR] [--sink "PROPERTIES"] [--check]
 //
 // divertestsrc route=true vehicle=true renders the view from the vehicle while the diver swims
 // the seed's route; divercontrolsink's commands go back upstream to it. Each mode is one run:
 // - fused: the trackers (fouriergait, colorblob, diverfuse) find the diver, as on a robot;
 // - truth: the truth diver box is the track (an upper bound: what the controller and the
 //   vehicle can do with a perfect tracker);
-// - none: the camera stays where it started (no control), to show how soon the diver is lost.
+// - none: the camera stays where it started (no control), to show how soon the diver is lost;
+// - observe (a diagnostic, not run by default): the truth steers, as in truth, and the trackers'
+//   own track is scored: how well they hold the diver from a vehicle that follows well.
 // Every frame's truth and track, and the command sent for it, are scored (loop_score.h). The
 // report goes to stdout and DIR/closed-loop-<scenario>-seed<K>.md, with a top-view plot of
-// the paths (…-paths.png) and one of the centring error over time (…-centring.png). --check
+// the paths (…-paths.png) and one of the centring error over time (…-centring.png). --sink
+// adds divercontrolsink properties (gains, target-size: the range error is then scored against
+// that target-size too) to every run, for tuning. --check
 // asserts the issue's targets on the fused run: in view >= 95%, median centring <= 0.15, no
 // identity switch, every loss re-acquired within 5 s of the diver's return to view, and no
-// command acted on without a track; the exit status says whether they hold.
+// command acted on without a track; the exit status says whether they hold. With --known-miss
+// a miss is reported and passes, and meeting the targets fails (the entry must go).
 #include <gst/gst.h>
 
 #include <gstdivercontrol.h>
@@ -53,7 +58,9 @@ struct Options {
   int width = 320, height = 240;
   std::vector<std::string> modes{"fused", "truth", "none"};
   std::string out = ".";
+  std::string sink;  // extra divercontrolsink properties (gains, target-size) for tuning
   bool check = false;
+  bool known_miss = false;  // the fused run is known to miss: report it, fail if it now passes
 };
 
 struct Run {
@@ -88,12 +95,6 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
   GstDiverMeta *meta = gst_buffer_get_diver_meta(buffer);
   if (!meta)
     return GST_PAD_PROBE_OK;
-  if (run->truth_track) {
-    buffer = gst_buffer_make_writable(buffer);
-    GST_PAD_PROBE_INFO_DATA(info) = buffer;
-    meta = gst_buffer_get_diver_meta(buffer);
-    WriteTruthTrack(meta);
-  }
   LoopFrame f;
   f.t = double(GST_BUFFER_PTS(buffer)) / GST_SECOND;
   const double w = run->width, h = run->height;
@@ -117,6 +118,16 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.on_diver = t->visible && k->cx >= t->diver.x - gx &&
                    k->cx <= t->diver.x + t->diver.w + gx && k->cy >= t->diver.y - gy &&
                    k->cy <= t->diver.y + t->diver.h + gy;
+    }
+  }
+  // The truth steers (truth, observe): observe scores the trackers' track read above.
+  if (run->truth_track) {
+    buffer = gst_buffer_make_writable(buffer);
+    GST_PAD_PROBE_INFO_DATA(info) = buffer;
+    WriteTruthTrack(gst_buffer_get_diver_meta(buffer));
+    if (run->mode == "truth") {
+      f.followed = f.on_diver = f.in_view;
+      f.id = 1;
     }
   }
   run->by_pts[GST_BUFFER_PTS(buffer)] = run->frames.size();
@@ -149,7 +160,7 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   run->mode = mode;
   run->width = o.width;
   run->height = o.height;
-  run->truth_track = mode == "truth";
+  run->truth_track = mode == "truth" || mode == "observe";
   const int frames = int(std::lround(o.seconds * 30.0));
   const bool vehicle = mode != "none";
   std::string chain = mode == "truth" ? "" : "queue ! fouriergait ! colorblob ! diverfuse ! ";
@@ -157,9 +168,9 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   std::snprintf(desc, sizeof desc,
                 "divertestsrc route=true vehicle=%s scenario=%s seed=%u num-buffers=%d "
                 "! video/x-raw,width=%d,height=%d,framerate=30/1 ! %sdivercontrolsink name=sink "
-                "upstream-events=%s",
+                "upstream-events=%s %s",
                 vehicle ? "true" : "false", o.scenario.c_str(), o.seed, frames, o.width, o.height,
-                chain.c_str(), vehicle ? "true" : "false");
+                chain.c_str(), vehicle ? "true" : "false", o.sink.c_str());
   GstElement *pipeline = divertrack_test::Launch(desc, "closed_loop");
   if (!pipeline)
     return false;
@@ -275,9 +286,10 @@ void PlotCentring(const std::vector<Run> &runs, const std::string &file) {
 }
 
 void Usage() {
-  std::fprintf(stderr,
-               "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
-               "[--modes fused,truth,none] [--out DIR] [--check]\n");
+  std::fprintf(
+      stderr,
+      "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
+      "[--modes fused,truth,none] [--out DIR] [--sink \"PROPERTIES\"] [--check [--known-miss]]\n");
 }
 
 }  // namespace
@@ -309,8 +321,12 @@ int main(int argc, char **argv) {
       }
     } else if (a == "--out" && more) {
       o.out = argv[++i];
+    } else if (a == "--sink" && more) {
+      o.sink = argv[++i];
     } else if (a == "--check") {
       o.check = true;
+    } else if (a == "--known-miss") {
+      o.known_miss = true;
     } else {
       Usage();
       return 2;
@@ -322,11 +338,18 @@ int main(int argc, char **argv) {
     return 2;
   }
   for (const std::string &m : o.modes)
-    if (m != "fused" && m != "truth" && m != "none") {
+    if (m != "fused" && m != "truth" && m != "none" && m != "observe") {
       Usage();
       return 2;
     }
 
+  // The range setpoint the runs used: the sink's default unless --sink sets one.
+  double target_size = kTargetSize;
+  const size_t ts = o.sink.find("target-size=");
+  if (ts != std::string::npos)
+    target_size = std::strtod(o.sink.c_str() + ts + std::strlen("target-size="), nullptr);
+
+  g_mkdir_with_parents(o.out.c_str(), 0755);
   std::vector<Run> runs(o.modes.size());
   for (size_t i = 0; i < o.modes.size(); ++i)
     if (!RunMode(o, o.modes[i], &runs[i]))
@@ -338,7 +361,7 @@ int main(int argc, char **argv) {
                        divertrack_eval::LoopScoreHeader();
   std::vector<LoopScore> scores;
   for (const Run &r : runs) {
-    scores.push_back(divertrack_eval::ScoreLoop(r.frames, kTargetSize));
+    scores.push_back(divertrack_eval::ScoreLoop(r.frames, target_size));
     report += divertrack_eval::LoopScoreRow(r.mode, scores.back());
   }
   std::fputs(report.c_str(), stdout);
@@ -373,6 +396,17 @@ int main(int argc, char **argv) {
     expect(s.not_reacquired == 0 && s.reacquire_max <= kMaxReacquire,
            "every loss re-acquired within 5 s", s.reacquire_max);
     expect(s.unsafe_commands == 0, "no command acted on without a track", s.unsafe_commands);
+  }
+  if (o.known_miss) {
+    if (pass) {
+      std::fprintf(stderr,
+                   "FAIL: %s: a known miss now meets its targets; take it off the "
+                   "known-miss list in tests/eval/meson.build\n",
+                   name.c_str());
+      return 1;
+    }
+    std::fprintf(stderr, "%s: known miss (reported, not failed)\n", name.c_str());
+    return 0;
   }
   return pass ? 0 : 1;
 }

@@ -119,3 +119,22 @@ test('report', diver_eval,
 closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep, divertrack_core_dep],
   include_directories : test_common_inc)
+
+# The issue's targets, asserted on the fused run of a 5-minute dive on an open-water and a reef
+# scene (seed 1), with the truth and no-control runs reported beside it: in view >= 95%,
+# median centring <= 0.15, no identity switch, every loss re-acquired within 5 s of the
+# diver's return, no command acted on without a track. Known misses (measured at their
+# introduction, docs/closed-loop.md): both; the fused track is lost within the first
+# 10-15 s of the loop and the diver swims away (in view 56-67% over 90 s, against 99% with the
+# truth as the tracker).
+closed_loop_known_misses = ['open-water', 'reef']
+foreach s : ['open-water', 'reef']
+  args = ['--scenario', s, '--seed', '1', '--seconds', '300', '--out', eval_out, '--check']
+  if closed_loop_known_misses.contains(s)
+    args += ['--known-miss']
+  endif
+  test('closed-loop-' + s, closed_loop, args : args, suite : 'eval', timeout : 1800,
+    is_parallel : true, depends : gstdivertrack_plugin,
+    env : environment(eval_env + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'closed-loop-' + s + '.registry'}))
+endforeach
