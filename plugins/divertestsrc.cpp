@@ -74,6 +74,9 @@ struct State {
   bool warned_starved = false;
   divertrack::UdpReceiver commands;  // open while command-port is set
   bool warned_datagram = false;
+  // The loop's k: frames from the frame a command was computed on to the frame it first moves
+  // the vehicle (the latest measured; -1 before any). Under the object lock.
+  gint command_delay = -1;
 };
 
 }  // namespace
@@ -135,6 +138,7 @@ enum {
   PROP_COMMAND_TIMEOUT,
   PROP_COMMAND_PORT,
   PROP_COMMAND_ADDRESS,
+  PROP_COMMAND_DELAY,
 };
 
 #define gst_diver_test_src_parent_class parent_class
@@ -538,6 +542,9 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
     case PROP_COMMAND_ADDRESS:
       g_value_set_string(value, self->settings.command_address.c_str());
       break;
+    case PROP_COMMAND_DELAY:
+      g_value_set_int(value, self->state->command_delay);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -817,8 +824,9 @@ static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
   if (remote)
     receive_commands(self);
   divertrack::VehicleCommand command;
-  switch (
-      self->link->Await(frame_index, params.latency_frames, !live && !remote, timeout, &command)) {
+  int64_t computed_on = -1;
+  switch (self->link->Await(frame_index, params.latency_frames, !live && !remote, timeout, &command,
+                            &computed_on)) {
     case divertrack::CommandLink::Wait::kFlushing:
       return GST_FLOW_FLUSHING;
     case divertrack::CommandLink::Wait::kTimedOut:
@@ -833,6 +841,17 @@ static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
       break;
     case divertrack::CommandLink::Wait::kReady:
       break;
+  }
+  if (computed_on >= 0) {
+    // In lockstep the link held the command back by the latency; live, the model holds it
+    // for latency_frames more Steps.
+    const gint delay = gint(frame_index - computed_on) + (live ? params.latency_frames : 0);
+    GST_OBJECT_LOCK(self);
+    const bool changed = delay != state->command_delay;
+    state->command_delay = delay;
+    GST_OBJECT_UNLOCK(self);
+    if (changed)
+      GST_DEBUG_OBJECT(self, "command delay now %d frames (k)", delay);
   }
   state->vehicle.Command(command);
   state->vehicle.Step(frame_seconds);
@@ -925,8 +944,6 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
 
   GST_BUFFER_PTS(buffer) = pts;
   GST_BUFFER_DTS(buffer) = GST_CLOCK_TIME_NONE;
-  if (vehicle)
-    self->link->Rendered(frame_index, pts);
   GST_BUFFER_OFFSET(buffer) = guint64(frame_index);
   GST_BUFFER_OFFSET_END(buffer) = guint64(frame_index) + 1;
 
@@ -994,6 +1011,7 @@ static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
   state->running_time = state->accum_rtime = 0;
   state->have_info = false;
   state->vehicle_started = false;
+  state->command_delay = -1;
   gst_video_info_init(&state->info);
   const int port = self->settings.vehicle ? self->settings.command_port : 0;
   const std::string address = self->settings.command_address;
@@ -1291,6 +1309,14 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
       g_param_spec_string("command-address", "Command address",
                           "The numeric address command-port listens on (0.0.0.0: any)", "127.0.0.1",
                           ready));
+  g_object_class_install_property(
+      gobject_class, PROP_COMMAND_DELAY,
+      g_param_spec_int("command-delay", "Command delay",
+                       "With vehicle, measured: how many frames after the frame a diver-control "
+                       "command was computed on it first moves the vehicle (the loop's k: "
+                       "vehicle-latency in a file-based run; live, the pipeline's own latency "
+                       "on top). The latest command's; -1 before any",
+                       -1, G_MAXINT, -1, GParamFlags(G_PARAM_READABLE | G_PARAM_STATIC_STRINGS)));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver test source", "Source/Video",
@@ -1324,6 +1350,17 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
   GST_DEBUG_CATEGORY_INIT(gst_diver_test_src_debug, "divertestsrc", 0, "Diver test source");
 }
 
+// Each frame as it leaves: its index and pts as downstream sees them (a live GstBaseSrc shifts
+// the pts it was given by the time the pipeline took to start), so that the pts a command
+// carries back names the frame it was computed on.
+static GstPadProbeReturn note_pushed_frame(GstPad *, GstPadProbeInfo *info, gpointer user_data) {
+  auto *self = static_cast<GstDiverTestSrc *>(user_data);
+  GstBuffer *buffer = GST_PAD_PROBE_INFO_BUFFER(info);
+  if (GST_BUFFER_OFFSET_IS_VALID(buffer) && GST_BUFFER_PTS_IS_VALID(buffer))
+    self->link->Rendered(gint64(GST_BUFFER_OFFSET(buffer)), GST_BUFFER_PTS(buffer));
+  return GST_PAD_PROBE_OK;
+}
+
 static void gst_diver_test_src_init(GstDiverTestSrc *self) {
   new (&self->settings) Settings();
   self->state = new State();
@@ -1331,4 +1368,6 @@ static void gst_diver_test_src_init(GstDiverTestSrc *self) {
   gst_video_info_init(&self->state->info);
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
   gst_base_src_set_live(GST_BASE_SRC(self), FALSE);
+  gst_pad_add_probe(GST_BASE_SRC_PAD(self), GST_PAD_PROBE_TYPE_BUFFER, note_pushed_frame, self,
+                    nullptr);
 }

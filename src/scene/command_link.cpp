@@ -8,6 +8,7 @@ void CommandLink::Deliver(const VehicleCommand &command, int64_t frame) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = command;
+    newest_frame_ = frame;
     starved_ = false;
     if (frame >= 0) {
       by_frame_[size_t(frame % kKept)] = Slot{frame, command};
@@ -45,8 +46,12 @@ const CommandLink::Slot *CommandLink::AtOrBefore(int64_t frame) const {
 }
 
 CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
-                                     std::chrono::milliseconds timeout, VehicleCommand *out) {
+                                     std::chrono::milliseconds timeout, VehicleCommand *out,
+                                     int64_t *computed_on) {
+  int64_t unused;
+  int64_t &on = computed_on ? *computed_on : unused;
   std::unique_lock<std::mutex> lock(mutex_);
+  on = newest_frame_;
   if (!lockstep) {
     *out = newest_;
     return flushing_ ? Wait::kFlushing : Wait::kReady;
@@ -54,6 +59,7 @@ CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
   const int64_t wanted = frame - std::max(1, latency);
   if (wanted < first_frame_) {
     *out = VehicleCommand();  // the loop has seen no frame of this run yet
+    on = -1;
     return Wait::kReady;
   }
   // The loop has passed `wanted` once a command of that frame or a later one has come.
@@ -72,6 +78,7 @@ CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
       deadline = Clock::now() + timeout;  // the countdown starts when the pipeline plays
     was_playing = playing_;
   }
+  on = newest_frame_;
   if (flushing_) {
     *out = newest_;
     return Wait::kFlushing;
@@ -82,6 +89,7 @@ CommandLink::Wait CommandLink::Await(int64_t frame, int latency, bool lockstep,
   }
   const Slot *slot = AtOrBefore(wanted);
   *out = slot ? slot->command : VehicleCommand();
+  on = slot ? slot->frame : -1;
   return Wait::kReady;
 }
 
@@ -106,6 +114,7 @@ void CommandLink::Reset(int64_t first_frame) {
   by_frame_.fill(Slot());
   rendered_.fill(RenderedFrame());
   newest_ = VehicleCommand();
+  newest_frame_ = -1;
   first_frame_ = first_frame;
   latest_frame_ = -1;
   starved_ = false;

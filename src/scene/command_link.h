@@ -40,9 +40,10 @@ class CommandLink {
   // The command to apply before rendering `frame`. In lockstep, the one computed on frame -
   // latency (latency >= 1), or on the last frame before it that has one, waiting for the loop
   // to pass that frame; frames before the run's first frame + latency have none (neutral).
-  // Otherwise the newest. *out is always set.
+  // Otherwise the newest. *out is always set; *computed_on, when given, to the frame *out was
+  // computed on (-1: none known, as for a neutral start or a command from another process).
   Wait Await(int64_t frame, int latency, bool lockstep, std::chrono::milliseconds timeout,
-             VehicleCommand *out);
+             VehicleCommand *out, int64_t *computed_on = nullptr);
 
   // Wakes a waiting Await and makes it return kFlushing until SetFlushing(false) (GstBaseSrc's
   // unlock and unlock_stop).
@@ -74,6 +75,7 @@ class CommandLink {
   std::array<Slot, kKept> by_frame_;
   std::array<RenderedFrame, kKept> rendered_;
   VehicleCommand newest_;
+  int64_t newest_frame_ = -1;  // the frame newest_ was computed on, or -1
   int64_t first_frame_ = 0;
   int64_t latest_frame_ = -1;  // the latest frame a command was computed on
   bool flushing_ = false;

@@ -200,6 +200,42 @@ GST_START_TEST(test_truth_carries_the_world_poses) {
 }
 GST_END_TEST;
 
+// The loop's k (command-delay): in a file-based run exactly vehicle-latency, the source waiting
+// for each frame's command; live, vehicle-latency and the frames the pipeline's own latency
+// adds (at least one: the sink computes on a frame the source has already passed).
+GST_START_TEST(test_vehicle_measures_the_command_delay) {
+  auto delay = [](const char *source) {
+    gchar *desc = g_strdup_printf(
+        "divertestsrc name=src vehicle=true num-buffers=30 %s "
+        "! video/x-raw,width=160,height=120,framerate=30/1 ! queue ! divercontrolsink",
+        source);
+    GstElement *pipeline = gst_parse_launch(desc, NULL);
+    g_free(desc);
+    fail_unless(pipeline != NULL);
+    GstElement *src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+    gint before = 0, k = -1;
+    g_object_get(src, "command-delay", &before, NULL);
+    fail_unless_equals_int(before, -1);
+    fail_unless(gst_element_set_state(pipeline, GST_STATE_PLAYING) != GST_STATE_CHANGE_FAILURE);
+    GstBus *bus = gst_element_get_bus(pipeline);
+    GstMessage *msg = gst_bus_timed_pop_filtered(
+        bus, 60 * GST_SECOND, GstMessageType(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+    fail_unless(msg != NULL && GST_MESSAGE_TYPE(msg) == GST_MESSAGE_EOS);
+    gst_message_unref(msg);
+    gst_object_unref(bus);
+    g_object_get(src, "command-delay", &k, NULL);
+    gst_element_set_state(pipeline, GST_STATE_NULL);
+    gst_object_unref(src);
+    gst_object_unref(pipeline);
+    return k;
+  };
+  fail_unless_equals_int(delay(""), 3);
+  fail_unless_equals_int(delay("vehicle-latency=6"), 6);
+  const gint live = delay("is-live=true vehicle-latency=2");
+  fail_unless(live >= 3 && live <= 2 + 30, "live k %d", live);
+}
+GST_END_TEST;
+
 GST_START_TEST(test_same_seed_same_frames) {
   const char *launch = "divertestsrc seed=%u scenario=reef";
   std::vector<std::vector<guint8>> runs[3];
@@ -518,6 +554,7 @@ static Suite *divertestsrc_suite(void) {
   tcase_add_test(tc, test_vehicle_without_commands_warns_once);
   tcase_add_test(tc, test_vehicle_takes_commands_from_another_process);
   tcase_add_test(tc, test_truth_carries_the_world_poses);
+  tcase_add_test(tc, test_vehicle_measures_the_command_delay);
   return s;
 }
 

@@ -104,6 +104,7 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.ex = (t->diver.x + 0.5 * t->diver.w - 0.5 * w) / (0.5 * w);
       f.ey = (t->diver.y + 0.5 * t->diver.h - 0.5 * h) / (0.5 * h);
       f.size = std::sqrt(double(t->diver.w) * t->diver.h / (w * h));
+      f.distance = t->distance;
     }
     f.camera_x = t->camera.x;
     f.camera_y = t->camera.y;

@@ -27,7 +27,7 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
   const double dt =
       frames.size() > 1 ? (frames.back().t - frames.front().t) / (frames.size() - 1) : 1.0 / 30.0;
   s.seconds = frames.size() * dt;
-  std::vector<double> centring, range;
+  std::vector<double> centring, range, distance;
   int in_view = 0, followed = 0;
   const int loss_frames = std::max(1, int(std::lround(kLossSeconds / dt)));
   const int off_frames = std::max(1, int(std::lround(kOffDiverSeconds / dt)));
@@ -45,6 +45,7 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
       ++in_view;
       centring.push_back(std::hypot(f.ex, f.ey));
       range.push_back(std::fabs(f.size - target_size) / target_size);
+      distance.push_back(f.distance);
     }
     if (!f.followed) {
       if (f.command_valid && (f.yaw != 0.0 || f.pitch != 0.0 || f.surge != 0.0))
@@ -89,23 +90,27 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
   s.centring_p90 = Quantile(centring, 0.9);
   s.range_median = Quantile(range, 0.5);
   s.range_p90 = Quantile(range, 0.9);
+  s.distance_median = Quantile(distance, 0.5);
+  s.distance_p90 = Quantile(distance, 0.9);
   return s;
 }
 
 std::string LoopScoreHeader() {
   return "| run | s | in view | followed | centring median / p90 | range error median / p90 | "
-         "losses | re-acquired (max s) | not re-acquired | id switches | unsafe commands |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "distance median / p90 (m) | losses | re-acquired (max s) | not re-acquired | id switches "
+         "| unsafe commands |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 std::string LoopScoreRow(const std::string &name, const LoopScore &s) {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "| %s | %.0f | %.1f%% | %.1f%% | %.3f / %.3f | %.2f / %.2f | %d | %d (%.1f) | %d | "
-                "%d | %d |\n",
-                name.c_str(), s.seconds, 100.0 * s.in_view, 100.0 * s.followed, s.centring_median,
-                s.centring_p90, s.range_median, s.range_p90, s.losses, s.reacquisitions,
-                s.reacquire_max, s.not_reacquired, s.id_switches, s.unsafe_commands);
+  std::snprintf(
+      line, sizeof line,
+      "| %s | %.0f | %.1f%% | %.1f%% | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f | %d | %d (%.1f) | "
+      "%d | %d | %d |\n",
+      name.c_str(), s.seconds, 100.0 * s.in_view, 100.0 * s.followed, s.centring_median,
+      s.centring_p90, s.range_median, s.range_p90, s.distance_median, s.distance_p90, s.losses,
+      s.reacquisitions, s.reacquire_max, s.not_reacquired, s.id_switches, s.unsafe_commands);
   return line;
 }
 

@@ -13,6 +13,7 @@ struct LoopFrame {
   bool in_view = false;       // the followed diver is in the frame and not behind a rock (truth)
   double ex = 0.0, ey = 0.0;  // the diver's box centre from the frame's, per half frame (truth)
   double size = 0.0;          // sqrt(diver box area / frame area) (truth)
+  double distance = 0.0;      // m, the camera to the diver's hips (truth)
   bool followed = false;      // the sink had a track to act on (tracking or coasting)
   unsigned id = 0;            // its id
   bool on_diver = false;      // its centre lies in the truth diver box grown by half its size
@@ -30,7 +31,8 @@ struct LoopScore {
   // an edge) and the range error |size - target| / target.
   double centring_median = 0.0, centring_p90 = 0.0;
   double range_median = 0.0, range_p90 = 0.0;
-  double followed = 0.0;  // fraction of frames with a track
+  double distance_median = 0.0, distance_p90 = 0.0;  // m, over the frames in view
+  double followed = 0.0;                             // fraction of frames with a track
   // A loss: the track gone for 0.5 s or more after being there. A re-acquisition: the track
   // back after a loss; its delay counts from the later of the loss and the diver's return to
   // view. Not re-acquired: losses the run ended in.

@@ -46,16 +46,25 @@ TEST(ServoErrors, SignsAndNormalisation) {
   EXPECT_NEAR(e.yaw, 0, 1e-12);
   EXPECT_NEAR(e.pitch, 0, 1e-12);
   EXPECT_NEAR(e.surge, 0, 1e-12);
-  // Right and above: turn right, go up; small: go forward.
-  e = ComputeServoErrors(Target(540, 120, side / 2, side / 2), 0.2);
+  // Right and above: turn right, go up; small: go forward. The range error is the distance's
+  // relative error: at 3/4 of the size the diver is 4/3 of the distance away.
+  e = ComputeServoErrors(Target(540, 120, side * 0.75, side * 0.75), 0.2);
   EXPECT_NEAR(e.yaw, 0.5, 1e-12);
   EXPECT_NEAR(e.pitch, 0.5, 1e-12);
-  EXPECT_NEAR(e.surge, 0.5, 1e-12);
-  // Left edge, bottom edge, too close (clamped).
+  EXPECT_NEAR(e.surge, 1.0 / 3.0, 1e-12);
+  // Half the size, twice the distance: full forward; farther still, clamped.
+  e = ComputeServoErrors(Target(360, 240, side / 2, side / 2), 0.2);
+  EXPECT_NEAR(e.surge, 1.0, 1e-12);
+  e = ComputeServoErrors(Target(360, 240, side / 4, side / 4), 0.2);
+  EXPECT_NEAR(e.surge, 1.0, 1e-12);
+  // Left edge, bottom edge, at a quarter of the distance: -0.75 of it to go back.
   e = ComputeServoErrors(Target(0, 480, side * 4, side * 4), 0.2);
   EXPECT_NEAR(e.yaw, -1, 1e-12);
   EXPECT_NEAR(e.pitch, -1, 1e-12);
-  EXPECT_NEAR(e.surge, -1, 1e-12);
+  EXPECT_NEAR(e.surge, -0.75, 1e-12);
+  // A box of no size: the diver is as far as can be.
+  e = ComputeServoErrors(Target(360, 240, 0, 0), 0.2);
+  EXPECT_NEAR(e.surge, 1.0, 1e-12);
   // Degenerate frame: no error rather than NaN.
   ServoTarget bad = Target(10, 10, 10, 10);
   bad.width = 0;
