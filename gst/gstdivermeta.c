@@ -271,6 +271,7 @@ static void gst_diver_meta_copy_into(GstDiverMeta *dst, const GstDiverMeta *src,
     if (scale) {
       scale_rect(&dst->truth.diver, sx, sy);
       scale_rect(&dst->truth.fins, sx, sy);
+      scale_rect(&dst->truth.buddy, sx, sy);
     }
   }
 

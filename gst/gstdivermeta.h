@@ -262,6 +262,10 @@ typedef struct {
  * @camera: the camera's pose: the vehicle's, or the fixed camera's
  * @diver_pose: the diver's hips and heading (when the scene has a diver)
  * @distance: metres from the camera to the diver's hips along the camera's heading
+ * @has_buddy: the scene has a second diver, the buddy (divertestsrc buddy=true)
+ * @buddy_visible: some part of the buddy is in the frame (and not behind a rock)
+ * @buddy: the buddy's box, fins included
+ * @buddy_pose: the buddy's hips and heading
  *
  * The fields from @has_poses on were appended for the closed loop: a reader built before
  * them sees the same first four.
@@ -278,6 +282,10 @@ typedef struct {
   GstDiverWorldPose camera;
   GstDiverWorldPose diver_pose;
   gdouble distance;
+  gboolean has_buddy;
+  gboolean buddy_visible;
+  GstVideoRectangle buddy;
+  GstDiverWorldPose buddy_pose;
 } GstDiverTruth;
 
 /**

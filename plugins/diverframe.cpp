@@ -98,6 +98,11 @@ void ReadDiverMeta(const GstDiverMeta *meta, DiverFrame *f) {
     f->truth.diver_pose = {t->diver_pose.x, t->diver_pose.y, t->diver_pose.depth,
                            t->diver_pose.heading};
     f->truth.distance = t->distance;
+    f->truth.has_buddy = t->has_buddy;
+    f->truth.buddy_visible = t->buddy_visible;
+    f->truth.buddy = ToBox(t->buddy);
+    f->truth.buddy_pose = {t->buddy_pose.x, t->buddy_pose.y, t->buddy_pose.depth,
+                           t->buddy_pose.heading};
   }
 }
 

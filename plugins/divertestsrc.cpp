@@ -103,6 +103,7 @@ enum {
   PROP_GLIDE,
   PROP_EXIT,
   PROP_ROUTE,
+  PROP_BUDDY,
   PROP_DISTANCE,
   PROP_DISTANCE_SWING,
   PROP_BACKDROP,
@@ -286,6 +287,9 @@ static void gst_diver_test_src_set_property(GObject *object, guint prop_id, cons
     case PROP_ROUTE:
       c.route = g_value_get_boolean(value);
       break;
+    case PROP_BUDDY:
+      c.buddy = g_value_get_boolean(value);
+      break;
     case PROP_DISTANCE:
       c.distance = g_value_get_double(value);
       break;
@@ -439,6 +443,9 @@ static void gst_diver_test_src_get_property(GObject *object, guint prop_id, GVal
       break;
     case PROP_ROUTE:
       g_value_set_boolean(value, c.route);
+      break;
+    case PROP_BUDDY:
+      g_value_set_boolean(value, c.buddy);
       break;
     case PROP_DISTANCE:
       g_value_set_double(value, c.distance);
@@ -940,6 +947,12 @@ static GstFlowReturn gst_diver_test_src_fill(GstPushSrc *psrc, GstBuffer *buffer
   if (config.diver)
     t.diver_pose = {truth.hips.x, truth.hips.z, config.depth + truth.hips.y, truth.heading};
   t.distance = truth.distance;
+  t.has_buddy = truth.has_buddy;
+  t.buddy_visible = truth.buddy_visible;
+  t.buddy = truth.buddy;
+  if (truth.has_buddy)
+    t.buddy_pose = {truth.buddy_hips.x, truth.buddy_hips.z, config.depth + truth.buddy_hips.y,
+                    truth.buddy_heading};
   divertrack::WriteTruth(gst_buffer_get_or_add_diver_meta(buffer), t);
 
   GST_BUFFER_PTS(buffer) = pts;
@@ -1123,6 +1136,15 @@ static void gst_diver_test_src_class_init(GstDiverTestSrcClass *klass) {
           "a fixed camera the diver swims away. lateral, turning, glide, exit and "
           "distance-swing do not apply; scenario leaves it as it is",
           d.route, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BUDDY,
+      g_param_spec_boolean(
+          "buddy", "Buddy",
+          "With route: a second diver, the first one's buddy, with the same fins, swims the "
+          "route 1.2 m beside them and every 25-50 s crosses to the other side behind them "
+          "(between them and a follower). The truth section's diver stays the first one; the "
+          "buddy has its own box and pose there",
+          d.buddy, flags));
   g_object_class_install_property(
       gobject_class, PROP_DISTANCE,
       g_param_spec_double("distance", "Distance",

@@ -71,7 +71,11 @@ struct FrameTruth {
   bool has_poses = false;  // the poses and distance below are set
   bool vehicle = false;    // the camera rides a simulated vehicle
   WorldPose camera, diver_pose;
-  double distance = 0.0;  // m, camera to the diver's hips along the camera's heading
+  double distance = 0.0;   // m, camera to the diver's hips along the camera's heading
+  bool has_buddy = false;  // a second diver, the buddy, is in the scene
+  bool buddy_visible = false;
+  Box buddy;
+  WorldPose buddy_pose;
 };
 
 // One frame's sections. The pointers borrow the meta's arrays: valid while the buffer is.

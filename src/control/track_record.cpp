@@ -262,6 +262,21 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
       Key("distance");
       Double(a.truth.distance);
     }
+    if (a.truth.has_buddy) {
+      line_ += ", ";
+      Key("buddy");
+      line_ += "{";
+      Key("visible");
+      Bool(a.truth.buddy_visible);
+      line_ += ", ";
+      Key("box");
+      line_ += "{";
+      BoxFields(a.truth.buddy);
+      line_ += "}, ";
+      Key("pose");
+      PoseFields(a.truth.buddy_pose);
+      line_ += "}";
+    }
     line_ += "}";
   } else {
     line_ += "null";

@@ -30,7 +30,9 @@ struct Drawable {
 class Distractors {
  public:
   static constexpr int kFishSlots = 4, kMaxKelp = 8;
-  static constexpr int kGroups = 2 + kFishSlots + kMaxKelp;
+  // Blur groups: 0 the diver, 1 the plant, then the fish, the kelp stalks, and the buddy last.
+  static constexpr int kBuddyGroup = 2 + kFishSlots + kMaxKelp;
+  static constexpr int kGroups = kBuddyGroup + 1;
 
   void Configure(const SceneConfig &config, const SceneLayout &layout, double half_view,
                  double aspect);

@@ -71,13 +71,13 @@ bool operator==(const SceneConfig &a, const SceneConfig &b) {
          a.kick_jitter == b.kick_jitter && a.fin_color == b.fin_color && a.lateral == b.lateral &&
          a.turning == b.turning && a.glide == b.glide && a.exit == b.exit &&
          a.distance == b.distance && a.distance_swing == b.distance_swing && a.route == b.route &&
-         a.backdrop == b.backdrop && a.depth == b.depth && a.turbidity == b.turbidity &&
-         a.coral == b.coral && a.plant == b.plant && a.kelp == b.kelp &&
-         a.plant_frequency == b.plant_frequency && a.plant_color == b.plant_color &&
-         a.fish == b.fish && a.fish_color == b.fish_color && a.surge == b.surge &&
-         a.surge_frequency == b.surge_frequency && a.flicker == b.flicker && a.snow == b.snow &&
-         a.caustics == b.caustics && a.caustic_style == b.caustic_style && a.shimmer == b.shimmer &&
-         a.noise == b.noise && a.blocking == b.blocking;
+         a.buddy == b.buddy && a.backdrop == b.backdrop && a.depth == b.depth &&
+         a.turbidity == b.turbidity && a.coral == b.coral && a.plant == b.plant &&
+         a.kelp == b.kelp && a.plant_frequency == b.plant_frequency &&
+         a.plant_color == b.plant_color && a.fish == b.fish && a.fish_color == b.fish_color &&
+         a.surge == b.surge && a.surge_frequency == b.surge_frequency && a.flicker == b.flicker &&
+         a.snow == b.snow && a.caustics == b.caustics && a.caustic_style == b.caustic_style &&
+         a.shimmer == b.shimmer && a.noise == b.noise && a.blocking == b.blocking;
 }
 
 bool DiveScene::Configure(const SceneConfig &config, int width, int height, int fps_n, int fps_d) {
@@ -96,6 +96,9 @@ bool DiveScene::Configure(const SceneConfig &config, int width, int height, int 
   optics_.Configure(config);
   effects_.Configure(config, layout_, width, height);
   diver_.Configure(config, std::tan(kHalfFov));
+  has_buddy_ = config.diver && config.route && config.buddy;
+  if (has_buddy_)
+    buddy_.Configure(config, std::tan(kHalfFov), DiverRole::kBuddy);
   distractors_.Configure(config, layout_, std::tan(kHalfFov), double(width) / height);
   SceneRng rng(config.seed, 909);
   surge_wander_ = SmoothSignal(rng, 0.03, 0.1);
@@ -149,7 +152,25 @@ void DiveScene::SetCameraPose(const Vec3 &position, double yaw) {
   pose_yaw_ = yaw;
 }
 
-SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam) {
+Box DiveScene::VisibleBox(const std::vector<DiverPart> &parts, const SceneCamera &cam,
+                          Box *fins_box) {
+  cv::Rect2f all, fins;
+  const bool boulders = !diver_.route().boulders().empty();
+  for (const DiverPart &p : parts) {
+    if (boulders)
+      Unoccluded(cam, p.pts, &visible_pts_);
+    const cv::Rect2f b = ProjectBounds(cam, boulders ? visible_pts_ : p.pts, &scratch_);
+    all = Union(all, b);
+    if (p.kind == DiverPartKind::kFin)
+      fins = Union(fins, b);
+  }
+  if (fins_box)
+    *fins_box = ClipBox(fins, width_, height_);
+  return ClipBox(all, width_, height_);
+}
+
+SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const DiverPose &buddy,
+                                   const SceneCamera &cam) {
   SceneTruth truth;
   truth.camera = cam.position;
   truth.camera_yaw = posed_ ? pose_yaw_ : 0.0;
@@ -158,21 +179,26 @@ SceneTruth DiveScene::ComputeTruth(const DiverPose &pose, const SceneCamera &cam
   truth.distance = DistanceAhead(cam, pose.hips);
   truth.hips = pose.hips;
   truth.heading = pose.yaw;
-  cv::Rect2f all, fins;
-  const bool boulders = !diver_.route().boulders().empty();
-  for (const DiverPart &p : parts_) {
-    if (boulders)
-      Unoccluded(cam, p.pts, &visible_pts_);
-    const cv::Rect2f b = ProjectBounds(cam, boulders ? visible_pts_ : p.pts, &scratch_);
-    all = Union(all, b);
-    if (p.kind == DiverPartKind::kFin)
-      fins = Union(fins, b);
-  }
-  truth.diver = ClipBox(all, width_, height_);
-  truth.fins = ClipBox(fins, width_, height_);
+  truth.diver = VisibleBox(parts_, cam, &truth.fins);
   truth.visible = !truth.diver.empty();
   truth.kicking = pose.kicking && !truth.fins.empty();
+  if (has_buddy_) {
+    truth.has_buddy = true;
+    truth.buddy = VisibleBox(buddy_parts_, cam, nullptr);
+    truth.buddy_visible = !truth.buddy.empty();
+    truth.buddy_hips = buddy.hips;
+    truth.buddy_heading = buddy.yaw;
+  }
   return truth;
+}
+
+void DiveScene::Poses(double t, double dz, DiverPose *lead, DiverPose *buddy) const {
+  *lead = diver_.Pose(t);
+  lead->hips.z += dz;
+  if (has_buddy_) {
+    *buddy = buddy_.Pose(t);
+    buddy->hips.z += dz;
+  }
 }
 
 void DiveScene::Unoccluded(const SceneCamera &cam, const std::vector<Vec3> &pts,
@@ -187,6 +213,26 @@ void DiveScene::Unoccluded(const SceneCamera &cam, const std::vector<Vec3> &pts,
       }
     if (!hidden)
       out->push_back(p);
+  }
+}
+
+void DiveScene::AddDiver(const std::vector<DiverPart> &parts, int group, const SceneCamera &cam,
+                         size_t *used) {
+  for (const DiverPart &p : parts) {
+    if (drawables_.size() <= *used)
+      drawables_.resize(*used + 1);
+    Drawable &d = drawables_[(*used)++];
+    d.pts = p.pts;  // reuses d.pts' capacity
+    Vec3 c;
+    for (const Vec3 &q : p.pts)
+      c = c + q;
+    const double range = Norm(c * (1.0 / double(std::max<size_t>(1, p.pts.size()))) - cam.position);
+    d.color = optics_.Shade(p.albedo, range, 0.6 * p.light);
+    d.highlight = optics_.Shade(p.albedo, range, 1.15 * p.light);
+    d.shaded = p.kind == DiverPartKind::kBody;
+    d.range = range + p.order;
+    d.surface = 180.0 * effects_.solid_caustics() * optics_.Transmission(range) * p.light;
+    d.group = group;
   }
 }
 
@@ -220,11 +266,13 @@ SceneTruth DiveScene::Truth(int64_t frame) {
   const double t = TimeOf(frame);
   double dx, dy, dz;
   SurgeAt(t, &dx, &dy, &dz);
-  DiverPose pose = diver_.Pose(t);
-  pose.hips.z += dz;
+  DiverPose pose, buddy;
+  Poses(t, dz, &pose, &buddy);
   if (config_.diver)
     diver_.Build(pose, &parts_);
-  return ComputeTruth(pose, FrameCamera(dx, dy));
+  if (has_buddy_)
+    buddy_.Build(buddy, &buddy_parts_);
+  return ComputeTruth(pose, buddy, FrameCamera(dx, dy));
 }
 
 const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
@@ -250,29 +298,17 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   }
   effects_.ApplyShimmer(t, cam, optics_, canvas_, surface_);
 
-  // This frame's solids: the diver's parts, the plant's segments, the fish.
+  // This frame's solids: the divers' parts, the plant's segments, the fish.
   size_t used = 0;
-  DiverPose pose = diver_.Pose(t);
-  pose.hips.z += dz;
+  DiverPose pose, buddy;
+  Poses(t, dz, &pose, &buddy);
   if (config_.diver) {
     diver_.Build(pose, &parts_);
-    for (const DiverPart &p : parts_) {
-      if (drawables_.size() <= used)
-        drawables_.resize(used + 1);
-      Drawable &d = drawables_[used++];
-      d.pts = p.pts;  // reuses d.pts' capacity
-      Vec3 c;
-      for (const Vec3 &q : p.pts)
-        c = c + q;
-      const double range =
-          Norm(c * (1.0 / double(std::max<size_t>(1, p.pts.size()))) - cam.position);
-      d.color = optics_.Shade(p.albedo, range, 0.6 * p.light);
-      d.highlight = optics_.Shade(p.albedo, range, 1.15 * p.light);
-      d.shaded = p.kind == DiverPartKind::kBody;
-      d.range = range + p.order;
-      d.surface = 180.0 * effects_.solid_caustics() * optics_.Transmission(range) * p.light;
-      d.group = 0;
-    }
+    AddDiver(parts_, 0, cam, &used);
+  }
+  if (has_buddy_) {
+    buddy_.Build(buddy, &buddy_parts_);
+    AddDiver(buddy_parts_, Distractors::kBuddyGroup, cam, &used);
   }
   distractors_.Build(t, optics_, cam.position, &drawables_, &used);
   BuildBoulders(cam, &used);
@@ -319,7 +355,7 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   effects_.ApplyBlocking(frame, canvas_);
 
   if (truth)
-    *truth = ComputeTruth(pose, cam);
+    *truth = ComputeTruth(pose, buddy, cam);
   return canvas_;
 }
 

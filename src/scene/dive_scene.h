@@ -35,6 +35,12 @@ struct SceneTruth {
   double heading = 0.0;
   Vec3 camera;
   double camera_yaw = 0.0;
+  // The buddy (config.route and config.buddy): as above, for the second diver.
+  bool has_buddy = false;
+  bool buddy_visible = false;
+  Box buddy;
+  Vec3 buddy_hips;
+  double buddy_heading = 0.0;
 };
 
 class DiveScene {
@@ -71,7 +77,15 @@ class DiveScene {
   void SurgeAt(double t, double *dx, double *dy, double *dz) const;
   // The frame's camera: the surge offset (dx, dy), and the vehicle's pose when there is one.
   SceneCamera FrameCamera(double dx, double dy) const;
-  SceneTruth ComputeTruth(const DiverPose &pose, const SceneCamera &cam);
+  SceneTruth ComputeTruth(const DiverPose &pose, const DiverPose &buddy, const SceneCamera &cam);
+  // The box of `parts` seen through `cam` (what no boulder hides), clipped to the frame; the
+  // fins' box too when `fins` is given.
+  Box VisibleBox(const std::vector<DiverPart> &parts, const SceneCamera &cam, Box *fins);
+  // This frame's pose of the lead and of the buddy (moved with the surge's fore-aft).
+  void Poses(double t, double dz, DiverPose *lead, DiverPose *buddy) const;
+  // A diver's parts as solids to draw (storage reused from `*used` on), blurred as `group`.
+  void AddDiver(const std::vector<DiverPart> &parts, int group, const SceneCamera &cam,
+                size_t *used);
   // The route's boulders as solids to draw (storage reused from `*used` on).
   void BuildBoulders(const SceneCamera &cam, size_t *used);
   // Drops from `pts` the points a boulder hides from the camera.
@@ -86,6 +100,8 @@ class DiveScene {
   WaterOptics optics_;
   WaterEffects effects_;
   DiverModel diver_;
+  DiverModel buddy_;
+  bool has_buddy_ = false;
   Distractors distractors_;
   SmoothSignal surge_wander_;
   double surge_phase_ = 0.0;
@@ -95,7 +111,7 @@ class DiveScene {
 
   cv::Mat background_, background_surface_;  // with margin_ on every side, for surge
   cv::Mat canvas_, surface_;                 // this frame
-  std::vector<DiverPart> parts_;
+  std::vector<DiverPart> parts_, buddy_parts_;
   std::vector<Vec3> visible_pts_;
   std::vector<Drawable> drawables_;
   std::vector<size_t> order_;

@@ -42,10 +42,11 @@ void Crossing(double t, double range, double *x, double *yaw) {
 }
 }  // namespace
 
-void DiverModel::Configure(const SceneConfig &config, double half_view) {
+void DiverModel::Configure(const SceneConfig &config, double half_view, DiverRole role) {
   config_ = config;
   half_view_ = half_view;
-  SceneRng rng(config.seed, 303);
+  role_ = role;
+  SceneRng rng(config.seed, role == DiverRole::kLead ? 303 : 313);
   freq_wander_ = SmoothSignal(rng, 0.05, 0.25);
   amp_wander_ = SmoothSignal(rng, 0.08, 0.4);
   dist_wander_ = SmoothSignal(rng, 0.015, 0.06);
@@ -61,6 +62,13 @@ void DiverModel::Configure(const SceneConfig &config, double half_view) {
       {0.45f, 0.45f, 0.46f}, {0.25f, 0.25f, 0.27f}, {0.05f, 0.07f, 0.18f}, {0.08f, 0.08f, 0.08f}};
   tank_ = kTanks[rng.Next() % 4];
   route_ = DiverRoute();
+  side_ = OnOffSchedule();
+  kick_scale_ = 1.0;
+  if (role == DiverRole::kBuddy) {
+    // The same route as the lead's; its own side changes and pace.
+    side_ = OnOffSchedule(rng, 25.0, 50.0, 25.0, 50.0, 30.0);
+    kick_scale_ = rng.Uniform(0.85, 1.15);
+  }
   if (config.route) {
     RouteLimits limits;
     limits.floor_y = LayoutFor(config).floor_depth;
@@ -104,14 +112,53 @@ DiverPose DiverModel::Pose(double t) const {
   return p;
 }
 
+Vec3 DiverModel::BuddyHips(double t) const {
+  constexpr double kBeside = 1.2, kBack = 1.8, kDeeper = 0.25;  // m
+  const RoutePoint r = route_.At(t);
+  // -1 left .. +1 right, crossing over 8 s; dropping back while crossing (behind the lead).
+  double side = 2.0 * side_.Level(t, 4.0, 4.0) - 1.0;
+  const Vec3 right{std::cos(r.heading), 0.0, -std::sin(r.heading)};
+  const Vec3 ahead{std::sin(r.heading), 0.0, std::cos(r.heading)};
+  // Near a boulder the route turns round, the buddy moves over to the side away from it
+  // (the lead passes it close on the inside of the turn).
+  for (const RouteBoulder &b : route_.boulders()) {
+    const Vec3 to = b.centre - r.hips;
+    const double w = std::clamp((b.radius + 4.0 - std::hypot(to.x, to.z)) / 2.0, 0.0, 1.0);
+    if (w > 0.0)
+      side += ((Dot(to, right) > 0.0 ? -1.0 : 1.0) - side) * w;
+  }
+  Vec3 h = r.hips + right * (kBeside * side) - ahead * (kBack * (1.0 - side * side));
+  h.y += kDeeper;
+  // Round a boulder rather than through it.
+  for (const RouteBoulder &b : route_.boulders()) {
+    const double dx = h.x - b.centre.x, dz = h.z - b.centre.z, d = std::hypot(dx, dz);
+    const double clear = b.radius + 0.5;
+    if (d < clear && h.y > b.centre.y - b.height - 0.5) {
+      const double s = d > 1e-6 ? clear / d : 1.0;
+      h.x = b.centre.x + (d > 1e-6 ? dx * s : clear);
+      h.z = b.centre.z + dz * s;
+    }
+  }
+  return h;
+}
+
 DiverPose DiverModel::RoutePose(double t) const {
   const RoutePoint r = route_.At(t);
   DiverPose p;
+  double heading = r.heading;
+  Vec3 on_route = r.hips;
+  if (role_ == DiverRole::kBuddy) {
+    // Heading along its own path, where it moves; the route's while it hovers.
+    on_route = BuddyHips(t);
+    const Vec3 next = BuddyHips(t + 0.2), last = BuddyHips(t - 0.2);
+    if (std::hypot(next.x - last.x, next.z - last.z) > 0.02)
+      heading = std::atan2(next.x - last.x, next.z - last.z);
+  }
   // The body sways a little about the route's line, as a swimmer's does.
-  const Vec3 right{std::cos(r.heading), 0.0, -std::sin(r.heading)};
-  p.hips = r.hips + right * (0.12 * x_wander_(t));
+  const Vec3 right{std::cos(heading), 0.0, -std::sin(heading)};
+  p.hips = on_route + right * (0.12 * x_wander_(t));
   p.hips.y += 0.08 * y_wander_(t);
-  p.yaw = r.heading + 8.0 * kDeg * yaw_wander_(t);
+  p.yaw = heading + 8.0 * kDeg * yaw_wander_(t);
   p.pitch = r.climb + 4.0 * kDeg + 4.0 * kDeg * pitch_wander_(t);
   Kick(t, r.effort, &p);
   return p;
@@ -121,7 +168,8 @@ void DiverModel::Kick(double t, double envelope, DiverPose *pose) const {
   DiverPose &p = *pose;
   // Kick: phase integrates the wandering frequency; amplitude wanders twice as much.
   const double jit = std::clamp(config_.kick_jitter, 0.0, 0.5);
-  p.phase = 2.0 * M_PI * config_.kick_frequency * (t + jit * freq_wander_.Integral(t));
+  p.phase =
+      2.0 * M_PI * config_.kick_frequency * kick_scale_ * (t + jit * freq_wander_.Integral(t));
   p.amplitude = envelope * std::clamp(1.0 + 2.0 * jit * amp_wander_(t), 0.3, 1.6);
   p.kicking = envelope > 0.33;
   p.roll = 0.05 * p.amplitude * std::sin(p.phase);

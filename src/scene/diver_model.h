@@ -37,10 +37,14 @@ struct DiverPart {
   DiverPartKind kind = DiverPartKind::kBody;
 };
 
+// Which diver of the scene a model is: the one the scene is about, or (route and buddy) the
+// buddy beside them.
+enum class DiverRole { kLead, kBuddy };
+
 class DiverModel {
  public:
   // `half_view` is tan of half the horizontal field of view: exits and crossings use it.
-  void Configure(const SceneConfig &config, double half_view);
+  void Configure(const SceneConfig &config, double half_view, DiverRole role = DiverRole::kLead);
   DiverPose Pose(double t) const;
   // Fills `parts` (reusing its storage) with the diver's solids for `pose`, unsorted.
   void Build(const DiverPose &pose, std::vector<DiverPart> *parts) const;
@@ -53,6 +57,9 @@ class DiverModel {
   void Kick(double t, double envelope, DiverPose *p) const;
   // The pose on the route (config.route).
   DiverPose RoutePose(double t) const;
+  // Where the buddy's hips are at t: beside the route, crossing behind now and then, clear of
+  // the boulders.
+  Vec3 BuddyHips(double t) const;
 
   SceneConfig config_;
   double half_view_ = 0.7;
@@ -60,6 +67,9 @@ class DiverModel {
       pitch_wander_;
   OnOffSchedule glide_, exit_;
   DiverRoute route_;
+  DiverRole role_ = DiverRole::kLead;
+  OnOffSchedule side_;       // the buddy: on the right while on, on the left while off
+  double kick_scale_ = 1.0;  // the buddy kicks at its own pace
   Albedo suit_{0.035f, 0.035f, 0.04f}, bcd_{0.06f, 0.06f, 0.07f}, tank_{0.45f, 0.45f, 0.46f};
 };
 

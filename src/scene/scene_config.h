@@ -69,6 +69,11 @@ struct SceneConfig {
   // frame's camera, instead of keeping ahead of the camera; lateral, turning, glide, exit and
   // distance_swing then do not apply. For a camera that follows (divertestsrc's vehicle).
   bool route = false;
+  // With route: a second diver, the first one's buddy, swims the route beside them, 1.2 m to
+  // one side, and every 25-50 s crosses to the other side behind them (between them and a
+  // follower), dropping back as buddies do; same fin colour. Truth and scoring follow the
+  // first diver.
+  bool buddy = false;
 
   // The water.
   Backdrop backdrop = Backdrop::kOpenWater;

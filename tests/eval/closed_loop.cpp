@@ -1,7 +1,7 @@
 // closed_loop: the robot following its buddy, scored (issue 17, items 5, 6 and 8).
 //
 //   closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] [--modes fused,truth,none]
-//               [--out DIR] [--sink "PROPERTIES"] [--check]
+//               [--buddy] [--out DIR] [--sink "PROPERTIES"] [--check [--known-miss]]
 //
 // divertestsrc route=true vehicle=true renders the view from the vehicle while the diver swims
 // the seed's route; divercontrolsink's commands go back upstream to it. Each mode is one run:
@@ -61,6 +61,7 @@ struct Options {
   std::string sink;  // extra divercontrolsink properties (gains, target-size) for tuning
   bool check = false;
   bool known_miss = false;  // the fused run is known to miss: report it, fail if it now passes
+  bool buddy = false;       // a second diver beside the followed one
 };
 
 struct Run {
@@ -110,15 +111,21 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
     f.camera_y = t->camera.y;
     f.diver_x = t->diver_pose.x;
     f.diver_y = t->diver_pose.y;
+    f.has_buddy = t->has_buddy;
+    f.buddy_x = t->buddy_pose.x;
+    f.buddy_y = t->buddy_pose.y;
     if (gst_diver_meta_get_n_tracks(meta) > 0) {
       const GstDiverTrack *k = gst_diver_meta_get_nth_track(meta, 0);
       f.followed =
           k->state == GST_DIVER_TRACK_STATE_TRACKING || k->state == GST_DIVER_TRACK_STATE_COASTING;
       f.id = k->id;
-      const double gx = 0.25 * t->diver.w, gy = 0.25 * t->diver.h;
-      f.on_diver = t->visible && k->cx >= t->diver.x - gx &&
-                   k->cx <= t->diver.x + t->diver.w + gx && k->cy >= t->diver.y - gy &&
-                   k->cy <= t->diver.y + t->diver.h + gy;
+      auto on = [&](const GstVideoRectangle &b) {
+        const double gx = 0.25 * b.w, gy = 0.25 * b.h;
+        return k->cx >= b.x - gx && k->cx <= b.x + b.w + gx && k->cy >= b.y - gy &&
+               k->cy <= b.y + b.h + gy;
+      };
+      f.on_diver = t->visible && on(t->diver);
+      f.on_buddy = t->has_buddy && t->buddy_visible && on(t->buddy);
     }
   }
   // The truth steers (truth, observe): observe scores the trackers' track read above.
@@ -167,11 +174,12 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   std::string chain = mode == "truth" ? "" : "queue ! fouriergait ! colorblob ! diverfuse ! ";
   char desc[1024];
   std::snprintf(desc, sizeof desc,
-                "divertestsrc route=true vehicle=%s scenario=%s seed=%u num-buffers=%d "
+                "divertestsrc route=true buddy=%s vehicle=%s scenario=%s seed=%u num-buffers=%d "
                 "! video/x-raw,width=%d,height=%d,framerate=30/1 ! %sdivercontrolsink name=sink "
                 "upstream-events=%s %s",
-                vehicle ? "true" : "false", o.scenario.c_str(), o.seed, frames, o.width, o.height,
-                chain.c_str(), vehicle ? "true" : "false", o.sink.c_str());
+                o.buddy ? "true" : "false", vehicle ? "true" : "false", o.scenario.c_str(), o.seed,
+                frames, o.width, o.height, chain.c_str(), vehicle ? "true" : "false",
+                o.sink.c_str());
   GstElement *pipeline = divertrack_test::Launch(desc, "closed_loop");
   if (!pipeline)
     return false;
@@ -202,6 +210,8 @@ bool ParseScenario(const std::string &name, divertrack::Scenario *s) {
 const cv::Scalar kModeColour[] = {cv::Scalar(30, 110, 240), cv::Scalar(60, 170, 60),
                                   cv::Scalar(150, 150, 150)};  // BGR: fused, truth, none
 
+const cv::Scalar kBuddyColour(160, 100, 40);  // BGR: a dark blue
+
 cv::Scalar ModeColour(const std::string &mode) {
   return mode == "fused" ? kModeColour[0] : mode == "truth" ? kModeColour[1] : kModeColour[2];
 }
@@ -214,6 +224,10 @@ void PlotPaths(const std::vector<Run> &runs, const std::vector<divertrack::Route
     for (const LoopFrame &f : r.frames) {
       x0 = std::min({x0, f.camera_x, f.diver_x}), x1 = std::max({x1, f.camera_x, f.diver_x});
       y0 = std::min({y0, f.camera_y, f.diver_y}), y1 = std::max({y1, f.camera_y, f.diver_y});
+      if (f.has_buddy) {
+        x0 = std::min(x0, f.buddy_x), x1 = std::max(x1, f.buddy_x);
+        y0 = std::min(y0, f.buddy_y), y1 = std::max(y1, f.buddy_y);
+      }
     }
   const int size = 800, pad = 50;
   const double span = std::max({x1 - x0, y1 - y0, 1.0});
@@ -241,6 +255,9 @@ void PlotPaths(const std::vector<Run> &runs, const std::vector<divertrack::Route
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, "rocks", cv::Point(size - 160, 44), cv::FONT_HERSHEY_SIMPLEX, 0.55,
               cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
+  if (!runs.empty() && !runs[0].frames.empty() && runs[0].frames[0].has_buddy)
+    cv::putText(img, "buddy", cv::Point(size - 160, 64), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+                kBuddyColour, 1, cv::LINE_AA);
   const int bar = int(10.0 * scale);  // a 10 m scale bar
   cv::line(img, cv::Point(size - pad - bar, size - 20), cv::Point(size - pad, size - 20),
            cv::Scalar(0, 0, 0), 2);
@@ -287,10 +304,10 @@ void PlotCentring(const std::vector<Run> &runs, const std::string &file) {
 }
 
 void Usage() {
-  std::fprintf(
-      stderr,
-      "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
-      "[--modes fused,truth,none] [--out DIR] [--sink \"PROPERTIES\"] [--check [--known-miss]]\n");
+  std::fprintf(stderr,
+               "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
+               "[--modes fused,truth,none] [--buddy] [--out DIR] [--sink \"PROPERTIES\"] [--check "
+               "[--known-miss]]\n");
 }
 
 }  // namespace
@@ -326,6 +343,8 @@ int main(int argc, char **argv) {
       o.sink = argv[++i];
     } else if (a == "--check") {
       o.check = true;
+    } else if (a == "--buddy") {
+      o.buddy = true;
     } else if (a == "--known-miss") {
       o.known_miss = true;
     } else {
@@ -356,10 +375,11 @@ int main(int argc, char **argv) {
     if (!RunMode(o, o.modes[i], &runs[i]))
       return 1;
 
-  const std::string name = "closed-loop-" + o.scenario + "-seed" + std::to_string(o.seed);
-  std::string report = "### " + o.scenario + ", seed " + std::to_string(o.seed) + ", " +
-                       std::to_string(o.width) + "x" + std::to_string(o.height) + "\n\n" +
-                       divertrack_eval::LoopScoreHeader();
+  const std::string name =
+      "closed-loop-" + o.scenario + (o.buddy ? "-buddy" : "") + "-seed" + std::to_string(o.seed);
+  std::string report = "### " + o.scenario + (o.buddy ? " with a buddy" : "") + ", seed " +
+                       std::to_string(o.seed) + ", " + std::to_string(o.width) + "x" +
+                       std::to_string(o.height) + "\n\n" + divertrack_eval::LoopScoreHeader();
   std::vector<LoopScore> scores;
   for (const Run &r : runs) {
     scores.push_back(divertrack_eval::ScoreLoop(r.frames, target_size));

@@ -78,7 +78,7 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
     gap = 0;
     had_track = true;
     last_id = f.id;
-    off_run = f.in_view && !f.on_diver ? off_run + 1 : 0;
+    off_run = !f.on_diver && (f.in_view || f.on_buddy) ? off_run + 1 : 0;
     if (off_run == off_frames)
       ++s.id_switches;
   }

@@ -17,10 +17,13 @@ struct LoopFrame {
   bool followed = false;      // the sink had a track to act on (tracking or coasting)
   unsigned id = 0;            // its id
   bool on_diver = false;      // its centre lies in the truth diver box grown by half its size
+  bool on_buddy = false;      // the same for the buddy's box (a scene with two divers)
   bool command_valid = false;
   double yaw = 0.0, pitch = 0.0, surge = 0.0;
   // World poses (m east, m north, m deep, rad), for the plots.
   double camera_x = 0.0, camera_y = 0.0, diver_x = 0.0, diver_y = 0.0;
+  bool has_buddy = false;
+  double buddy_x = 0.0, buddy_y = 0.0;
 };
 
 struct LoopScore {
@@ -39,7 +42,8 @@ struct LoopScore {
   int losses = 0, reacquisitions = 0, not_reacquired = 0;
   double reacquire_max = 0.0;  // s
   // An identity switch: the followed id changes without a loss between, or the track stays
-  // off the diver for 1 s or more while the diver is in view.
+  // off the diver for 1 s or more while the diver is in view, or on the buddy and not on the
+  // diver for 1 s or more.
   int id_switches = 0;
   // Frames without a track whose command was valid and not neutral (the vehicle should hold).
   int unsafe_commands = 0;

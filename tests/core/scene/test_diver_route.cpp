@@ -142,3 +142,47 @@ TEST(DiverRoute, DrivesTheDiverModelAndItsKick) {
 
 }  // namespace
 }  // namespace divertrack
+
+namespace divertrack {
+namespace {
+
+// The buddy swims beside the lead on the same route: never into them, never far, on either
+// side in turn (crossing behind them), and round the boulders, not through them.
+TEST(DiverRoute, TheBuddySwimsBesideCrossesBehindAndRoundsTheRocks) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    SceneConfig config;
+    config.seed = seed;
+    config.route = true;
+    config.buddy = true;
+    DiverModel lead, buddy;
+    lead.Configure(config, 0.7);
+    buddy.Configure(config, 0.7, DiverRole::kBuddy);
+    double nearest = 1e9, farthest = 0.0;
+    bool left = false, right = false, behind = false;
+    for (double t = 0.0; t < kFiveMinutes; t += kDt) {
+      const DiverPose a = lead.Pose(t), b = buddy.Pose(t);
+      const double apart = std::hypot(a.hips.x - b.hips.x, a.hips.z - b.hips.z);
+      nearest = std::min(nearest, apart);
+      farthest = std::max(farthest, apart);
+      const RoutePoint r = lead.route().At(t);
+      const Vec3 d = b.hips - r.hips;
+      const double across = d.x * std::cos(r.heading) - d.z * std::sin(r.heading);
+      const double along = d.x * std::sin(r.heading) + d.z * std::cos(r.heading);
+      left = left || across < -1.0;
+      right = right || across > 1.0;
+      behind = behind || (std::fabs(across) < 0.3 && along < -1.2);
+      for (const RouteBoulder &k : lead.route().boulders()) {
+        if (b.hips.y > k.centre.y - k.height) {
+          ASSERT_GE(std::hypot(b.hips.x - k.centre.x, b.hips.z - k.centre.z), k.radius + 0.2) << t;
+        }
+      }
+    }
+    EXPECT_GT(nearest, 0.6);
+    EXPECT_LT(farthest, 3.5);
+    EXPECT_TRUE(left && right && behind);
+  }
+}
+
+}  // namespace
+}  // namespace divertrack
