@@ -135,17 +135,26 @@ void WriteBlobSection(GstDiverMeta *meta, const DiverFrame &f) {
                                  guint(f.mask_stride));
 }
 
+static GstDiverTrack ToTrack(const TrackOutput &o) {
+  return {GstDiverTrackState(o.state),
+          ToRectangle(o.box),
+          o.cx,
+          o.cy,
+          o.vx,
+          o.vy,
+          o.confidence,
+          GstDiverTrackSource(o.source),
+          o.id};
+}
+
 void WriteTrack(GstDiverMeta *meta, const TrackOutput &o) {
-  const GstDiverTrack t = {GstDiverTrackState(o.state),
-                           ToRectangle(o.box),
-                           o.cx,
-                           o.cy,
-                           o.vx,
-                           o.vy,
-                           o.confidence,
-                           GstDiverTrackSource(o.source),
-                           o.id};
+  const GstDiverTrack t = ToTrack(o);
   gst_diver_meta_set_track(meta, &t);
+}
+
+bool AddTrack(GstDiverMeta *meta, const TrackOutput &o) {
+  const GstDiverTrack t = ToTrack(o);
+  return gst_diver_meta_add_track(meta, &t);
 }
 
 void WriteTruth(GstDiverMeta *meta, const FrameTruth &truth) {

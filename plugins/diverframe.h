@@ -25,6 +25,8 @@ void ReadDiverMeta(const GstDiverMeta *meta, DiverFrame *frame);
 void WriteGaitSection(GstDiverMeta *meta, const DiverFrame &frame);
 void WriteBlobSection(GstDiverMeta *meta, const DiverFrame &frame);
 void WriteTrack(GstDiverMeta *meta, const TrackOutput &track);
+// Appends another diver's track after the followed one; false when the section is full.
+bool AddTrack(GstDiverMeta *meta, const TrackOutput &track);
 void WriteTruth(GstDiverMeta *meta, const FrameTruth &truth);
 
 // fouriergait's section from its tracker: candidates and grid always, the scores and the

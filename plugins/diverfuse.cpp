@@ -10,7 +10,7 @@
 
 #include "diverframe.h"
 #include "elementmessage.h"
-#include "fusion/diver_tracker.h"
+#include "fusion/diver_track_set.h"
 #include "gstdivermeta.h"
 #include "timestamporder.h"
 
@@ -28,6 +28,7 @@ constexpr gdouble kDefaultGaitMemory = 1.0;
 constexpr guint kDefaultConfirmHits = 3;
 constexpr gdouble kDefaultMinBlobArea = 0.0005;
 constexpr gboolean kDefaultPostMessages = TRUE;
+constexpr guint kDefaultMaxDivers = 1;
 constexpr const char *kDefaultRoiType = "diver";
 // Frame time when buffers carry no timestamp and the caps no rate.
 constexpr double kFallbackFrameRate = 30.0;
@@ -40,11 +41,12 @@ struct Settings {
   guint confirm_hits = kDefaultConfirmHits;
   gdouble min_blob_area = kDefaultMinBlobArea;
   gboolean post_messages = kDefaultPostMessages;
+  guint max_divers = kDefaultMaxDivers;
   GQuark roi_type = 0;  // interned at init: copying it per frame allocates nothing
 };
 
 struct State {
-  divertrack::DiverTracker tracker;
+  divertrack::DiverTrackSet tracks;
   divertrack::DiverFrame frame;  // what the meta said about this buffer
   std::vector<divertrack::GaitEvidence> gait;
   std::vector<divertrack::BlobEvidence> blobs;
@@ -70,6 +72,7 @@ enum {
   PROP_MIN_BLOB_AREA,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
+  PROP_MAX_DIVERS,
 };
 
 GType gst_diver_fuse_mode_get_type(void) {
@@ -133,6 +136,9 @@ static void gst_diver_fuse_set_property(GObject *object, guint prop_id, const GV
     case PROP_POST_MESSAGES:
       s.post_messages = g_value_get_boolean(value);
       break;
+    case PROP_MAX_DIVERS:
+      s.max_divers = g_value_get_uint(value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -170,6 +176,9 @@ static void gst_diver_fuse_get_property(GObject *object, guint prop_id, GValue *
     case PROP_POST_MESSAGES:
       g_value_set_boolean(value, s.post_messages);
       break;
+    case PROP_MAX_DIVERS:
+      g_value_set_uint(value, s.max_divers);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
       break;
@@ -187,14 +196,14 @@ static void gst_diver_fuse_set_info(GstDiverAnalyser *analyser, const GstVideoIn
 static void gst_diver_fuse_reset(GstDiverAnalyser *analyser) {
   GstDiverFuse *self = GST_DIVER_FUSE(analyser);
   GST_DEBUG_OBJECT(self, "discontinuity: the track restarts");
-  self->state->tracker.Reset();
+  self->state->tracks.Reset();
   self->state->frames = 0;
   self->state->timestamps.Restart();
 }
 
 static gboolean gst_diver_fuse_start(GstBaseTransform *trans) {
   // A new run numbers its tracks from 1 again (a reset keeps counting).
-  GST_DIVER_FUSE(trans)->state->tracker = divertrack::DiverTracker();
+  GST_DIVER_FUSE(trans)->state->tracks = divertrack::DiverTrackSet();
   return GST_BASE_TRANSFORM_CLASS(parent_class)->start(trans);
 }
 
@@ -267,8 +276,11 @@ static GstFlowReturn gst_diver_fuse_analyse(GstDiverAnalyser *analyser, GstBuffe
   const divertrack::FrameEvidence evidence =
       divertrack::GatherEvidence(state->frame, t, GST_VIDEO_INFO_WIDTH(info),
                                  GST_VIDEO_INFO_HEIGHT(info), &state->gait, &state->blobs);
-  const divertrack::TrackOutput &out = state->tracker.Update(evidence, params);
+  state->tracks.Update(evidence, params, int(s.max_divers));
+  const divertrack::TrackOutput &out = state->tracks.primary();
   divertrack::WriteTrack(meta, out);
+  for (const divertrack::TrackOutput &other : state->tracks.others())
+    divertrack::AddTrack(meta, other);
   const GstDiverTrack track = *gst_diver_meta_get_track(meta);
   if (out.valid() && track.box.w > 0 && track.box.h > 0)
     add_roi(buf, track, s.roi_type);
@@ -342,11 +354,20 @@ static void gst_diver_fuse_class_init(GstDiverFuseClass *klass) {
       g_param_spec_boolean("post-messages", "Post messages",
                            "Post a 'diver-location' element message for every buffer",
                            kDefaultPostMessages, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MAX_DIVERS,
+      g_param_spec_uint(
+          "max-divers", "Maximum divers",
+          "How many divers are tracked at once, one track each with its own id (a buddy pair: "
+          "2). The first diver acquired is the first track (the followed one) through its "
+          "losses; the others follow it in the track section, and evidence on one diver's "
+          "track never starts or feeds another's. 1: the followed diver alone",
+          1, divertrack::DiverTrackSet::kMaxDivers, kDefaultMaxDivers, flags));
 
   gst_element_class_set_static_metadata(
       element_class, "Diver track fusion", "Filter/Analyzer/Video",
-      "Fuses gait and colour evidence (GstDiverMeta) into one diver track over time and "
-      "mirrors it as a GstVideoRegionOfInterestMeta",
+      "Fuses gait and colour evidence (GstDiverMeta) into diver tracks over time (one per "
+      "diver, max-divers) and mirrors the followed one as a GstVideoRegionOfInterestMeta",
       "gst-divertrack developers");
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);

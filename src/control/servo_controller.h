@@ -12,15 +12,24 @@ struct PidGains {
   double max_output = 1.0;  // |command| <= max_output, 0..1
 };
 
+// The defaults were tuned on the closed loop (docs/closed-loop.md: divertestsrc's vehicle, a
+// BlueROV2-class response with 3 frames of latency, the truth as the tracker): a stiffer yaw
+// with some integral (the diver's turns are ramps the vehicle must keep up with); a much
+// stiffer vertical with damping (the camera looks 14 degrees down and the diver changes depth:
+// the old 0.8 left the median centring error at 0.19 vertically); a surge integral (a diver
+// cruising at 0.45 m/s needs steady thrust, which proportional control alone only gives at a
+// third too far) and 0.8 of full thrust.
 struct ServoConfig {
-  PidGains yaw{0.8, 0.1, 0.05, 1.0};
-  PidGains pitch{0.8, 0.1, 0.05, 1.0};
-  PidGains surge{0.6, 0.05, 0.0, 0.5};
+  PidGains yaw{1.5, 0.2, 0.05, 1.0};
+  PidGains pitch{2.5, 0.5, 0.2, 1.0};
+  PidGains surge{1.0, 0.3, 0.0, 0.8};
   // Errors smaller than this (normalised) count as zero; larger ones are shifted and rescaled
   // so the error stays continuous and still reaches +-1.
-  double dead_band = 0.05;
-  // Range setpoint: the diver's apparent size sqrt(box area / frame area), 0..1.
-  double target_size = 0.2;
+  double dead_band = 0.02;
+  // Range setpoint: the diver's apparent size sqrt(box area / frame area), 0..1. 0.35 holds a
+  // diver 2.5-3 m away with a 70-degree lens: past 3.5 m the water washes the fins' colour out
+  // of the colour cue's reach (98-100% of frames found at 3 m or less, 64% at 3.5, 1% at 4).
+  double target_size = 0.35;
   // Used when the buffers carry no timestamps.
   double fallback_dt = 1.0 / 30.0;
   // Timestamps further apart than this restart the integral and the derivative.

@@ -2,6 +2,7 @@
 divertrack_fusion_sources = files(
   'blob_dynamics.cpp',
   'cue_agreement.cpp',
+  'diver_track_set.cpp',
   'diver_tracker.cpp',
   'track_filter.cpp',
 )

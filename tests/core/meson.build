@@ -4,7 +4,7 @@ core_tests = {
   'gait' : ['cell_grid', 'cell_sampler', 'fourier_tracker', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'fin_colour_model', 'hsv_box', 'hsv_calibration', 'veiling_light', 'water_model'],
-  'fusion' : ['cue_agreement', 'diver_tracker'],
+  'fusion' : ['cue_agreement', 'diver_track_set', 'diver_tracker'],
   'control' : ['command_datagram', 'failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
     'track_record', 'udp_opener', 'udp_receiver', 'udp_sender'],
   'scene' : ['camera_pose', 'command_link', 'dive_scene', 'diver_route', 'vehicle_model'],

@@ -171,7 +171,10 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   run->truth_track = mode == "truth" || mode == "observe";
   const int frames = int(std::lround(o.seconds * 30.0));
   const bool vehicle = mode != "none";
-  std::string chain = mode == "truth" ? "" : "queue ! fouriergait ! colorblob ! diverfuse ! ";
+  // With a buddy, diverfuse keeps a track for each diver (the followed one first).
+  std::string chain = mode == "truth" ? ""
+                      : o.buddy ? "queue ! fouriergait ! colorblob ! diverfuse max-divers=2 ! "
+                                : "queue ! fouriergait ! colorblob ! diverfuse ! ";
   char desc[1024];
   std::snprintf(desc, sizeof desc,
                 "divertestsrc route=true buddy=%s vehicle=%s scenario=%s seed=%u num-buffers=%d "
