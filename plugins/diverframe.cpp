@@ -169,7 +169,11 @@ void WriteTruth(GstDiverMeta *meta, const FrameTruth &truth) {
                            truth.vehicle,
                            pose(truth.camera),
                            pose(truth.diver_pose),
-                           truth.distance};
+                           truth.distance,
+                           truth.has_buddy,
+                           truth.buddy_visible,
+                           ToRectangle(truth.buddy),
+                           pose(truth.buddy_pose)};
   gst_diver_meta_set_truth(meta, &t);
 }
 

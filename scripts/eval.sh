@@ -8,7 +8,7 @@
 #      random-NN.json}
 #   -> BUILD_DIR/tests/footage/results/{report.md,report.json,<clip>.json,<clip>.<mode>.jsonl}
 #   -> docs/accuracy.md (the eval's report, then the footage's, then docs/accuracy-notes.md),
-#      docs/figures/accuracy.png
+#      docs/figures/accuracy.png, docs/figures/closed-loop-* (the closed loop's tables and plots)
 # The scenario tests (and random-p90, on the randomised dives, and the footage clips) fail when
 # the trackers miss their targets; the report is written and published either way, and this
 # script's exit status is the suites'.
@@ -25,7 +25,7 @@ fi
 # Modified tracked files other than the report's own outputs, counted before they are written.
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 dirty=$(GIT_OPTIONAL_LOCKS=0 git status --porcelain --untracked-files=no 2>/dev/null |
-  grep -v -e ' docs/accuracy.md$' -e ' docs/figures/accuracy.png$' | wc -l)
+  grep -v -e ' docs/accuracy.md$' -e ' docs/figures/accuracy.png$' -e ' docs/figures/closed-loop-' | wc -l)
 footage_report="$build_dir/tests/footage/results/report.md"
 rm -f "$footage_report"
 
@@ -64,6 +64,11 @@ GST_REGISTRY="$build_dir/tests/eval/eval-report.registry" \
   echo "Measured at commit \`$rev\`$([ "$dirty" -gt 0 ] && echo " with $dirty modified files") on" \
     "$(nproc) cores, $(date -u +%Y-%m-%d); the eval suite took ${elapsed} s."
 } >>docs/accuracy.md
-echo "eval: wrote docs/accuracy.md, docs/figures/accuracy.png (suite ${elapsed} s)"
+# The closed loop's reports and plots (tests/eval/closed_loop, issue 17): docs/closed-loop.md
+# shows them.
+for f in "$results"/closed-loop-*.png "$results"/closed-loop-*.md; do
+  [ -f "$f" ] && cp "$f" docs/figures/
+done
+echo "eval: wrote docs/accuracy.md, docs/figures/accuracy.png, the closed loop's figures (suite ${elapsed} s)"
 [ "$status" -eq 0 ] || status=1
 exit $status

@@ -53,8 +53,7 @@ void DiverTrackSet::Update(const FrameEvidence &f, const DiverTrackerParams &p, 
   // diver acquired first) has the first claim.
   for (size_t k = 0; k < n; ++k) {
     Slot &s = slots_[k];
-    const TrackOutput &o =
-        n == 1 ? s.tracker.Update(f, p) : s.tracker.Update(EvidenceFor(k, f), p);
+    const TrackOutput &o = n == 1 ? s.tracker.Update(f, p) : s.tracker.Update(EvidenceFor(k, f), p);
     TrackOutput out = o;
     if (o.id != 0 && o.id != s.local_id) {  // the tracker started a new track
       s.local_id = o.id;

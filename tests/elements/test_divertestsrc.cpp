@@ -236,6 +236,36 @@ GST_START_TEST(test_vehicle_measures_the_command_delay) {
 }
 GST_END_TEST;
 
+// With a buddy the truth carries the second diver too: in view beside the first at the start,
+// its pose 1.2 m to one side; without one, none.
+GST_START_TEST(test_truth_carries_the_buddy) {
+  for (int buddy = 0; buddy < 2; ++buddy) {
+    GstHarness *h = NewSource(buddy ? "divertestsrc route=true buddy=true num-buffers=2"
+                                    : "divertestsrc route=true num-buffers=2",
+                              "video/x-raw,width=320,height=240,framerate=30/1");
+    GstBuffer *buf = gst_harness_pull(h);
+    fail_unless(buf != NULL);
+    const GstDiverTruth *t = gst_diver_meta_get_truth(gst_buffer_get_diver_meta(buf));
+    fail_unless(t != NULL);
+    fail_unless_equals_int(t->has_buddy, buddy);
+    if (buddy) {
+      fail_unless(t->buddy_visible);
+      fail_unless(t->buddy.w > 0 && t->buddy.h > 0);
+      const double apart =
+          std::hypot(t->buddy_pose.x - t->diver_pose.x, t->buddy_pose.y - t->diver_pose.y);
+      fail_unless(apart > 1.0 && apart < 1.5, "%f m apart", apart);
+      // Side by side in the image: their centres apart by more than half a diver's width.
+      const double dx = (t->buddy.x + 0.5 * t->buddy.w) - (t->diver.x + 0.5 * t->diver.w);
+      fail_unless(std::fabs(dx) > 0.5 * t->diver.w, "%f px", dx);
+    } else {
+      fail_if(t->buddy_visible);
+    }
+    gst_buffer_unref(buf);
+    gst_harness_teardown(h);
+  }
+}
+GST_END_TEST;
+
 GST_START_TEST(test_same_seed_same_frames) {
   const char *launch = "divertestsrc seed=%u scenario=reef";
   std::vector<std::vector<guint8>> runs[3];
@@ -554,6 +584,7 @@ static Suite *divertestsrc_suite(void) {
   tcase_add_test(tc, test_vehicle_without_commands_warns_once);
   tcase_add_test(tc, test_vehicle_takes_commands_from_another_process);
   tcase_add_test(tc, test_truth_carries_the_world_poses);
+  tcase_add_test(tc, test_truth_carries_the_buddy);
   tcase_add_test(tc, test_vehicle_measures_the_command_delay);
   return s;
 }

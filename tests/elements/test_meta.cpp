@@ -58,6 +58,11 @@ static void fill_all_sections(GstDiverMeta *meta) {
   truth.fins = {290, 300, 100, 60};
   truth.kicking = TRUE;
   truth.visible = TRUE;
+  truth.has_buddy = TRUE;
+  truth.buddy_visible = TRUE;
+  truth.buddy = {420, 180, 100, 160};
+  truth.has_poses = TRUE;
+  truth.diver_pose = {0.5, 3.5, 12.8, 0.1};
   gst_diver_meta_set_truth(meta, &truth);
 }
 
@@ -176,6 +181,9 @@ GST_START_TEST(test_videoscale_scales_every_box) {
   const GstDiverTruth *truth = gst_diver_meta_get_truth(meta);
   check_box(&truth->diver, 140, 80, 60, 100);
   check_box(&truth->fins, 145, 150, 50, 30);
+  check_box(&truth->buddy, 210, 90, 50, 80);
+  fail_unless(truth->has_buddy && truth->buddy_visible && truth->has_poses);
+  fail_unless(truth->diver_pose.y == 3.5);  // world poses are not pixels: never scaled
   gst_buffer_unref(out);
   gst_harness_teardown(h);
 }

@@ -14,8 +14,8 @@
 // Every frame's truth and track, and the command sent for it, are scored (loop_score.h). The
 // report goes to stdout and DIR/closed-loop-<scenario>-seed<K>.md, with a top-view plot of
 // the paths (…-paths.png) and one of the centring error over time (…-centring.png). --sink
-// adds divercontrolsink properties (gains, target-size: the range error is then scored against
-// that target-size too) to every run, for tuning. --check
+// adds divercontrolsink properties (gains, target-size) to every run, for tuning; the range
+// error is scored against the sink's target-size. --check
 // asserts the targets on the fused run: in view >= 95%, median centring <= 0.15, no
 // identity switch, every loss re-acquired within 5 s of the diver's return to view, and no
 // command acted on without a track; the exit status says whether they hold. With --known-miss
@@ -48,7 +48,6 @@ namespace {
 using divertrack_eval::LoopFrame;
 using divertrack_eval::LoopScore;
 
-constexpr double kTargetSize = 0.2;  // divercontrolsink's default range setpoint
 constexpr double kMinInView = 0.95, kMaxMedianCentring = 0.15, kMaxReacquire = 5.0;
 
 struct Options {
@@ -70,6 +69,7 @@ struct Run {
   std::map<guint64, size_t> by_pts;
   int width = 0, height = 0;
   bool truth_track = false;
+  double target_size = 0.0;  // the sink's range setpoint, read from it
 };
 
 // The truth diver box as the followed track (mode truth): id 1 while visible, none otherwise.
@@ -187,6 +187,7 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   if (!pipeline)
     return false;
   GstElement *sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
+  g_object_get(sink, "target-size", &run->target_size, nullptr);
   GstPad *pad = gst_element_get_static_pad(sink, "sink");
   gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_BUFFER, OnBuffer, run, nullptr);
   gst_pad_add_probe(pad, GST_PAD_PROBE_TYPE_EVENT_UPSTREAM, OnUpstreamEvent, run, nullptr);
@@ -366,12 +367,6 @@ int main(int argc, char **argv) {
       return 2;
     }
 
-  // The range setpoint the runs used: the sink's default unless --sink sets one.
-  double target_size = kTargetSize;
-  const size_t ts = o.sink.find("target-size=");
-  if (ts != std::string::npos)
-    target_size = std::strtod(o.sink.c_str() + ts + std::strlen("target-size="), nullptr);
-
   g_mkdir_with_parents(o.out.c_str(), 0755);
   std::vector<Run> runs(o.modes.size());
   for (size_t i = 0; i < o.modes.size(); ++i)
@@ -385,7 +380,7 @@ int main(int argc, char **argv) {
                        std::to_string(o.height) + "\n\n" + divertrack_eval::LoopScoreHeader();
   std::vector<LoopScore> scores;
   for (const Run &r : runs) {
-    scores.push_back(divertrack_eval::ScoreLoop(r.frames, target_size));
+    scores.push_back(divertrack_eval::ScoreLoop(r.frames, r.target_size));
     report += divertrack_eval::LoopScoreRow(r.mode, scores.back());
   }
   std::fputs(report.c_str(), stdout);

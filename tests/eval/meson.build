@@ -120,16 +120,18 @@ closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
   dependencies : [gst_dep, gst_video_dep, gstdivertrack_dep, opencv_dep, divertrack_core_dep],
   include_directories : test_common_inc)
 
-# The issue's targets, asserted on the fused run of a 5-minute dive on an open-water and a reef
-# scene (seed 1), with the truth and no-control runs reported beside it: in view >= 95%,
-# median centring <= 0.15, no identity switch, every loss re-acquired within 5 s of the
-# diver's return, no command acted on without a track. Known misses (measured at their
-# introduction, docs/closed-loop.md): both; the fused track is lost within the first
-# 10-15 s of the loop and the diver swims away (in view 56-67% over 90 s, against 99% with the
-# truth as the tracker).
+# The issue's targets, asserted on the fused run of a 5-minute dive with a buddy pair on an
+# open-water and a reef scene (seed 1), the truth-as-tracker and no-control runs reported
+# beside it: in view >= 95%, median centring <= 0.15, no identity switch, every loss
+# re-acquired within 5 s of the diver's return, no command acted on without a track. Known
+# misses (docs/closed-loop.md): both. The fused track is lost again and again (colour finds
+# the fins only within ~3.5 m, and not on a diver turned 60 degrees away), and with the buddy's
+# same fins it lands on the buddy: in view 60% with 10 identity switches over 120 s of the
+# open-water route, against 100% and none with the truth as the tracker.
 closed_loop_known_misses = ['open-water', 'reef']
 foreach s : ['open-water', 'reef']
-  args = ['--scenario', s, '--seed', '1', '--seconds', '300', '--out', eval_out, '--check']
+  args = ['--scenario', s, '--seed', '1', '--seconds', '300', '--buddy', '--out', eval_out,
+    '--check']
   if closed_loop_known_misses.contains(s)
     args += ['--known-miss']
   endif

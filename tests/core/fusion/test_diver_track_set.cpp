@@ -35,7 +35,8 @@ struct Frame {
       for (int fin = 0; fin < 2; ++fin) {
         const int x = d.cx + (fin == 0 ? -12 : 12), w = 38, h = 25;
         const double swing = 1.0 + 0.4 * std::sin(2 * M_PI * 1.5 * frame / kFps + M_PI * fin);
-        blobs.push_back({{x - w / 2, d.cy - h / 2, w, h}, double(x), double(d.cy), 0.8 * w * h * swing});
+        blobs.push_back(
+            {{x - w / 2, d.cy - h / 2, w, h}, double(x), double(d.cy), 0.8 * w * h * swing});
       }
     }
     FrameEvidence f;
