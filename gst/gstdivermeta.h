@@ -268,7 +268,8 @@ typedef struct {
  * @buddy_pose: the buddy's hips and heading
  *
  * The fields from @has_poses on were appended for the closed loop: a reader built before
- * them sees the same first four.
+ * them sees the same first four, but a writer must be rebuilt (gst_diver_meta_set_truth()
+ * copies the whole structure).
  *
  * Since: 0.1
  */

@@ -77,6 +77,7 @@ struct State {
   // The loop's k: frames from the frame a command was computed on to the frame it first moves
   // the vehicle (the latest measured; -1 before any). Under the object lock.
   gint command_delay = -1;
+  gint64 last_command_frame = -1;  // the frame the newest applied command was computed on
 };
 
 }  // namespace
@@ -769,6 +770,7 @@ static gboolean gst_diver_test_src_do_seek(GstBaseSrc *bsrc, GstSegment *segment
   state->accum_frames = 0;
   state->accum_rtime = 0;
   state->vehicle_started = false;  // a new run of the loop from the start pose
+  state->last_command_frame = -1;
   const gint64 first_frame = state->n_frames;
   GST_OBJECT_UNLOCK(self);
   self->link->Reset(first_frame);
@@ -849,9 +851,10 @@ static GstFlowReturn move_vehicle(GstDiverTestSrc *self, gint64 frame_index,
     case divertrack::CommandLink::Wait::kReady:
       break;
   }
-  if (computed_on >= 0) {
-    // In lockstep the link held the command back by the latency; live, the model holds it
-    // for latency_frames more Steps.
+  if (computed_on > state->last_command_frame) {
+    // A command applied for the first time. In lockstep the link held it back by the latency;
+    // live, the model holds it for latency_frames more Steps.
+    state->last_command_frame = computed_on;
     const gint delay = gint(frame_index - computed_on) + (live ? params.latency_frames : 0);
     GST_OBJECT_LOCK(self);
     const bool changed = delay != state->command_delay;
@@ -1025,6 +1028,7 @@ static gboolean gst_diver_test_src_start(GstBaseSrc *bsrc) {
   state->have_info = false;
   state->vehicle_started = false;
   state->command_delay = -1;
+  state->last_command_frame = -1;
   gst_video_info_init(&state->info);
   const int port = self->settings.vehicle ? self->settings.command_port : 0;
   const std::string address = self->settings.command_address;

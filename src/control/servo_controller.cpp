@@ -23,12 +23,16 @@ ServoErrors ComputeServoErrors(const ServoTarget &t, double target_size) {
   // sqrt of the area fraction: less sensitive than the height to a diver turning sideways.
   const double area = std::max(t.box_width, 0.0) * std::max(t.box_height, 0.0);
   const double size = std::sqrt(area / (double(t.width) * t.height));
-  // The range error is the distance's relative error: the apparent size goes as one over the
-  // distance, so target / size - 1 = (distance - set distance) / set distance. It pushes a
-  // receding diver as hard at 1.5x the distance as a near one brakes at 0.67x (1 - size /
-  // target would give 0.33 against 0.5, and the vehicle would trail a cruising diver).
+  // Receding, the error is the distance's relative error: the size goes as one over the
+  // distance, so target / size - 1 = (distance - set distance) / set distance, and a diver
+  // at 1.5x the distance pushes with 0.5 (1 - size / target would give 0.33, and the vehicle
+  // would trail a cruising diver). Closing in, it stays 1 - size / target, which brakes
+  // harder than the distance's error would near a person (-1 at twice the size). Both have
+  // the same slope at the setpoint.
   if (target_size > 0.0)
-    e.surge = size > 0.0 ? Clamp(target_size / size - 1.0, -1.0, 1.0) : 1.0;
+    e.surge = size > target_size ? Clamp(1.0 - size / target_size, -1.0, 1.0)
+              : size > 0.0       ? Clamp(target_size / size - 1.0, -1.0, 1.0)
+                                 : 1.0;
   return e;
 }
 

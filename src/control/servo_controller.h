@@ -39,8 +39,9 @@ struct ServoConfig {
 // Normalised errors, positive in the direction the vehicle should move:
 // yaw   > 0: the diver is right of centre (turn right), (cx - W/2) / (W/2);
 // pitch > 0: the diver is above centre (go up), (H/2 - cy) / (H/2);
-// surge > 0: the diver looks smaller than target_size (go forward), target_size / size - 1
-//            (the distance's relative error: size goes as 1 / distance), clamped to -1..1.
+// surge > 0: the diver looks smaller than target_size (go forward): target_size / size - 1
+//            (the distance's relative error: size goes as 1 / distance); looking larger,
+//            1 - size / target_size (brakes harder); clamped to -1..1.
 struct ServoErrors {
   double yaw = 0.0;
   double pitch = 0.0;

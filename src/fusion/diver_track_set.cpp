@@ -5,10 +5,10 @@
 namespace divertrack {
 
 void DiverTrackSet::Reset() {
-  for (Slot &s : slots_) {
+  // local_id stays: a tracker's ids only go up, and after a reset its output still carries
+  // the last one until it starts a new track.
+  for (Slot &s : slots_)
     s.tracker.Reset();
-    s.local_id = 0;
-  }
   for (size_t k = 0; k < outputs_.size(); ++k)
     outputs_[k] = slots_[k].tracker.output();
   others_.clear();
@@ -55,7 +55,7 @@ void DiverTrackSet::Update(const FrameEvidence &f, const DiverTrackerParams &p, 
     Slot &s = slots_[k];
     const TrackOutput &o = n == 1 ? s.tracker.Update(f, p) : s.tracker.Update(EvidenceFor(k, f), p);
     TrackOutput out = o;
-    if (o.id != 0 && o.id != s.local_id) {  // the tracker started a new track
+    if (o.id > s.local_id) {  // the tracker started a new track
       s.local_id = o.id;
       s.id = next_id_++;
     }

@@ -54,6 +54,13 @@ bool CameraInside(const RouteBoulder &b, const Vec3 &eye) {
   return dx * dx + dy * dy + dz * dz < 1.0;
 }
 
+// Whether a boulder is drawn, and so hides what is behind it: not from inside it, nor beyond
+// the range at which the water hides it anyway.
+bool Drawn(const RouteBoulder &b, const Vec3 &eye) {
+  constexpr double kFarthest = 40.0;  // m
+  return Norm(b.centre - eye) - b.radius <= kFarthest && !CameraInside(b, eye);
+}
+
 cv::Rect2f Union(const cv::Rect2f &a, const cv::Rect2f &b) {
   if (a.width <= 0 && a.height <= 0)
     return b;
@@ -207,7 +214,7 @@ void DiveScene::Unoccluded(const SceneCamera &cam, const std::vector<Vec3> &pts,
   for (const Vec3 &p : pts) {
     bool hidden = false;
     for (const RouteBoulder &b : diver_.route().boulders())
-      if (!CameraInside(b, cam.position) && Hides(b, cam.position, p)) {
+      if (Drawn(b, cam.position) && Hides(b, cam.position, p)) {
         hidden = true;
         break;
       }
@@ -240,11 +247,10 @@ void DiveScene::BuildBoulders(const SceneCamera &cam, size_t *used) {
   // Weathered rock, darker than the sand; the camera of a vehicle that drives into one sees
   // through it (a real one would rise over it).
   constexpr Albedo kRock{0.24f, 0.22f, 0.18f};
-  constexpr double kFarthest = 40.0;  // m: beyond this the water hides it anyway
   for (const RouteBoulder &b : diver_.route().boulders()) {
-    const double range = Norm(b.centre - cam.position);
-    if (range - b.radius > kFarthest || CameraInside(b, cam.position))
+    if (!Drawn(b, cam.position))
       continue;
+    const double range = Norm(b.centre - cam.position);
     if (drawables_.size() <= *used)
       drawables_.resize(*used + 1);
     Drawable &d = drawables_[(*used)++];

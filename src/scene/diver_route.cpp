@@ -59,7 +59,8 @@ void DiverRoute::Build(uint64_t seed, const Vec3 &start, const RouteLimits &limi
   SceneRng rng(seed, 1717);
   // The depth band: clear of the floor and well under the surface.
   const double y_max = limits.floor_y - 0.9;
-  const double y_min = std::max(limits.surface_y + 2.0, start.y - 2.5);
+  // In shallow water the band can close: the diver then keeps the start's depth band's top.
+  const double y_min = std::min(y_max, std::max(limits.surface_y + 2.0, start.y - 2.5));
 
   // The dive starts as a diver-following one does: the diver waits in front of the vehicle,
   // kicking gently to hold station, until the vehicle has found them; then swims off.

@@ -19,7 +19,8 @@
 // asserts the targets on the fused run: in view >= 95%, median centring <= 0.15, no
 // identity switch, every loss re-acquired within 5 s of the diver's return to view, and no
 // command acted on without a track; the exit status says whether they hold. With --known-miss
-// a miss is reported and passes, and meeting the targets fails (the entry must go).
+// a fused miss is reported and passes, and meeting the targets fails (the entry must go). The
+// truth run is held to the same targets, known miss or not.
 #include <gst/gst.h>
 
 #include <gstdivercontrol.h>
@@ -397,16 +398,17 @@ int main(int argc, char **argv) {
 
   if (!o.check)
     return 0;
-  bool pass = true;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (runs[i].mode != "fused")
-      continue;
+  // The targets, per run: the fused run's are the (--known-miss reports a miss there
+  // without failing); the truth run's, the same targets, always hold: they are what the
+  // controller and the vehicle can do, and a miss there is a regression of the loop itself.
+  auto meets = [&](size_t i) {
     const LoopScore &s = scores[i];
-    auto expect = [&](bool ok, const char *what, double value) {
-      if (!ok) {
-        std::fprintf(stderr, "closed_loop: %s: target missed: %s (%.3f)\n", name.c_str(), what,
-                     value);
-        pass = false;
+    bool ok = true;
+    auto expect = [&](bool met, const char *what, double value) {
+      if (!met) {
+        std::fprintf(stderr, "closed_loop: %s: %s: target missed: %s (%.3f)\n", name.c_str(),
+                     runs[i].mode.c_str(), what, value);
+        ok = false;
       }
     };
     expect(s.in_view >= kMinInView, "in view >= 95%", s.in_view);
@@ -415,17 +417,27 @@ int main(int argc, char **argv) {
     expect(s.not_reacquired == 0 && s.reacquire_max <= kMaxReacquire,
            "every loss re-acquired within 5 s", s.reacquire_max);
     expect(s.unsafe_commands == 0, "no command acted on without a track", s.unsafe_commands);
+    return ok;
+  };
+  bool fused_pass = true, truth_pass = true;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].mode == "fused")
+      fused_pass = meets(i) && fused_pass;
+    else if (runs[i].mode == "truth")
+      truth_pass = meets(i) && truth_pass;
   }
+  if (!truth_pass)
+    return 1;
   if (o.known_miss) {
-    if (pass) {
+    if (fused_pass) {
       std::fprintf(stderr,
                    "FAIL: %s: a known miss now meets its targets; take it off the "
                    "known-miss list in tests/eval/meson.build\n",
                    name.c_str());
       return 1;
     }
-    std::fprintf(stderr, "%s: known miss (reported, not failed)\n", name.c_str());
+    std::fprintf(stderr, "%s: fused: known miss (reported, not failed)\n", name.c_str());
     return 0;
   }
-  return pass ? 0 : 1;
+  return fused_pass ? 0 : 1;
 }

@@ -36,9 +36,10 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
   int gap = 0;                 // frames since the track went
   bool lost = false;           // a loss is open
   double loss_time = 0.0;      // when the open loss began
-  double back_in_view = -1.0;  // first time in view at or after the loss began
+  double back_in_view = -1.0;  // during a loss: since when the diver is in view (-1: not now)
   unsigned last_id = 0;
-  int off_run = 0;  // consecutive frames followed but off the diver while it is in view
+  int off_run = 0;           // consecutive frames followed off the diver (in view or on the buddy)
+  bool off_counted = false;  // this stay off the diver is already an identity switch
   for (size_t i = 0; i < frames.size(); ++i) {
     const LoopFrame &f = frames[i];
     if (f.in_view) {
@@ -47,40 +48,52 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
       range.push_back(std::fabs(f.size - target_size) / target_size);
       distance.push_back(f.distance);
     }
+    if (lost) {  // the diver's latest return to view counts, not an earlier glimpse
+      if (!f.in_view)
+        back_in_view = -1.0;
+      else if (back_in_view < 0.0)
+        back_in_view = f.t;
+    }
     if (!f.followed) {
       if (f.command_valid && (f.yaw != 0.0 || f.pitch != 0.0 || f.surge != 0.0))
         ++s.unsafe_commands;
       off_run = 0;
-      if (had_track && ++gap == loss_frames) {
+      if (had_track && !lost && ++gap == loss_frames) {
         lost = true;
         ++s.losses;
-        loss_time = frames[i + 1 - size_t(loss_frames)].t;
+        const size_t first = i + 1 - size_t(loss_frames);
+        loss_time = frames[first].t;
         back_in_view = -1.0;
-        for (size_t k = i + 1 - size_t(loss_frames); k <= i; ++k)
-          if (frames[k].in_view) {
-            back_in_view = frames[k].t;
-            break;
-          }
+        for (size_t k = i + 1; k-- > first && frames[k].in_view;)
+          back_in_view = frames[k].t;
       }
-      if (lost && back_in_view < 0.0 && f.in_view)
-        back_in_view = f.t;
       continue;
     }
     ++followed;
     if (lost) {
-      ++s.reacquisitions;
-      const double from = std::max(loss_time, back_in_view >= 0.0 ? back_in_view : f.t);
-      s.reacquire_max = std::max(s.reacquire_max, f.t - from);
-      lost = false;
-    } else if (had_track && gap == 0 && f.id != last_id) {
-      ++s.id_switches;
+      if (f.on_diver) {  // back on the diver: re-acquired (a track on anything else is not)
+        ++s.reacquisitions;
+        const double from = std::max(loss_time, back_in_view >= 0.0 ? back_in_view : f.t);
+        s.reacquire_max = std::max(s.reacquire_max, f.t - from);
+        lost = false;
+      }
+    } else if (had_track && f.id != last_id) {
+      ++s.id_switches;  // another id without a loss between, however short the gap
+      off_counted = true;
     }
     gap = 0;
     had_track = true;
     last_id = f.id;
-    off_run = !f.on_diver && (f.in_view || f.on_buddy) ? off_run + 1 : 0;
-    if (off_run == off_frames)
-      ++s.id_switches;
+    if (!f.on_diver && (f.in_view || f.on_buddy)) {
+      if (++off_run == off_frames && !off_counted) {
+        ++s.id_switches;
+        off_counted = true;
+      }
+    } else {
+      off_run = 0;
+      if (f.on_diver)
+        off_counted = false;
+    }
   }
   if (lost)
     ++s.not_reacquired;

@@ -1,6 +1,6 @@
 // How well a closed loop followed its diver (issue 17, item 5), from what every frame's truth
-// and track say. Plain C++: the closed_loop tool fills the frames from a pipeline, the unit test
-// from arrays.
+// and track say. Plain C++: the closed_loop tool fills the frames from a pipeline,
+// test_loop_score from arrays.
 #pragma once
 
 #include <string>
@@ -37,13 +37,14 @@ struct LoopScore {
   double distance_median = 0.0, distance_p90 = 0.0;  // m, over the frames in view
   double followed = 0.0;                             // fraction of frames with a track
   // A loss: the track gone for 0.5 s or more after being there. A re-acquisition: the track
-  // back after a loss; its delay counts from the later of the loss and the diver's return to
-  // view. Not re-acquired: losses the run ended in.
+  // back on the diver after a loss (a track on anything else is not one); its delay counts
+  // from the later of the loss and the diver's latest return to view. Not re-acquired: losses
+  // the run ended in.
   int losses = 0, reacquisitions = 0, not_reacquired = 0;
   double reacquire_max = 0.0;  // s
-  // An identity switch: the followed id changes without a loss between, or the track stays
-  // off the diver for 1 s or more while the diver is in view, or on the buddy and not on the
-  // diver for 1 s or more.
+  // An identity switch: the followed id changes without a loss between (however short the gap),
+  // or the track stays off the diver for 1 s or more while the diver is in view or while it is
+  // on the buddy; one stay off the diver counts once.
   int id_switches = 0;
   // Frames without a track whose command was valid and not neutral (the vehicle should hold).
   int unsafe_commands = 0;

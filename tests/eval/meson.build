@@ -121,10 +121,10 @@ closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
   include_directories : test_common_inc)
 
 # The issue's targets, asserted on the fused run of a 5-minute dive with a buddy pair on an
-# open-water and a reef scene (seed 1), the truth-as-tracker and no-control runs reported
-# beside it: in view >= 95%, median centring <= 0.15, no identity switch, every loss
+# open-water and a reef scene (seed 1), and on the truth-as-tracker run beside it (always: what
+# the controller and the vehicle can do), the no-control run reported: in view >= 95%, median centring <= 0.15, no identity switch, every loss
 # re-acquired within 5 s of the diver's return, no command acted on without a track. Known
-# misses (docs/closed-loop.md): both. The fused track is lost again and again (colour finds
+# misses, fused only (docs/closed-loop.md): both. The fused track is lost again and again (colour finds
 # the fins only within ~3.5 m, and not on a diver turned 60 degrees away), and with the buddy's
 # same fins it lands on the buddy: in view 60% with 10 identity switches over 120 s of the
 # open-water route, against 100% and none with the truth as the tracker.
@@ -140,3 +140,10 @@ foreach s : ['open-water', 'reef']
     env : environment(eval_env + {
       'GST_REGISTRY' : meson.current_build_dir() / 'closed-loop-' + s + '.registry'}))
 endforeach
+
+# The loop's score on frames built by hand (suite 'core': no pipeline).
+if gtest_dep.found()
+  test('loop_score', executable('test_loop_score', 'test_loop_score.cpp', 'loop_score.cpp',
+      dependencies : [gtest_dep]),
+    suite : 'core', protocol : 'gtest', timeout : 60)
+endif

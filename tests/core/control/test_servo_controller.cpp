@@ -57,11 +57,14 @@ TEST(ServoErrors, SignsAndNormalisation) {
   EXPECT_NEAR(e.surge, 1.0, 1e-12);
   e = ComputeServoErrors(Target(360, 240, side / 4, side / 4), 0.2);
   EXPECT_NEAR(e.surge, 1.0, 1e-12);
-  // Left edge, bottom edge, at a quarter of the distance: -0.75 of it to go back.
+  // Closing in, it brakes as 1 - size / target: -0.5 at 1.5 times the size; clamped at the
+  // left edge, the bottom edge and four times the size.
+  e = ComputeServoErrors(Target(360, 240, side * 1.5, side * 1.5), 0.2);
+  EXPECT_NEAR(e.surge, -0.5, 1e-12);
   e = ComputeServoErrors(Target(0, 480, side * 4, side * 4), 0.2);
   EXPECT_NEAR(e.yaw, -1, 1e-12);
   EXPECT_NEAR(e.pitch, -1, 1e-12);
-  EXPECT_NEAR(e.surge, -0.75, 1e-12);
+  EXPECT_NEAR(e.surge, -1, 1e-12);
   // A box of no size: the diver is as far as can be.
   e = ComputeServoErrors(Target(360, 240, 0, 0), 0.2);
   EXPECT_NEAR(e.surge, 1.0, 1e-12);

@@ -106,7 +106,11 @@ TEST(DiverTrackSet, WithOneSlotIsTheTrackerAlone) {
   DiverTrackerParams p;
   Frame frame_set, frame_alone;
   const std::vector<Diver> divers{{200, 240}, {520, 260}};
-  for (int f = 0; f < 120; ++f) {
+  for (int f = 0; f < 240; ++f) {
+    if (f == 120) {  // a discontinuity: both forget, and number on from where they were
+      set.Reset();
+      alone.Reset();
+    }
     set.Update(frame_set.At(f, divers), p, 1);
     const TrackOutput &o = alone.Update(frame_alone.At(f, divers), p);
     EXPECT_EQ(set.primary().state, o.state);
