@@ -57,8 +57,7 @@ TEST(LoopScore, AFollowedDiverScoresNoEvents) {
   EXPECT_DOUBLE_EQ(s.followed, 1.0);
   EXPECT_NEAR(s.centring_median, 0.1, 1e-12);
   EXPECT_NEAR(s.range_median, 0.0, 1e-12);
-  EXPECT_EQ(s.losses + s.reacquisitions + s.not_reacquired + s.id_switches + s.unsafe_commands,
-            0);
+  EXPECT_EQ(s.losses + s.reacquisitions + s.not_reacquired + s.id_switches + s.unsafe_commands, 0);
 }
 
 TEST(LoopScore, ALossInViewIsTimedFromTheLoss) {
@@ -86,18 +85,17 @@ TEST(LoopScore, AShortGapIsNoLossButANewIdIsASwitch) {
   const LoopScore same = ScoreLoop(Frames(10, {{4, 4.2, true, false, false, false, 1}}), 0.35);
   EXPECT_EQ(same.losses, 0);
   EXPECT_EQ(same.id_switches, 0);
-  const LoopScore other = ScoreLoop(Frames(10, {{4, 4.2, true, false, false, false, 1},
-                                                {4.2, 10, true, true, true, false, 2}}),
-                                    0.35);
+  const LoopScore other = ScoreLoop(
+      Frames(10, {{4, 4.2, true, false, false, false, 1}, {4.2, 10, true, true, true, false, 2}}),
+      0.35);
   EXPECT_EQ(other.losses, 0);
   EXPECT_EQ(other.id_switches, 1);
 }
 
 TEST(LoopScore, AStayOnTheBuddyIsOneSwitchEachWay) {
   // Onto the buddy (another id) for 3 s, then back to the diver (another id again).
-  const LoopScore s = ScoreLoop(Frames(10, {{4, 7, true, true, false, true, 2},
-                                            {7, 10, true, true, true, false, 3}}),
-                                0.35);
+  const LoopScore s = ScoreLoop(
+      Frames(10, {{4, 7, true, true, false, true, 2}, {7, 10, true, true, true, false, 3}}), 0.35);
   EXPECT_EQ(s.id_switches, 2);
   // The same id drifting onto the buddy for 3 s: one switch, once it has stayed 1 s.
   const LoopScore drift = ScoreLoop(Frames(10, {{4, 7, true, true, false, true, 1}}), 0.35);
@@ -107,9 +105,9 @@ TEST(LoopScore, AStayOnTheBuddyIsOneSwitchEachWay) {
 }
 
 TEST(LoopScore, ReacquiringOnTheBuddyIsNoReacquisition) {
-  const LoopScore s = ScoreLoop(Frames(10, {{4, 5, true, false, false, false, 1},
-                                            {5, 10, true, true, false, true, 2}}),
-                                0.35);
+  const LoopScore s = ScoreLoop(
+      Frames(10, {{4, 5, true, false, false, false, 1}, {5, 10, true, true, false, true, 2}}),
+      0.35);
   EXPECT_EQ(s.losses, 1);
   EXPECT_EQ(s.reacquisitions, 0);
   EXPECT_EQ(s.not_reacquired, 1);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene/dive_scene.h"
+#include "scene/diver_model.h"
 
 namespace divertrack {
 namespace {
@@ -83,6 +84,39 @@ TEST(CameraPose, ClosingInMakesTheDiverLargerAndTheFloorStays) {
   scene.ClearCameraPose();
   const cv::Mat fixed = scene.RenderRgb(60, nullptr).clone();
   EXPECT_EQ(cv::norm(a, fixed, cv::NORM_INF), 0.0);
+}
+
+// A boulder between the camera and the diver hides them from the truth (every point of theirs
+// behind it is dropped); from
+// beside it the diver is in view again.
+TEST(CameraPose, ABoulderBetweenTheCameraAndTheDiverHidesThem) {
+  SceneConfig c = ScenarioConfig(Scenario::kOpenWater);
+  c.seed = 2;
+  c.route = true;
+  c.snow = c.fish = c.noise = false;
+  DiverModel diver;
+  diver.Configure(c, std::tan(35.0 * M_PI / 180.0));
+  ASSERT_FALSE(diver.route().boulders().empty());
+  const RouteBoulder &b = diver.route().boulders().front();
+  const int64_t frame = std::llround(b.time * 30.0);
+  const Vec3 hips = diver.route().At(frame / 30.0).hips;
+  // The camera beyond the boulder, on the line from the diver through its centre, a little
+  // below the diver (the line of sight through the boulder's thick middle) and facing them.
+  const double dx = b.centre.x - hips.x, dz = b.centre.z - hips.z, d = std::hypot(dx, dz);
+  auto facing = [&](const Vec3 &cam) { return std::atan2(hips.x - cam.x, hips.z - cam.z); };
+  const Vec3 behind{b.centre.x + dx / d * (b.radius + 2.5), hips.y + 0.4,
+                    b.centre.z + dz / d * (b.radius + 2.5)};
+  DiveScene scene;
+  ASSERT_TRUE(scene.Configure(c, kW, kH, 30, 1));
+  const SceneTruth hidden = TruthFrom(&scene, frame, behind, facing(behind));
+  EXPECT_FALSE(hidden.visible);
+  EXPECT_TRUE(hidden.diver.empty());
+  // Moved sideways until the line of sight passes the boulder: in view.
+  const Vec3 aside{behind.x - dz / d * (b.radius + 3.0), behind.y,
+                   behind.z + dx / d * (b.radius + 3.0)};
+  const SceneTruth seen = TruthFrom(&scene, frame, aside, facing(aside));
+  EXPECT_TRUE(seen.visible);
+  EXPECT_GT(seen.diver.width, 4);
 }
 
 }  // namespace
