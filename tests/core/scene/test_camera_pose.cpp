@@ -87,8 +87,7 @@ TEST(CameraPose, ClosingInMakesTheDiverLargerAndTheFloorStays) {
 }
 
 // A boulder between the camera and the diver hides them from the truth (every point of theirs
-// behind it is dropped); from
-// beside it the diver is in view again.
+// behind it is dropped); from beside it the diver is in view again.
 TEST(CameraPose, ABoulderBetweenTheCameraAndTheDiverHidesThem) {
   SceneConfig c = ScenarioConfig(Scenario::kOpenWater);
   c.seed = 2;
