@@ -247,6 +247,9 @@ void PlotPaths(const std::vector<Run> &runs, const std::vector<divertrack::Route
   for (size_t k = 0; k < runs.size(); ++k) {
     const Run &r = runs[k];
     for (size_t i = 1; i < r.frames.size(); ++i) {
+      if (k == 0 && r.frames[i].has_buddy)
+        cv::line(img, at(r.frames[i - 1].buddy_x, r.frames[i - 1].buddy_y),
+                 at(r.frames[i].buddy_x, r.frames[i].buddy_y), kBuddyColour, 1, cv::LINE_AA);
       if (k == 0)
         cv::line(img, at(r.frames[i - 1].diver_x, r.frames[i - 1].diver_y),
                  at(r.frames[i].diver_x, r.frames[i].diver_y), cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
