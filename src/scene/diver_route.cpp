@@ -85,6 +85,19 @@ void DiverRoute::Build(uint64_t seed, const Vec3 &start, const RouteLimits &limi
     }
   };
   auto sign = [&] { return rng.Chance(0.5) ? 1.0 : -1.0; };
+  // No kick for `seconds`, slowing with the time constant `slowing` (a pause stops soon, a
+  // glide carries on), then kicking off again at the pace before.
+  auto rest = [&](double slowing, double seconds) {
+    const double resume = std::max(0.3, s.speed_to);
+    s.speed_to = 0.0;
+    s.speed_time = slowing;
+    s.kicking = false;
+    advance(seconds);
+    s.speed_to = resume;
+    s.speed_time = kSpeedTime;
+    s.kicking = true;
+    advance(2.0);
+  };
 
   advance(kStationTime);
   s.speed_to = kCruiseSpeed;
@@ -134,25 +147,9 @@ void DiverRoute::Build(uint64_t seed, const Vec3 &start, const RouteLimits &limi
       s.y_to = std::clamp(s.p.hips.y + sign() * rng.Uniform(0.8, 2.0), y_min, y_max);
       advance_until([&] { return std::fabs(s.y_to - s.p.hips.y) < 0.03; }, 25.0);
     } else if (r < 0.85) {  // a pause: hovering, no kick, then off again
-      const double resume = std::max(0.3, s.speed_to);
-      s.speed_to = 0.0;
-      s.speed_time = 1.2;
-      s.kicking = false;
-      advance(rng.Uniform(3.0, 7.0));
-      s.speed_to = resume;
-      s.speed_time = kSpeedTime;
-      s.kicking = true;
-      advance(2.0);
+      rest(1.2, rng.Uniform(3.0, 7.0));
     } else {  // a glide: no kick, slowing in the water's drag, then kicking on
-      const double resume = std::max(0.3, s.speed_to);
-      s.speed_to = 0.0;
-      s.speed_time = kGlideTime;
-      s.kicking = false;
-      advance(rng.Uniform(2.5, 5.0));
-      s.speed_to = resume;
-      s.speed_time = kSpeedTime;
-      s.kicking = true;
-      advance(2.0);
+      rest(kGlideTime, rng.Uniform(2.5, 5.0));
     }
   }
 

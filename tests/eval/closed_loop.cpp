@@ -1,7 +1,8 @@
 // closed_loop: the robot following its buddy, scored (issue 17, items 5, 6 and 8).
 //
 //   closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] [--modes fused,truth,none]
-//               [--buddy] [--out DIR] [--sink "PROPERTIES"] [--check [--known-miss]]
+//               [--buddy] [--out DIR] [--sink "PROPERTIES"] [--colorblob "PROPERTIES"]
+//               [--check [--known-miss]]
 //
 // divertestsrc route=true vehicle=true renders the view from the vehicle while the diver swims
 // the seed's route; divercontrolsink's commands go back upstream to it. Each mode is one run:
@@ -15,7 +16,7 @@
 // report goes to stdout and DIR/closed-loop-<scenario>-seed<K>.md, with a top-view plot of
 // the paths (…-paths.png) and one of the centring error over time (…-centring.png). --sink
 // adds divercontrolsink properties (gains, target-size) to every run, for tuning; the range
-// error is scored against the sink's target-size. --check
+// error is scored against the sink's target-size. --colorblob adds colorblob properties. --check
 // asserts the issue's targets on the fused run: in view >= 95%, median centring <= 0.15, no
 // identity switch, every loss re-acquired within 5 s of the diver's return to view, and no
 // command acted on without a track; the exit status says whether they hold. With --known-miss
@@ -58,7 +59,8 @@ struct Options {
   int width = 320, height = 240;
   std::vector<std::string> modes{"fused", "truth", "none"};
   std::string out = ".";
-  std::string sink;  // extra divercontrolsink properties (gains, target-size) for tuning
+  std::string sink;    // extra divercontrolsink properties (gains, target-size) for tuning
+  std::string colour;  // extra colorblob properties, for experiments
   bool check = false;
   bool known_miss = false;  // the fused run is known to miss: report it, fail if it now passes
   bool buddy = false;       // a second diver beside the followed one
@@ -173,10 +175,11 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   const int frames = int(std::lround(o.seconds * 30.0));
   const bool vehicle = mode != "none";
   // With a buddy, diverfuse keeps a track for each diver (the followed one first).
-  std::string chain = mode == "truth" ? ""
-                      : o.buddy ? "queue ! fouriergait ! colorblob ! diverfuse max-divers=2 ! "
-                                : "queue ! fouriergait ! colorblob ! diverfuse ! ";
-  char desc[1024];
+  const std::string chain = mode == "truth"
+                                ? ""
+                                : "queue ! fouriergait ! colorblob " + o.colour + " ! diverfuse" +
+                                      (o.buddy ? " max-divers=2" : "") + " ! ";
+  char desc[2048];
   std::snprintf(desc, sizeof desc,
                 "divertestsrc route=true buddy=%s vehicle=%s scenario=%s seed=%u num-buffers=%d "
                 "! video/x-raw,width=%d,height=%d,framerate=30/1 ! %sdivercontrolsink name=sink "
@@ -314,7 +317,8 @@ void PlotCentring(const std::vector<Run> &runs, const std::string &file) {
 void Usage() {
   std::fprintf(stderr,
                "usage: closed_loop --scenario NAME [--seed K] [--seconds S] [--size WxH] "
-               "[--modes fused,truth,none] [--buddy] [--out DIR] [--sink \"PROPERTIES\"] [--check "
+               "[--modes fused,truth,none] [--buddy] [--out DIR] [--sink \"PROPERTIES\"] "
+               "[--colorblob \"PROPERTIES\"] [--check "
                "[--known-miss]]\n");
 }
 
@@ -347,6 +351,8 @@ int main(int argc, char **argv) {
       }
     } else if (a == "--out" && more) {
       o.out = argv[++i];
+    } else if (a == "--colorblob" && more) {
+      o.colour = argv[++i];
     } else if (a == "--sink" && more) {
       o.sink = argv[++i];
     } else if (a == "--check") {
