@@ -2,6 +2,8 @@
 // that scenario; nothing here is tuned to help a tracker.
 #include "scene/scene_config.h"
 
+#include <cstring>
+
 namespace divertrack {
 
 namespace {
@@ -184,6 +186,15 @@ const char *ScenarioName(Scenario scenario) {
       return "reef-empty";
   }
   return "?";
+}
+
+bool ScenarioFromName(const char *name, Scenario *scenario) {
+  for (int i = 0; i <= int(Scenario::kReefEmpty); ++i)
+    if (std::strcmp(name, ScenarioName(Scenario(i))) == 0) {
+      *scenario = Scenario(i);
+      return true;
+    }
+  return false;
 }
 
 }  // namespace divertrack

@@ -106,5 +106,7 @@ void ApplyScenario(Scenario scenario, SceneConfig *config);
 SceneConfig ScenarioConfig(Scenario scenario);
 
 const char *ScenarioName(Scenario scenario);
+// The scenario ScenarioName calls `name`; false (and *scenario untouched) for none.
+bool ScenarioFromName(const char *name, Scenario *scenario);
 
 }  // namespace divertrack

@@ -78,15 +78,6 @@ bool Inside(const Box &b, double x, double y) {
   return x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height;
 }
 
-bool ParseScenario(const std::string &name, Scenario *out) {
-  for (int s = 0; s <= static_cast<int>(Scenario::kEmpty); ++s)
-    if (name == divertrack::ScenarioName(static_cast<Scenario>(s))) {
-      *out = static_cast<Scenario>(s);
-      return true;
-    }
-  return false;
-}
-
 // Integral images of the block means of the last `window` frames, oldest overwritten.
 class BlockHistory {
  public:
@@ -516,7 +507,7 @@ int main(int argc, char **argv) {
     }
   }
   Scenario scenario;
-  if (!ParseScenario(o.scenario, &scenario)) {
+  if (!divertrack::ScenarioFromName(o.scenario.c_str(), &scenario)) {
     std::fprintf(stderr, "kick_probe: unknown scenario %s\n", o.scenario.c_str());
     return 2;
   }

@@ -676,3 +676,15 @@ TEST(DiveScene, Gallery) {
   cv::vconcat(rows, sheet);
   cv::imwrite("dive_scene_sheet.png", sheet, {cv::IMWRITE_PNG_COMPRESSION, 9});
 }
+
+TEST(SceneConfig, EveryScenarioIsFoundByItsName) {
+  for (int i = 0; i <= int(Scenario::kReefEmpty); ++i) {
+    Scenario s = Scenario::kOpenWater;
+    ASSERT_TRUE(ScenarioFromName(ScenarioName(Scenario(i)), &s)) << i;
+    EXPECT_EQ(int(s), i);
+  }
+  Scenario untouched = Scenario::kPool;
+  EXPECT_FALSE(ScenarioFromName("reef-", &untouched));
+  EXPECT_FALSE(ScenarioFromName("", &untouched));
+  EXPECT_EQ(untouched, Scenario::kPool);
+}
