@@ -66,7 +66,7 @@ void TrackRecordWriter::Bool(bool v) {
   line_ += v ? "true" : "false";
 }
 
-void TrackRecordWriter::PoseFields(const WorldPose &p) {
+void TrackRecordWriter::PoseObject(const WorldPose &p) {
   line_ += "{";
   Key("x");
   Double(p.x);
@@ -79,6 +79,12 @@ void TrackRecordWriter::PoseFields(const WorldPose &p) {
   line_ += ", ";
   Key("heading");
   Double(p.heading);
+  line_ += "}";
+}
+
+void TrackRecordWriter::BoxObject(const Box &b) {
+  line_ += "{";
+  BoxFields(b);
   line_ += "}";
 }
 
@@ -241,23 +247,20 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
     Bool(a.truth.kicking);
     line_ += ", ";
     Key("diver");
-    line_ += "{";
-    BoxFields(a.truth.diver);
-    line_ += "}, ";
+    BoxObject(a.truth.diver);
+    line_ += ", ";
     Key("fins");
-    line_ += "{";
-    BoxFields(a.truth.fins);
-    line_ += "}";
+    BoxObject(a.truth.fins);
     if (a.truth.has_poses) {
       line_ += ", ";
       Key("vehicle");
       Bool(a.truth.vehicle);
       line_ += ", ";
       Key("camera");
-      PoseFields(a.truth.camera);
+      PoseObject(a.truth.camera);
       line_ += ", ";
       Key("diver_pose");
-      PoseFields(a.truth.diver_pose);
+      PoseObject(a.truth.diver_pose);
       line_ += ", ";
       Key("distance");
       Double(a.truth.distance);
@@ -270,11 +273,10 @@ const std::string &TrackRecordWriter::Write(const TrackRecord &r) {
       Bool(a.truth.buddy_visible);
       line_ += ", ";
       Key("box");
-      line_ += "{";
-      BoxFields(a.truth.buddy);
-      line_ += "}, ";
+      BoxObject(a.truth.buddy);
+      line_ += ", ";
       Key("pose");
-      PoseFields(a.truth.buddy_pose);
+      PoseObject(a.truth.buddy_pose);
       line_ += "}";
     }
     line_ += "}";

@@ -55,8 +55,9 @@ class TrackRecordWriter {
   void Double(double v);
   void String(const char *s);  // nullptr: null
   void Bool(bool v);
-  void PoseFields(const WorldPose &p);
-  void BoxFields(const Box &b);
+  void PoseObject(const WorldPose &p);  // {"x", "y", "depth", "heading"}
+  void BoxObject(const Box &b);         // {"x", "y", "w", "h"}
+  void BoxFields(const Box &b);         // the same, without the braces
   void TrackFields(const TrackOutput &t);
 
   std::string line_;

@@ -154,6 +154,33 @@ TEST(TrackRecord, TruthWhenTheSourceKnewIt) {
       << line;
 }
 
+// A source that knows the poses (divertestsrc) and a buddy: they follow the boxes, the poses as
+// {x, y, depth, heading}; a source without them writes the truth as above.
+TEST(TrackRecord, TruthWithPosesAndABuddy) {
+  TrackRecord r = Example();
+  r.analysis.has_truth = true;
+  r.analysis.truth.visible = true;
+  r.analysis.truth.diver = {280, 160, 120, 200};
+  r.analysis.truth.has_poses = true;
+  r.analysis.truth.vehicle = true;
+  r.analysis.truth.camera = {1.5, -2, 12.25, 0.5};
+  r.analysis.truth.diver_pose = {2, 1, 13, -0.25};
+  r.analysis.truth.distance = 3.5;
+  r.analysis.truth.has_buddy = true;
+  r.analysis.truth.buddy_visible = false;
+  r.analysis.truth.buddy_pose = {3, 0.5, 13.25, 0};
+  TrackRecordWriter w;
+  const std::string &line = w.Write(r);
+  EXPECT_NE(line.find("\"fins\": {\"x\": 0, \"y\": 0, \"w\": 0, \"h\": 0}, \"vehicle\": true, "
+                      "\"camera\": {\"x\": 1.5, \"y\": -2, \"depth\": 12.25, \"heading\": 0.5}, "
+                      "\"diver_pose\": {\"x\": 2, \"y\": 1, \"depth\": 13, \"heading\": -0.25}, "
+                      "\"distance\": 3.5, \"buddy\": {\"visible\": false, \"box\": {\"x\": 0, "
+                      "\"y\": 0, \"w\": 0, \"h\": 0}, \"pose\": {\"x\": 3, \"y\": 0.5, "
+                      "\"depth\": 13.25, \"heading\": 0}}}}\n"),
+            std::string::npos)
+      << line;
+}
+
 TEST(TrackRecord, NonFiniteNumbersAreNullAndNegativeZeroIsZero) {
   TrackRecord r = Example();
   r.analysis.track.confidence = std::numeric_limits<double>::quiet_NaN();
