@@ -204,13 +204,11 @@ GST_END_TEST;
 // for each frame's command; live, vehicle-latency and the frames the pipeline's own latency
 // adds (at least one: the sink computes on a frame the source has already passed).
 GST_START_TEST(test_vehicle_measures_the_command_delay) {
-  auto delay = [](const char *source) {
-    gchar *desc = g_strdup_printf(
-        "divertestsrc name=src vehicle=true num-buffers=30 %s "
-        "! video/x-raw,width=160,height=120,framerate=30/1 ! queue ! divercontrolsink",
-        source);
-    GstElement *pipeline = gst_parse_launch(desc, NULL);
-    g_free(desc);
+  auto delay = [](const std::string &source) {
+    GstElement *pipeline = divertrack_test::Launch(
+        "divertestsrc name=src vehicle=true num-buffers=30 " + source +
+            " ! video/x-raw,width=160,height=120,framerate=30/1 ! queue ! divercontrolsink",
+        "divertestsrc");
     fail_unless(pipeline != NULL);
     GstElement *src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
     gint before = 0, k = -1;
