@@ -206,15 +206,6 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   return ok && !run->frames.empty();
 }
 
-bool ParseScenario(const std::string &name, divertrack::Scenario *s) {
-  for (int i = 0; i <= int(divertrack::Scenario::kReefEmpty); ++i)
-    if (name == divertrack::ScenarioName(divertrack::Scenario(i))) {
-      *s = divertrack::Scenario(i);
-      return true;
-    }
-  return false;
-}
-
 const cv::Scalar kModeColour[] = {cv::Scalar(30, 110, 240), cv::Scalar(60, 170, 60),
                                   cv::Scalar(150, 150, 150)};  // BGR: fused, truth, none
 
@@ -367,7 +358,8 @@ int main(int argc, char **argv) {
     }
   }
   divertrack::Scenario scenario;
-  if (!ParseScenario(o.scenario, &scenario) || o.seconds <= 0.0 || o.width < 16 || o.height < 16) {
+  if (!divertrack::ScenarioFromName(o.scenario.c_str(), &scenario) || o.seconds <= 0.0 ||
+      o.width < 16 || o.height < 16) {
     Usage();
     return 2;
   }

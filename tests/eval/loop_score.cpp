@@ -9,6 +9,7 @@ namespace divertrack_eval {
 namespace {
 constexpr double kLossSeconds = 0.5;
 constexpr double kOffDiverSeconds = 1.0;
+constexpr double kFarthestMultiple = 3.0;  // of the set distance: in view no farther
 
 double Quantile(std::vector<double> v, double q) {
   if (v.empty())
@@ -40,8 +41,13 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
   unsigned last_id = 0;
   int off_run = 0;           // consecutive frames followed off the diver (in view or on the buddy)
   bool off_counted = false;  // this stay off the diver is already an identity switch
+  // In view: in the frame, not behind a rock, and near enough to be followed: within three
+  // times the set distance (a diver farther off is a speck, in the frame but not followed).
+  const double min_size = target_size / kFarthestMultiple;
+  auto in_view_at = [&](size_t i) { return frames[i].in_view && frames[i].size >= min_size; };
   for (size_t i = 0; i < frames.size(); ++i) {
-    const LoopFrame &f = frames[i];
+    LoopFrame f = frames[i];
+    f.in_view = in_view_at(i);
     if (f.in_view) {
       ++in_view;
       centring.push_back(std::hypot(f.ex, f.ey));
@@ -64,7 +70,7 @@ LoopScore ScoreLoop(const std::vector<LoopFrame> &frames, double target_size) {
         const size_t first = i + 1 - size_t(loss_frames);
         loss_time = frames[first].t;
         back_in_view = -1.0;
-        for (size_t k = i + 1; k-- > first && frames[k].in_view;)
+        for (size_t k = i + 1; k-- > first && in_view_at(k);)
           back_in_view = frames[k].t;
       }
       continue;

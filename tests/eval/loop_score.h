@@ -29,7 +29,9 @@ struct LoopFrame {
 struct LoopScore {
   int frames = 0;
   double seconds = 0.0;
-  double in_view = 0.0;  // fraction of frames
+  // Fraction of frames with the diver in view: in the frame, not behind a rock, and within 3
+  // times the set distance (size >= target_size / 3); the measures below use the same.
+  double in_view = 0.0;
   // Over the frames in view: the centring error hypot(ex, ey) (0 centred, 1 at the middle of
   // an edge) and the range error |size - target| / target.
   double centring_median = 0.0, centring_p90 = 0.0;

@@ -122,12 +122,14 @@ closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
 
 # The issue's targets, asserted on the fused run of a 5-minute dive with a buddy pair on an
 # open-water and a reef scene (seed 1), and on the truth-as-tracker run beside it (always: what
-# the controller and the vehicle can do), the no-control run reported: in view >= 95%, median centring <= 0.15, no identity switch, every loss
+# the controller and the vehicle can do), the no-control run reported: in view >= 95%
+# (within 3 times the set distance), median centring <= 0.15, no identity switch, every loss
 # re-acquired within 5 s of the diver's return, no command acted on without a track. Known
-# misses, fused only (docs/closed-loop.md): both. The fused track is lost again and again (colour finds
-# the fins only within ~3.5 m, and not on a diver turned 60 degrees away), and with the buddy's
-# same fins it lands on the buddy: in view 60% with 10 identity switches over 120 s of the
-# open-water route, against 100% and none with the truth as the tracker.
+# misses, fused only (docs/closed-loop.md): both. The fused track is lost again and again
+# (colour finds the fins only within ~3.5 m, and not on a diver turned 60 degrees away; the
+# lookalike buddy makes the evidence ambiguous), and the diver swims out of reach: in view
+# 20.6% (open water) and 9.1% (reef) of the 5 minutes, against 100% with the truth as the
+# tracker and 6.2% with no control.
 closed_loop_known_misses = ['open-water', 'reef']
 foreach s : ['open-water', 'reef']
   args = ['--scenario', s, '--seed', '1', '--seconds', '300', '--buddy', '--out', eval_out,

@@ -60,6 +60,17 @@ TEST(LoopScore, AFollowedDiverScoresNoEvents) {
   EXPECT_EQ(s.losses + s.reacquisitions + s.not_reacquired + s.id_switches + s.unsafe_commands, 0);
 }
 
+TEST(LoopScore, ADiverFarAwayIsNotInView) {
+  std::vector<LoopFrame> frames = Frames(10, {{5, 10, true, false, false, false, 1}});
+  for (LoopFrame &f : frames)
+    if (f.t >= 5.0)
+      f.size = 0.35 / 3.5;  // 3.5 times the set distance: a speck in the frame
+  const LoopScore s = ScoreLoop(frames, 0.35);
+  EXPECT_NEAR(s.in_view, 0.5, 0.01);
+  EXPECT_EQ(s.losses, 1);
+  EXPECT_EQ(s.not_reacquired, 1);
+}
+
 TEST(LoopScore, ALossInViewIsTimedFromTheLoss) {
   // The track gone for 1 s while the diver stays in view: one loss, re-acquired after 1 s.
   const LoopScore s = ScoreLoop(Frames(10, {{4, 5, true, false, false, false, 1}}), 0.35);
