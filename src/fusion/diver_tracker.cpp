@@ -13,6 +13,8 @@ constexpr double kColorOnlyWeight = 0.45;
 // Supported blobs within this fraction of the frame diagonal of the strongest one are
 // taken as one diver's fins.
 constexpr double kFinClusterReach = 0.2;
+// ... or, for a near diver, this many times the long side of the blob they gather round.
+constexpr double kFinSpanPerBlade = 1.5;
 // A blob without gait support joins a cluster only if its area changes at least this much
 // like a fin's (0..1, see BlobDynamics).
 constexpr double kMinJoinLiveliness = 0.25;
@@ -227,12 +229,18 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       break;
     double wx = 0, wy = 0, wsum = 0, quality = 0, best_support = 0;
     Box fins;
+    // A near diver's fins lie further apart than the fixed reach: the two blades' centres are
+    // at most about one and a half blade lengths apart, and a blob's long side is one blade
+    // (or a pair) at the diver's distance.
+    const double seed_reach = std::max(
+        reach, kFinSpanPerBlade * std::max(f.blobs[seed].box.width, f.blobs[seed].box.height));
     for (int b = 0; b < blobs; ++b) {
       // Blobs near a supported one join it even without support of their own: the gait
       // region is often centred on one fin's sweep and misses the other fin.
       if (quality_[b] <= 0.0 || (b != seed && liveliness_[b] < kMinJoinLiveliness) ||
           cluster_[b] >= 0 ||
-          std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) > reach)
+          std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) >
+              seed_reach)
         continue;
       cluster_[b] = seed;
       const BlobEvidence &blob = f.blobs[b];
@@ -289,10 +297,14 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
 }
 
 bool DiverTracker::Ambiguous(const Measurement &m, const FrameEvidence &f) const {
+  // One diver's reach is a fixed share of the frame, or more for a diver seen close: two
+  // measurements within either's extent are parts of one diver (a near diver's fins, each
+  // its own blob, lie further apart than the fixed reach).
   const double reach = kFinClusterReach * Diagonal(f);
   for (const Measurement &o : measurements_)
     if (&o != &m && o.source == m.source && o.strength >= kAmbiguityRatio * m.strength &&
-        std::hypot(o.cx - m.cx, o.cy - m.cy) > reach)
+        std::hypot(o.cx - m.cx, o.cy - m.cy) >
+            std::max({reach, std::hypot(m.w, m.h), std::hypot(o.w, o.h)}))
       return true;
   return false;
 }

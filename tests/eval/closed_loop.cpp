@@ -109,6 +109,25 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.ey = (t->diver.y + 0.5 * t->diver.h - 0.5 * h) / (0.5 * h);
       f.size = std::sqrt(double(t->diver.w) * t->diver.h / (w * h));
       f.distance = t->distance;
+      f.fins_size = std::sqrt(double(t->fins.w) * t->fins.h / (w * h));
+      const auto inside = [](const GstVideoRectangle &b, double grow, double x, double y) {
+        const double gx = grow * b.w, gy = grow * b.h;
+        return x >= b.x - gx && x <= b.x + b.w + gx && y >= b.y - gy && y <= b.y + b.h + gy;
+      };
+      f.blobs = int(gst_diver_meta_get_n_blobs(meta));
+      for (guint i = 0; i < guint(f.blobs); ++i) {
+        const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
+        f.blob_on_fins = f.blob_on_fins || inside(t->fins, 0.5, b->cx, b->cy);
+      }
+      f.gaits = int(gst_diver_meta_get_n_gait_candidates(meta));
+      for (guint i = 0; i < guint(f.gaits); ++i) {
+        const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
+        const bool on =
+            inside(t->diver, 0.25, g->box.x + 0.5 * g->box.w, g->box.y + 0.5 * g->box.h);
+        f.gait_on_diver = f.gait_on_diver || on;
+        double &best = on ? f.gait_on_score : f.gait_off_score;
+        best = std::max(best, g->score);
+      }
     }
     f.camera_x = t->camera.x;
     f.camera_y = t->camera.y;
@@ -122,6 +141,9 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.followed =
           k->state == GST_DIVER_TRACK_STATE_TRACKING || k->state == GST_DIVER_TRACK_STATE_COASTING;
       f.id = k->id;
+      f.state = k->state;
+      f.source = k->source;
+      f.track_size = std::sqrt(double(k->box.w) * k->box.h / (w * h));
       auto on = [&](const GstVideoRectangle &b) {
         const double gx = 0.25 * b.w, gy = 0.25 * b.h;
         return k->cx >= b.x - gx && k->cx <= b.x + b.w + gx && k->cy >= b.y - gy &&
@@ -204,6 +226,27 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
   for (const std::string &w : warnings)
     std::fprintf(stderr, "closed_loop: %s: warning: %s\n", mode.c_str(), w.c_str());
   return ok && !run->frames.empty();
+}
+
+// Every frame of a run, one CSV line each, for looking into a score: when the track dropped,
+// how far the diver was, which cue held it.
+void WriteFrames(const Run &run, const std::string &file) {
+  std::ofstream out(file);
+  out << "t,in_view,ex,ey,size,fins_size,distance,followed,id,state,source,track_size,on_diver,"
+         "on_buddy,command_valid,yaw,pitch,surge,blobs,blob_on_fins,gaits,gait_on_diver,gait_on_"
+         "score,"
+         "gait_off_score\n";
+  char line[384];
+  for (const LoopFrame &f : run.frames) {
+    std::snprintf(line, sizeof line,
+                  "%.3f,%d,%.3f,%.3f,%.3f,%.3f,%.2f,%d,%u,%d,%d,%.3f,%d,%d,%d,%.3f,%.3f,%.3f,%d,%d,"
+                  "%d,%d,%.3f,%.3f\n",
+                  f.t, f.in_view, f.ex, f.ey, f.size, f.fins_size, f.distance, f.followed, f.id,
+                  f.state, f.source, f.track_size, f.on_diver, f.on_buddy, f.command_valid, f.yaw,
+                  f.pitch, f.surge, f.blobs, f.blob_on_fins, f.gaits, f.gait_on_diver,
+                  f.gait_on_score, f.gait_off_score);
+    out << line;
+  }
 }
 
 const cv::Scalar kModeColour[] = {cv::Scalar(30, 110, 240), cv::Scalar(60, 170, 60),
@@ -396,6 +439,8 @@ int main(int argc, char **argv) {
   diver.Configure(config, 0.7);
   PlotPaths(runs, diver.route().boulders(), o.out + "/" + name + "-paths.png");
   PlotCentring(runs, o.out + "/" + name + "-centring.png");
+  for (const Run &r : runs)
+    WriteFrames(r, o.out + "/" + name + "-" + r.mode + "-frames.csv");
 
   if (!o.check)
     return 0;

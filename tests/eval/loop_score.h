@@ -18,6 +18,16 @@ struct LoopFrame {
   unsigned id = 0;            // its id
   bool on_diver = false;      // its centre lies in the truth diver box grown by half its size
   bool on_buddy = false;      // the same for the buddy's box (a scene with two divers)
+  int state = 0;              // the followed track's GstDiverTrackState, source, for the
+  int source = 0;             // frames CSV
+  double track_size = 0.0;    // sqrt(track box area / frame area), for the CSV
+  double fins_size = 0.0;     // the same for the truth fins box
+  // The cues' evidence on the diver (the CSV's diagnosis): a fin blob's centroid in the truth
+  // fins box grown by half, a gait candidate's centre in the diver box grown by a quarter, and
+  // the best gait score there and elsewhere.
+  bool blob_on_fins = false, gait_on_diver = false;
+  int blobs = 0, gaits = 0;
+  double gait_on_score = 0.0, gait_off_score = 0.0;
   bool command_valid = false;
   double yaw = 0.0, pitch = 0.0, surge = 0.0;
   // World poses (m east, m north, m deep, rad), for the plots.
