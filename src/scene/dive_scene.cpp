@@ -341,8 +341,9 @@ const cv::Mat &DiveScene::RenderRgb(int64_t frame, SceneTruth *truth) {
   }
 
   // The water softens moving objects as it softened the background, more with distance.
-  // A diver level with or behind the camera (a vehicle that has driven into them) is as sharp
-  // as one beside it: the blur must stay positive.
+  // A diver behind the camera (a vehicle that drove past them) gets the least blur, never a
+  // negative one: cv::GaussianBlur throws on it, and the other groups (fish, the buddy) are
+  // still drawn.
   const double sigma = 0.5 + 1.2 * std::clamp(config_.turbidity, 0.0, 1.0) *
                                  std::clamp(DistanceAhead(cam, pose.hips) / 4.0 + 0.5, 0.0, 2.0);
   const int pad = int(std::ceil(3.0 * sigma)) + 1;
