@@ -299,12 +299,15 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
 bool DiverTracker::Ambiguous(const Measurement &m, const FrameEvidence &f) const {
   // One diver's reach is a fixed share of the frame, or more for a diver seen close: two
   // measurements within either's extent are parts of one diver (a near diver's fins, each
-  // its own blob, lie further apart than the fixed reach).
+  // its own blob, lie further apart than the fixed reach). A kick cell's box is the cell it
+  // sampled, not the extent of what kicks there: two cells keep the fixed reach.
   const double reach = kFinClusterReach * Diagonal(f);
+  const auto extent = [&](const Measurement &x) {
+    return x.source == TrackSource::kGait ? 0.0 : std::hypot(x.w, x.h);
+  };
   for (const Measurement &o : measurements_)
     if (&o != &m && o.source == m.source && o.strength >= kAmbiguityRatio * m.strength &&
-        std::hypot(o.cx - m.cx, o.cy - m.cy) >
-            std::max({reach, std::hypot(m.w, m.h), std::hypot(o.w, o.h)}))
+        std::hypot(o.cx - m.cx, o.cy - m.cy) > std::max({reach, extent(m), extent(o)}))
       return true;
   return false;
 }

@@ -808,3 +808,17 @@ TEST(DiverTracker, ANearDiversFinsAreNoLookalikesToColourAlone) {
   apart.blobs = {Blob(80, 240, 140, 90), Blob(640, 240, 140, 90)};
   EXPECT_FALSE(OutputAfter(apart, 60, p));
 }
+
+TEST(DiverTracker, TwoKickCellsAreRivalsAtTheFixedReach) {
+  // A kick cell's box is the window it sampled (180 x 120 here), not the extent of what kicks:
+  // two equal cells 200 px apart (beyond a fifth of the diagonal, within either's box) are two
+  // candidates, so gait alone says searching rather than guess; one cell alone is tracked.
+  DiverTrackerParams p;
+  p.mode = FusionMode::kGaitOnly;
+  Scene kelp;
+  kelp.gait = {Gait(260, 300, 0.8), Gait(460, 300, 0.8)};
+  EXPECT_FALSE(OutputAfter(kelp, 60, p));
+  Scene one = kelp;
+  one.gait.pop_back();
+  EXPECT_TRUE(OutputAfter(one, 60, p));
+}
