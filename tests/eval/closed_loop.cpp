@@ -114,13 +114,11 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
         const double gx = grow * b.w, gy = grow * b.h;
         return x >= b.x - gx && x <= b.x + b.w + gx && y >= b.y - gy && y <= b.y + b.h + gy;
       };
-      f.blobs = int(gst_diver_meta_get_n_blobs(meta));
-      for (guint i = 0; i < guint(f.blobs); ++i) {
+      for (guint i = 0; i < gst_diver_meta_get_n_blobs(meta); ++i) {
         const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
         f.blob_on_fins = f.blob_on_fins || inside(t->fins, 0.5, b->cx, b->cy);
       }
-      f.gaits = int(gst_diver_meta_get_n_gait_candidates(meta));
-      for (guint i = 0; i < guint(f.gaits); ++i) {
+      for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
         const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
         const bool on =
             inside(t->diver, 0.25, g->box.x + 0.5 * g->box.w, g->box.y + 0.5 * g->box.h);
@@ -129,6 +127,8 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
         best = std::max(best, g->score);
       }
     }
+    f.blobs = int(gst_diver_meta_get_n_blobs(meta));  // in view or not: what the cues report
+    f.gaits = int(gst_diver_meta_get_n_gait_candidates(meta));
     f.camera_x = t->camera.x;
     f.camera_y = t->camera.y;
     f.diver_x = t->diver_pose.x;
@@ -158,9 +158,12 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
     buffer = gst_buffer_make_writable(buffer);
     GST_PAD_PROBE_INFO_DATA(info) = buffer;
     WriteTruthTrack(gst_buffer_get_diver_meta(buffer));
-    if (run->mode == "truth") {
+    if (run->mode == "truth") {  // the track is the truth's (WriteTruthTrack)
       f.followed = f.on_diver = f.in_view;
       f.id = 1;
+      f.state = f.in_view ? GST_DIVER_TRACK_STATE_TRACKING : GST_DIVER_TRACK_STATE_SEARCHING;
+      f.source = GST_DIVER_TRACK_SOURCE_FUSED;
+      f.track_size = f.size;
     }
   }
   run->by_pts[GST_BUFFER_PTS(buffer)] = run->frames.size();

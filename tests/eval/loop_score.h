@@ -22,9 +22,10 @@ struct LoopFrame {
   int source = 0;             // frames CSV
   double track_size = 0.0;    // sqrt(track box area / frame area), for the CSV
   double fins_size = 0.0;     // the same for the truth fins box
-  // The cues' evidence on the diver (the CSV's diagnosis): a fin blob's centroid in the truth
-  // fins box grown by half, a gait candidate's centre in the diver box grown by a quarter, and
-  // the best gait score there and elsewhere.
+  // The cues' evidence (the CSV's diagnosis): how many blobs and gait candidates; whether a
+  // fin blob's centroid lies in the truth fins box grown by half its size on each side, and a
+  // gait candidate's centre in the diver box grown by a quarter on each side; the best gait
+  // score there and elsewhere.
   bool blob_on_fins = false, gait_on_diver = false;
   int blobs = 0, gaits = 0;
   double gait_on_score = 0.0, gait_off_score = 0.0;

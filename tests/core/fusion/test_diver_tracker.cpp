@@ -797,8 +797,9 @@ TEST(DiverTracker, ANearDiversTwoFinsAreOneDiver) {
 }
 
 TEST(DiverTracker, ANearDiversFinsAreNoLookalikesToColourAlone) {
-  // Colour alone: the two large blobs lie within either's extent, so they are one diver's
-  // parts, not lookalikes; two blobs of that size as far apart as the frame allows still are.
+  // Colour alone: the two large blobs lie within the fins' span both allow (1.5 blade lengths,
+  // 210 px), so they are one diver's parts, not lookalikes; two blobs of that size as far
+  // apart as the frame allows still are.
   DiverTrackerParams p;
   p.mode = FusionMode::kColorOnly;
   Scene s = NearDiver();
@@ -811,8 +812,9 @@ TEST(DiverTracker, ANearDiversFinsAreNoLookalikesToColourAlone) {
 
 TEST(DiverTracker, TwoKickCellsAreRivalsAtTheFixedReach) {
   // A kick cell's box is the window it sampled (180 x 120 here), not the extent of what kicks:
-  // two equal cells 200 px apart (beyond a fifth of the diagonal, within either's box) are two
-  // candidates, so gait alone says searching rather than guess; one cell alone is tracked.
+  // two equal cells 200 px apart (beyond a fifth of the diagonal, less than either box's
+  // diagonal) are two candidates, so gait alone says searching rather than guess; one cell
+  // alone is tracked.
   DiverTrackerParams p;
   p.mode = FusionMode::kGaitOnly;
   Scene kelp;
@@ -821,4 +823,23 @@ TEST(DiverTracker, TwoKickCellsAreRivalsAtTheFixedReach) {
   Scene one = kelp;
   one.gait.pop_back();
   EXPECT_TRUE(OutputAfter(one, 60, p));
+}
+
+TEST(DiverTracker, ABuddyBesideTheDiverIsStillALookalike) {
+  // A buddy pair 2.5 m away at 720x480 (about 190 px a metre): each diver's fins (two blobs
+  // 70 x 45, 100 px apart) under a kick, the buddy 1.2 m (230 px) to the side, equally strong.
+  // Neither is the near-diver case: the reject option holds, in fused mode and colour alone.
+  Scene pair;
+  pair.gait = {Gait(250, 300, 0.8), Gait(480, 300, 0.8)};
+  pair.blobs = {Blob(250, 250, 70, 45), Blob(250, 350, 70, 45), Blob(480, 250, 70, 45),
+                Blob(480, 350, 70, 45)};
+  pair.fins = {true, true, true, true};
+  DiverTrackerParams fused, colour;
+  colour.mode = FusionMode::kColorOnly;
+  EXPECT_FALSE(OutputAfter(pair, 90, fused));
+  EXPECT_FALSE(OutputAfter(pair, 90, colour));
+  Scene one = pair;  // the buddy gone: the diver is tracked
+  one.gait.pop_back();
+  one.blobs.resize(2);
+  EXPECT_TRUE(OutputAfter(one, 90, fused));
 }
