@@ -13,8 +13,6 @@ constexpr double kColorOnlyWeight = 0.45;
 // Supported blobs within this fraction of the frame diagonal of the strongest one are
 // taken as one diver's fins.
 constexpr double kFinClusterReach = 0.2;
-// ... or, for a near diver, this many times the long side of the blob they gather round.
-constexpr double kFinSpanPerBlade = 1.5;
 // A blob without gait support joins a cluster only if its area changes at least this much
 // like a fin's (0..1, see BlobDynamics).
 constexpr double kMinJoinLiveliness = 0.25;
@@ -50,8 +48,7 @@ constexpr double kMinCoastInBoxProbability = 0.5;
 // chance (a diver-free reef, fins the colour cannot see in murk).
 constexpr double kMinCueAgreement = 0.55;
 // The reject option: evidence is ambiguous when another measurement of the same kind, beyond
-// one diver's reach (kFinClusterReach, or a near diver's fins' span), is at least this strong
-// relative to it. The cue
+// one diver's reach (kFinClusterReach), is at least this strong relative to it. The cue
 // then cannot tell which of them is the diver (a reef of fin-coloured coral, a kelp bed
 // swaying in the kick band), and the tracker says `searching` rather than guess.
 constexpr double kAmbiguityRatio = 0.8;
@@ -230,19 +227,12 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       break;
     double wx = 0, wy = 0, wsum = 0, quality = 0, best_support = 0;
     Box fins;
-    // A near diver's fins lie further apart than the fixed reach: the two blades' centres are
-    // at most about one and a half blade lengths apart, and a fin blob's long side is at most
-    // a blade's length at the diver's distance (seen from behind it is the blade's width, and
-    // the reach grows little).
-    const double seed_reach = std::max(
-        reach, kFinSpanPerBlade * std::max(f.blobs[seed].box.width, f.blobs[seed].box.height));
     for (int b = 0; b < blobs; ++b) {
       // Blobs near a supported one join it even without support of their own: the gait
       // region is often centred on one fin's sweep and misses the other fin.
       if (quality_[b] <= 0.0 || (b != seed && liveliness_[b] < kMinJoinLiveliness) ||
           cluster_[b] >= 0 ||
-          std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) >
-              seed_reach)
+          std::hypot(f.blobs[b].cx - f.blobs[seed].cx, f.blobs[b].cy - f.blobs[seed].cy) > reach)
         continue;
       cluster_[b] = seed;
       const BlobEvidence &blob = f.blobs[b];
@@ -293,22 +283,16 @@ void DiverTracker::BuildMeasurements(const FrameEvidence &f, const DiverTrackerP
       const Box grown = blob.box.Grown(0.5);
       measurements_.push_back({blob.cx, blob.cy, double(grown.width), double(grown.height),
                                (alone ? 1.0 : kColorOnlyWeight) * quality_[b], TrackSource::kColor,
-                               alone, 0.0,
-                               kFinSpanPerBlade * std::max(blob.box.width, blob.box.height)});
+                               alone});
     }
   }
 }
 
 bool DiverTracker::Ambiguous(const Measurement &m, const FrameEvidence &f) const {
-  // One diver's reach is a fixed share of the frame, or, for two fin blobs of a diver seen
-  // close, the fins' span both of them allow (Measurement::span: a near diver's fins, each
-  // its own blob, lie further apart than the fixed reach; a buddy 1.2 m to the side is still
-  // beyond it). Fused measurements need no span: their clustering already joins a near
-  // diver's fins. Kick cells keep the fixed reach: a cell's box is the window it sampled.
   const double reach = kFinClusterReach * Diagonal(f);
   for (const Measurement &o : measurements_)
     if (&o != &m && o.source == m.source && o.strength >= kAmbiguityRatio * m.strength &&
-        std::hypot(o.cx - m.cx, o.cy - m.cy) > std::max(reach, std::min(m.span, o.span)))
+        std::hypot(o.cx - m.cx, o.cy - m.cy) > reach)
       return true;
   return false;
 }

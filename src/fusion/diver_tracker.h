@@ -44,9 +44,6 @@ class DiverTracker {
     bool can_start;         // may start a track (in fused mode one cue alone does not, but for a
                             // crossing swimmer where colour sees nothing)
     double min_span = 0.0;  // seconds it must have been seen for before it starts one
-    // Pixels within which another measurement of its kind may be the same diver's other fin
-    // (a colour blob of a near diver; 0: only the fixed reach).
-    double span = 0.0;
   };
   struct RememberedGait {
     GaitEvidence gait;

@@ -128,7 +128,7 @@ closed_loop = executable('closed_loop', 'closed_loop.cpp', 'loop_score.cpp',
 # misses, fused only (docs/closed-loop.md): both. The fused track is lost again and again
 # (colour finds the fins only within ~3.5 m, and not on a diver turned 60 degrees away; the
 # lookalike buddy makes the evidence ambiguous), and the diver swims out of reach: in view
-# 4.7% (open water) and 4.6% (reef) of the 5 minutes, against 100% with the truth as the
+# 20.6% (open water) and 9.1% (reef) of the 5 minutes, against 100% with the truth as the
 # tracker and 6.2% with no control.
 closed_loop_known_misses = ['open-water', 'reef']
 foreach s : ['open-water', 'reef']

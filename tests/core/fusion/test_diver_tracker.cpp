@@ -771,45 +771,6 @@ TEST(DiverTracker, AFishCruisingThroughTheKickCellsIsNotKicking) {
   EXPECT_TRUE(run(220.0, 1.0, true, 80)) << "a crossing silhouette travels with its swimmer";
 }
 
-// A diver 2 m from the camera: each fin is a blob of its own, 140 x 90 px, their centres
-// 200 px apart, more than the fixed reach of one diver (a fifth of the frame's diagonal,
-// 173 px), with the kick cells over each.
-Scene NearDiver() {
-  Scene s;
-  s.gait = {Gait(260, 300, 0.8), Gait(460, 300, 0.75)};
-  s.blobs = {Blob(260, 300, 140, 90), Blob(460, 300, 140, 90)};
-  s.fins = {true, true};
-  return s;
-}
-
-TEST(DiverTracker, ANearDiversTwoFinsAreOneDiver) {
-  // Fused: the fins gather into one measurement between them (their span is within one and a
-  // half blade lengths), not two rivals that make each other ambiguous.
-  DiverTrackerParams p;
-  Scene s = NearDiver();
-  DiverTracker t;
-  for (int i = 0; i < 60; ++i)
-    t.Update(s.At(i), p);
-  ASSERT_EQ(t.output().state, TrackState::kTracking);
-  EXPECT_EQ(t.output().source, TrackSource::kFused);
-  EXPECT_NEAR(t.output().cx, 360, 40);
-  EXPECT_EQ(t.output().id, 1u);
-}
-
-TEST(DiverTracker, ANearDiversFinsAreNoLookalikesToColourAlone) {
-  // Colour alone: the two large blobs lie within the fins' span both allow (1.5 blade lengths,
-  // 210 px), so they are one diver's parts, not lookalikes; two blobs of that size as far
-  // apart as the frame allows still are.
-  DiverTrackerParams p;
-  p.mode = FusionMode::kColorOnly;
-  Scene s = NearDiver();
-  s.gait.clear();
-  EXPECT_TRUE(OutputAfter(s, 60, p));
-  Scene apart = s;
-  apart.blobs = {Blob(80, 240, 140, 90), Blob(640, 240, 140, 90)};
-  EXPECT_FALSE(OutputAfter(apart, 60, p));
-}
-
 TEST(DiverTracker, TwoKickCellsAreRivalsAtTheFixedReach) {
   // A kick cell's box is the window it sampled (180 x 120 here), not the extent of what kicks:
   // two equal cells 200 px apart (beyond a fifth of the diagonal, less than either box's
