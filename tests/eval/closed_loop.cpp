@@ -14,7 +14,8 @@
 //   own track is scored: how well they hold the diver from a vehicle that follows well.
 // Every frame's truth and track, and the command sent for it, are scored (loop_score.h). The
 // report goes to stdout and DIR/closed-loop-<scenario>-seed<K>.md, with a top-view plot of
-// the paths (…-paths.png) and one of the centring error over time (…-centring.png). --sink
+// the paths (…-paths.png) and one of the centring error over time (…-centring.png), and every
+// frame of each run as CSV (…-<mode>-frames.csv: truth, track, command, the cues' evidence). --sink
 // adds divercontrolsink properties (gains, target-size) to every run, for tuning; the range
 // error is scored against the sink's target-size. --colorblob adds colorblob properties. --check
 // asserts the targets on the fused run: in view >= 95%, median centring <= 0.15, no
@@ -93,6 +94,12 @@ void WriteTruthTrack(GstDiverMeta *meta) {
   gst_diver_meta_set_track(meta, &track);
 }
 
+// Whether (x, y) lies in b grown by `grow` of its size on each side.
+bool InGrownBox(const GstVideoRectangle &b, double grow, double x, double y) {
+  const double gx = grow * b.w, gy = grow * b.h;
+  return x >= b.x - gx && x <= b.x + b.w + gx && y >= b.y - gy && y <= b.y + b.h + gy;
+}
+
 GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
   Run *run = static_cast<Run *>(data);
   GstBuffer *buffer = GST_PAD_PROBE_INFO_BUFFER(info);
@@ -110,18 +117,14 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.size = std::sqrt(double(t->diver.w) * t->diver.h / (w * h));
       f.distance = t->distance;
       f.fins_size = std::sqrt(double(t->fins.w) * t->fins.h / (w * h));
-      const auto inside = [](const GstVideoRectangle &b, double grow, double x, double y) {
-        const double gx = grow * b.w, gy = grow * b.h;
-        return x >= b.x - gx && x <= b.x + b.w + gx && y >= b.y - gy && y <= b.y + b.h + gy;
-      };
       for (guint i = 0; i < gst_diver_meta_get_n_blobs(meta); ++i) {
         const GstDiverBlob *b = gst_diver_meta_get_blob(meta, i);
-        f.blob_on_fins = f.blob_on_fins || inside(t->fins, 0.5, b->cx, b->cy);
+        f.blob_on_fins = f.blob_on_fins || InGrownBox(t->fins, 0.5, b->cx, b->cy);
       }
       for (guint i = 0; i < gst_diver_meta_get_n_gait_candidates(meta); ++i) {
         const GstDiverGaitCandidate *g = gst_diver_meta_get_gait_candidate(meta, i);
         const bool on =
-            inside(t->diver, 0.25, g->box.x + 0.5 * g->box.w, g->box.y + 0.5 * g->box.h);
+            InGrownBox(t->diver, 0.25, g->box.x + 0.5 * g->box.w, g->box.y + 0.5 * g->box.h);
         f.gait_on_diver = f.gait_on_diver || on;
         double &best = on ? f.gait_on_score : f.gait_off_score;
         best = std::max(best, g->score);
@@ -144,11 +147,7 @@ GstPadProbeReturn OnBuffer(GstPad *, GstPadProbeInfo *info, gpointer data) {
       f.state = k->state;
       f.source = k->source;
       f.track_size = std::sqrt(double(k->box.w) * k->box.h / (w * h));
-      auto on = [&](const GstVideoRectangle &b) {
-        const double gx = 0.25 * b.w, gy = 0.25 * b.h;
-        return k->cx >= b.x - gx && k->cx <= b.x + b.w + gx && k->cy >= b.y - gy &&
-               k->cy <= b.y + b.h + gy;
-      };
+      auto on = [&](const GstVideoRectangle &b) { return InGrownBox(b, 0.25, k->cx, k->cy); };
       f.on_diver = t->visible && on(t->diver);
       f.on_buddy = t->has_buddy && t->buddy_visible && on(t->buddy);
     }
@@ -235,10 +234,9 @@ bool RunMode(const Options &o, const std::string &mode, Run *run) {
 // how far the diver was, which cue held it.
 void WriteFrames(const Run &run, const std::string &file) {
   std::ofstream out(file);
-  out << "t,in_view,ex,ey,size,fins_size,distance,followed,id,state,source,track_size,on_diver,"
-         "on_buddy,command_valid,yaw,pitch,surge,blobs,blob_on_fins,gaits,gait_on_diver,gait_on_"
-         "score,"
-         "gait_off_score\n";
+  out << "t,in_view,ex,ey,size,fins_size,distance,followed,id,state,source,track_size,"
+         "on_diver,on_buddy,command_valid,yaw,pitch,surge,"
+         "blobs,blob_on_fins,gaits,gait_on_diver,gait_on_score,gait_off_score\n";
   char line[384];
   for (const LoopFrame &f : run.frames) {
     std::snprintf(line, sizeof line,
