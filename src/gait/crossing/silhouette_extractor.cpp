@@ -18,28 +18,6 @@ constexpr double kContrastSigmas = 4.0;
 constexpr double kMinContrast = 3.0;
 constexpr double kMadToSigma = 1.4826;
 
-// The median (the element of rank n / 2) of n values in [0, 256), exactly: counted into
-// one-grey-level bins first, then selected among the few values of the bin that holds it.
-// A selection over all of them costs several times more (most of the stage, at 180 x 120
-// blocks).
-float Median(const float *values, int n, std::vector<int> *counts, std::vector<float> *bucket) {
-  int *h = counts->data();
-  std::fill(h, h + 256, 0);
-  auto bin = [](float v) { return std::clamp(static_cast<int>(v), 0, 255); };
-  for (int i = 0; i < n; ++i)
-    ++h[bin(values[i])];
-  int b = 0, below = 0;
-  while (below + h[b] <= n / 2)
-    below += h[b++];
-  bucket->clear();
-  for (int i = 0; i < n; ++i)
-    if (bin(values[i]) == b)
-      bucket->push_back(values[i]);
-  const auto nth = bucket->begin() + (n / 2 - below);
-  std::nth_element(bucket->begin(), nth, bucket->end());
-  return *nth;
-}
-
 }  // namespace
 
 SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
@@ -54,18 +32,16 @@ SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
   }
   frame_width_ = frame_width;
   frame_height_ = frame_height;
-  coarse_.create(rows_, columns_, CV_32F);
+  sums_.resize(static_cast<size_t>(columns_) * rows_);
+  contrasts_.resize(sums_.size());
   mask_.create(rows_, columns_, CV_8U);
   column_sums_.resize(static_cast<size_t>(columns_) * block_);
   luma_row_.resize(frame_width);
-  scratch_.resize(static_cast<size_t>(columns_) * rows_);
-  counts_.resize(256);
-  bucket_.reserve(scratch_.size());
+  median_ = IntegerMedian(255u * static_cast<uint32_t>(block_) * block_);
 }
 
 DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &frame) {
   const int span = columns_ * block_;
-  const float scale = 1.0f / (static_cast<float>(block_) * block_);
   for (int r = 0; r < rows_; ++r) {
     std::fill(column_sums_.begin(), column_sums_.end(), 0u);
     for (int y = r * block_; y < (r + 1) * block_; ++y) {
@@ -82,38 +58,36 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
       for (int i = 0; i < span; ++i)
         acc[i] += in[i];
     }
-    float *out = coarse_.ptr<float>(r);
+    uint32_t *out = &sums_[static_cast<size_t>(r) * columns_];
     for (int c = 0; c < columns_; ++c) {
       const uint32_t *acc = &column_sums_[static_cast<size_t>(c) * block_];
       uint32_t sum = 0;
       for (int i = 0; i < block_; ++i)
         sum += acc[i];
-      out[c] = sum * scale;
+      out[c] = sum;
     }
   }
 }
 
 void SilhouetteExtractor::Threshold() {
-  // Each block's contrast against its row's median (the water at that depth), in place.
+  // Each block's contrast against its row's median (the water at that depth), in block sums
+  // (grey levels times the block's pixels): exact, so the medians need no selection.
   for (int r = 0; r < rows_; ++r) {
-    float *row = coarse_.ptr<float>(r);
-    const float level = Median(row, columns_, &counts_, &bucket_);
+    const uint32_t *row = &sums_[static_cast<size_t>(r) * columns_];
+    uint32_t *contrast = &contrasts_[static_cast<size_t>(r) * columns_];
+    const uint32_t level = median_(row, columns_);
     for (int c = 0; c < columns_; ++c)
-      row[c] -= level;
+      contrast[c] = row[c] > level ? row[c] - level : level - row[c];
   }
   const int n = columns_ * rows_;
+  const double pixels = static_cast<double>(block_) * block_;
+  const double sigma = kMadToSigma * median_(contrasts_.data(), n);
+  const double limit = std::max(kMinContrast * pixels, kContrastSigmas * sigma);
   for (int r = 0; r < rows_; ++r) {
-    const float *row = coarse_.ptr<float>(r);
-    for (int c = 0; c < columns_; ++c)
-      scratch_[static_cast<size_t>(r) * columns_ + c] = std::fabs(row[c]);
-  }
-  const double sigma = kMadToSigma * Median(scratch_.data(), n, &counts_, &bucket_);
-  const float limit = static_cast<float>(std::max(kMinContrast, kContrastSigmas * sigma));
-  for (int r = 0; r < rows_; ++r) {
-    const float *row = coarse_.ptr<float>(r);
+    const uint32_t *contrast = &contrasts_[static_cast<size_t>(r) * columns_];
     uint8_t *m = mask_.ptr<uint8_t>(r);
     for (int c = 0; c < columns_; ++c)
-      m[c] = std::fabs(row[c]) > limit ? 1 : 0;
+      m[c] = contrast[c] > limit ? 1 : 0;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/box.h"
+#include "common/integer_median.h"
 #include "common/luma_source.h"
 
 namespace divertrack {
@@ -42,14 +43,13 @@ class SilhouetteExtractor {
 
   int frame_width_ = 0, frame_height_ = 0;
   int block_ = 0, columns_ = 0, rows_ = 0;
-  cv::Mat coarse_;                      // CV_32F block means
+  std::vector<uint32_t> sums_;       // per block: the sum of its pixels, row-major
+  std::vector<uint32_t> contrasts_;  // per block: |sum - its row's median sum|
+  IntegerMedian median_;
   cv::Mat mask_;                        // CV_8U: 1 where a block stands out of its row's water
   cv::Mat labels_, stats_, centroids_;  // centroids_: asked for by OpenCV, not used
   std::vector<uint32_t> column_sums_;
   std::vector<uint8_t> luma_row_;
-  std::vector<float> scratch_;                // the frame's absolute contrasts
-  std::vector<int> counts_;                   // Median's histogram
-  std::vector<float> bucket_;                 // Median's values of one bin
   std::vector<double> row_sum_, row_square_;  // per label: sums of the row index
   std::vector<Silhouette> silhouettes_;
 };

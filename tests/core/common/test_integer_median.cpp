@@ -1,0 +1,48 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "common/integer_median.h"
+
+using divertrack::IntegerMedian;
+
+namespace {
+
+uint32_t ByNthElement(std::vector<uint32_t> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+TEST(IntegerMedian, MatchesASelectionOverEveryRangeAndCount) {
+  std::mt19937 rng(7);
+  // Block sums of 1x1 to 21x21 pixels (the silhouette extractor's blocks up to 3840 wide).
+  for (uint32_t max_value : {255u, 255u * 4, 255u * 16, 255u * 100, 255u * 441}) {
+    IntegerMedian median(max_value);
+    for (int n : {1, 2, 3, 180, 181, 21600}) {
+      std::vector<uint32_t> v(n);
+      // Uniform values, and values crowded into a few adjacent ones (flat water).
+      for (int crowded = 0; crowded < 2; ++crowded) {
+        const uint32_t base = rng() % (max_value + 1);
+        for (uint32_t &x : v)
+          x = crowded ? std::min<uint32_t>(max_value, base + rng() % 3) : uint32_t(rng() % (max_value + 1));
+        ASSERT_EQ(median(v.data(), n), ByNthElement(v))
+            << "max " << max_value << " n " << n << " crowded " << crowded;
+      }
+    }
+  }
+}
+
+TEST(IntegerMedian, TheExtremesAndAConstant) {
+  IntegerMedian median(4080);
+  std::vector<uint32_t> v = {4080, 0, 4080};
+  EXPECT_EQ(median(v.data(), 3), 4080u);
+  v = {0, 0, 4080};
+  EXPECT_EQ(median(v.data(), 3), 0u);
+  v.assign(1000, 17);
+  EXPECT_EQ(median(v.data(), 1000), 17u);
+  EXPECT_EQ(median(v.data(), 0), 0u);
+}
