@@ -1,53 +1,55 @@
 #include "common/integer_median.h"
 
-#include <algorithm>
+#include <cstdint>
+
+#include "common/pixel_loops.h"
 
 namespace divertrack {
 
-namespace {
-
-constexpr int kHighBins = 256;
-
-// The bin of the histogram h[0..bins) that holds the value of rank `rank`, and how many
-// values lie in the bins below it.
-int BinOfRank(const int *h, int bins, int rank, int *below) {
-  int b = 0, count = 0;
-  while (b < bins - 1 && count + h[b] <= rank)
-    count += h[b++];
-  *below = count;
-  return b;
+DIVERTRACK_PIXEL_LOOP int CountAtMost(const uint32_t *values, int n, uint32_t bound) {
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+    count += values[i] <= bound;
+  return count;
 }
 
-}  // namespace
-
-IntegerMedian::IntegerMedian(uint32_t max_value) {
-  while ((max_value >> low_bits_) >= uint32_t(kHighBins))
-    ++low_bits_;
-  high_counts_.assign(kHighBins, 0);
-  low_counts_.assign(size_t(1) << low_bits_, 0);
-}
-
-uint32_t IntegerMedian::operator()(const uint32_t *values, int n) {
-  if (n <= 0 || high_counts_.empty())
+uint32_t IntegerMedian(const uint32_t *values, int n, uint32_t hint) {
+  if (n <= 0)
     return 0;
-  const int rank = n / 2;
-  int *high = high_counts_.data(), *low = low_counts_.data();
-  std::fill(high, high + kHighBins, 0);
-  for (int i = 0; i < n; ++i)
-    ++high[std::min<uint32_t>(values[i] >> low_bits_, kHighBins - 1)];
-  int below = 0;
-  const int bin = BinOfRank(high, kHighBins, rank, &below);
-  if (low_bits_ == 0)
-    return uint32_t(bin);
-  const int low_bins = 1 << low_bits_;
-  const uint32_t mask = uint32_t(low_bins - 1);
-  std::fill(low, low + low_bins, 0);
-  for (int i = 0; i < n; ++i)
-    if (std::min<uint32_t>(values[i] >> low_bits_, kHighBins - 1) == uint32_t(bin))
-      ++low[values[i] & mask];
-  int below_low = 0;
-  const int within = BinOfRank(low, low_bins, rank - below, &below_low);
-  return (uint32_t(bin) << low_bits_) | uint32_t(within);
+  const int needed = n / 2 + 1;  // values at most the median, counting it
+  // Bracket the median (it lies in [lo, hi]) by steps doubling away from the hint.
+  uint32_t lo = 0, hi = UINT32_MAX;
+  if (CountAtMost(values, n, hint) >= needed) {
+    hi = hint;
+    for (uint32_t step = 1; hi > 0; step *= 2) {
+      const uint32_t probe = hi > step ? hi - step : 0;
+      if (CountAtMost(values, n, probe) < needed) {
+        lo = probe + 1;
+        break;
+      }
+      hi = probe;
+      if (probe == 0)
+        return 0;
+    }
+  } else {
+    lo = hint + 1;
+    for (uint32_t step = 1;; step *= 2) {
+      const uint32_t probe = UINT32_MAX - lo > step ? lo + step : UINT32_MAX;
+      if (CountAtMost(values, n, probe) >= needed) {
+        hi = probe;
+        break;
+      }
+      lo = probe + 1;
+    }
+  }
+  while (lo < hi) {
+    const uint32_t mid = lo + (hi - lo) / 2;
+    if (CountAtMost(values, n, mid) >= needed)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
 }
 
 }  // namespace divertrack

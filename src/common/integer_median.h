@@ -1,27 +1,21 @@
-// The median of small non-negative integers (block sums of pixels), exactly and in linear
-// time: a count of the values' high bits finds the bin that holds the median's rank, and a
-// count of the low bits of the values in that bin finds it within the bin. A selection
-// (std::nth_element) costs several times more, most where most values are alike (flat
-// water puts nearly all of a frame's contrasts in one bin).
+// The median of non-negative integers (block sums of pixels), exactly, by a search on the
+// value: the median is the smallest value that at least half of them do not exceed, and
+// counting how many do not exceed a value is one vectorised pass. From a good guess (the
+// row above's level, the last frame's) a few passes find it, cheaper than a histogram (alike
+// values, as flat water gives, make a histogram's increments wait on each other) or a
+// selection.
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 namespace divertrack {
 
-class IntegerMedian {
- public:
-  IntegerMedian() = default;
-  // Values will lie in [0, max_value].
-  explicit IntegerMedian(uint32_t max_value);
-  // The element of rank n / 2 (the upper median for even n) of values[0..n); 0 for n = 0.
-  // Allocates nothing.
-  uint32_t operator()(const uint32_t *values, int n);
+// The element of rank n / 2 (the upper median for even n) of values[0..n); 0 for n <= 0.
+// hint: a guess, which only changes how many passes it takes (about 2 log2 of its error).
+// Allocates nothing.
+uint32_t IntegerMedian(const uint32_t *values, int n, uint32_t hint = 0);
 
- private:
-  int low_bits_ = 0;
-  std::vector<int> high_counts_, low_counts_;
-};
+// How many of values[0..n) are at most bound.
+int CountAtMost(const uint32_t *values, int n, uint32_t bound);
 
 }  // namespace divertrack

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 #include "common/pixel_loops.h"
 
 namespace divertrack {
@@ -17,13 +15,34 @@ namespace {
 constexpr double kContrastSigmas = 4.0;
 constexpr double kMinContrast = 3.0;
 constexpr double kMadToSigma = 1.4826;
+constexpr int kMaxBlock = 65535 / 255;
+
+// out[c] = the sum of in[c * kBlock .. (c + 1) * kBlock): with the group's size known the
+// compiler vectorises it (a runtime size leaves a short scalar loop per block, most of the
+// downsampling's cost).
+template <int kBlock>
+inline void SumGroups(const uint16_t *__restrict in, int groups, uint32_t *__restrict out) {
+  for (int c = 0; c < groups; ++c) {
+    uint32_t sum = 0;
+    for (int i = 0; i < kBlock; ++i)
+      sum += in[c * kBlock + i];
+    out[c] = sum;
+  }
+}
+
+DIVERTRACK_PIXEL_LOOP void MarkAbove(const uint32_t *values, int n, uint32_t bound, uint8_t *mask) {
+  for (int i = 0; i < n; ++i)
+    mask[i] = values[i] > bound ? 1 : 0;
+}
 
 }  // namespace
 
 SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
   if (frame_width <= 0 || frame_height <= 0)
     return;
-  block_ = std::max(1, frame_width / kColumns);
+  // A block's column sums are 16-bit: at most kMaxBlock rows of 255 (a frame over 46,000
+  // pixels wide gets more columns instead).
+  block_ = std::clamp(frame_width / kColumns, 1, kMaxBlock);
   columns_ = frame_width / block_;
   rows_ = frame_height / block_;
   if (columns_ < 8 || rows_ < 8) {
@@ -34,16 +53,21 @@ SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
   frame_height_ = frame_height;
   sums_.resize(static_cast<size_t>(columns_) * rows_);
   contrasts_.resize(sums_.size());
+  levels_.assign(rows_, 0);
   mask_.create(rows_, columns_, CV_8U);
   column_sums_.resize(static_cast<size_t>(columns_) * block_);
   luma_row_.resize(frame_width);
-  median_ = IntegerMedian(255u * static_cast<uint32_t>(block_) * block_);
+  block_pixels_ = static_cast<double>(block_) * block_;
+  // The largest median contrast whose limit is still the floor, computed as Threshold does.
+  floor_contrast_ = 0;
+  while (kContrastSigmas * (kMadToSigma * (floor_contrast_ + 1)) <= kMinContrast * block_pixels_)
+    ++floor_contrast_;
 }
 
 DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &frame) {
   const int span = columns_ * block_;
   for (int r = 0; r < rows_; ++r) {
-    std::fill(column_sums_.begin(), column_sums_.end(), 0u);
+    std::fill(column_sums_.begin(), column_sums_.end(), uint16_t{0});
     for (int y = r * block_; y < (r + 1) * block_; ++y) {
       const uint8_t *line;
       if (frame.contiguous()) {
@@ -53,18 +77,45 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
         line = luma_row_.data();
       }
       // Restrict: a byte pointer may alias anything, which would keep the loop scalar.
-      uint32_t *__restrict acc = column_sums_.data();
+      uint16_t *__restrict acc = column_sums_.data();
       const uint8_t *__restrict in = line;
       for (int i = 0; i < span; ++i)
         acc[i] += in[i];
     }
     uint32_t *out = &sums_[static_cast<size_t>(r) * columns_];
-    for (int c = 0; c < columns_; ++c) {
-      const uint32_t *acc = &column_sums_[static_cast<size_t>(c) * block_];
-      uint32_t sum = 0;
-      for (int i = 0; i < block_; ++i)
-        sum += acc[i];
-      out[c] = sum;
+    const uint16_t *acc = column_sums_.data();
+    switch (block_) {
+      case 1:
+        std::copy(acc, acc + columns_, out);
+        break;
+      case 2:
+        SumGroups<2>(acc, columns_, out);
+        break;
+      case 3:
+        SumGroups<3>(acc, columns_, out);
+        break;
+      case 4:
+        SumGroups<4>(acc, columns_, out);
+        break;
+      case 5:
+        SumGroups<5>(acc, columns_, out);
+        break;
+      case 6:
+        SumGroups<6>(acc, columns_, out);
+        break;
+      case 7:
+        SumGroups<7>(acc, columns_, out);
+        break;
+      case 8:
+        SumGroups<8>(acc, columns_, out);
+        break;
+      default:
+        for (int c = 0; c < columns_; ++c) {
+          uint32_t sum = 0;
+          for (int i = 0; i < block_; ++i)
+            sum += acc[static_cast<size_t>(c) * block_ + i];
+          out[c] = sum;
+        }
     }
   }
 }
@@ -75,50 +126,41 @@ void SilhouetteExtractor::Threshold() {
   for (int r = 0; r < rows_; ++r) {
     const uint32_t *row = &sums_[static_cast<size_t>(r) * columns_];
     uint32_t *contrast = &contrasts_[static_cast<size_t>(r) * columns_];
-    const uint32_t level = median_(row, columns_);
+    // The row's level a frame ago is a close guess: the water changes slowly.
+    const uint32_t level = levels_[r] = IntegerMedian(row, columns_, levels_[r]);
     for (int c = 0; c < columns_; ++c)
       contrast[c] = row[c] > level ? row[c] - level : level - row[c];
   }
   const int n = columns_ * rows_;
-  const double pixels = static_cast<double>(block_) * block_;
-  const double sigma = kMadToSigma * median_(contrasts_.data(), n);
-  const double limit = std::max(kMinContrast * pixels, kContrastSigmas * sigma);
-  for (int r = 0; r < rows_; ++r) {
-    const uint32_t *contrast = &contrasts_[static_cast<size_t>(r) * columns_];
-    uint8_t *m = mask_.ptr<uint8_t>(r);
-    for (int c = 0; c < columns_; ++c)
-      m[c] = contrast[c] > limit ? 1 : 0;
+  // The noise scale matters only above the floor: when at least half the contrasts are at
+  // most floor_contrast_, so is their median, and the limit is the floor (flat water, and
+  // most footage: a block's mean averages the sensor's noise away). Counting is far cheaper
+  // than the median.
+  const double floor_limit = kMinContrast * block_pixels_;
+  double limit = floor_limit;
+  if (CountAtMost(contrasts_.data(), n, floor_contrast_) <= n / 2) {
+    median_contrast_ = IntegerMedian(contrasts_.data(), n, median_contrast_);
+    limit = std::max(floor_limit, kContrastSigmas * (kMadToSigma * median_contrast_));
   }
+  // An integer contrast exceeds the limit when it exceeds the limit's integer part.
+  const uint32_t bound = static_cast<uint32_t>(std::min(limit, 4294967295.0));
+  MarkAbove(contrasts_.data(), n, bound, mask_.ptr<uint8_t>(0));
 }
 
 void SilhouetteExtractor::Describe() {
-  const int labels =
-      cv::connectedComponentsWithStats(mask_, labels_, stats_, centroids_, 8, CV_32S);
+  components_.Label(mask_.ptr<uint8_t>(0), rows_, columns_, mask_.step);
   const int min_blocks =
       std::max(2, static_cast<int>(std::ceil(kMinArea * static_cast<double>(columns_) * rows_)));
-  row_sum_.assign(labels, 0.0);
-  row_square_.assign(labels, 0.0);
-  for (int r = 0; r < rows_; ++r) {
-    const int *l = labels_.ptr<int>(r);
-    for (int c = 0; c < columns_; ++c)
-      if (l[c] > 0) {
-        row_sum_[l[c]] += r;
-        row_square_[l[c]] += static_cast<double>(r) * r;
-      }
-  }
   silhouettes_.clear();
   const double frame_blocks = static_cast<double>(columns_) * rows_;
-  for (int i = 1; i < labels; ++i) {
-    const int *s = stats_.ptr<int>(i);
-    const int area = s[cv::CC_STAT_AREA];
-    if (area < min_blocks)
+  for (const RunComponent &c : components_.components()) {
+    if (c.area < min_blocks)
       continue;
     Silhouette sil;
-    sil.box = {s[cv::CC_STAT_LEFT] * block_, s[cv::CC_STAT_TOP] * block_,
-               s[cv::CC_STAT_WIDTH] * block_, s[cv::CC_STAT_HEIGHT] * block_};
-    sil.area = area / frame_blocks;
-    const double mean = row_sum_[i] / area;
-    sil.spread = std::sqrt(std::max(0.0, row_square_[i] / area - mean * mean)) * block_;
+    sil.box = {c.left * block_, c.top * block_, c.width * block_, c.height * block_};
+    sil.area = c.area / frame_blocks;
+    const double mean = c.row_sum / c.area;
+    sil.spread = std::sqrt(std::max(0.0, c.row_square / c.area - mean * mean)) * block_;
     silhouettes_.push_back(sil);
   }
   std::sort(silhouettes_.begin(), silhouettes_.end(),

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/box.h"
+#include "common/connected_runs.h"
 #include "common/integer_median.h"
 #include "common/luma_source.h"
 
@@ -45,12 +46,15 @@ class SilhouetteExtractor {
   int block_ = 0, columns_ = 0, rows_ = 0;
   std::vector<uint32_t> sums_;       // per block: the sum of its pixels, row-major
   std::vector<uint32_t> contrasts_;  // per block: |sum - its row's median sum|
-  IntegerMedian median_;
-  cv::Mat mask_;                        // CV_8U: 1 where a block stands out of its row's water
-  cv::Mat labels_, stats_, centroids_;  // centroids_: asked for by OpenCV, not used
-  std::vector<uint32_t> column_sums_;
+  std::vector<uint32_t> levels_;     // per row: its median sum, the water's level
+  uint32_t median_contrast_ = 0;     // the frame's median contrast (the last one measured)
+  double block_pixels_ = 0.0;
+  uint32_t floor_contrast_ =
+      0;          // the largest median contrast (a block sum) whose limit is the floor
+  cv::Mat mask_;  // CV_8U: 1 where a block stands out of its row's water
+  ConnectedRuns components_;
+  std::vector<uint16_t> column_sums_;  // per pixel column: the sum over the block's rows
   std::vector<uint8_t> luma_row_;
-  std::vector<double> row_sum_, row_square_;  // per label: sums of the row index
   std::vector<Silhouette> silhouettes_;
 };
 
