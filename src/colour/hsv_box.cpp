@@ -5,14 +5,25 @@
 
 namespace divertrack {
 
+namespace {
+
+// std::lround for x >= 0, inline (GCC calls libm's, most of a table build's cost): the
+// truncation is the floor, and x minus it is exact.
+long RoundNonNegative(double x) {
+  const long t = static_cast<long>(x);
+  return t + (x - static_cast<double>(t) >= 0.5);
+}
+
+}  // namespace
+
 Hsv RgbToHsv(double r, double g, double b) {
   // OpenCV's 8-bit formula: V = max, S = 255 (max - min) / max, H = 30 * sector offset / 60°.
   const double v = std::max({r, g, b});
   const double mn = std::min({r, g, b});
   const double d = v - mn;
   Hsv out;
-  out.v = uint8_t(std::clamp(std::lround(v), 0L, 255L));
-  out.s = v > 0 ? uint8_t(std::clamp(std::lround(255.0 * d / v), 0L, 255L)) : 0;
+  out.v = v > 0 ? uint8_t(std::min(RoundNonNegative(v), 255L)) : 0;
+  out.s = v > 0 ? uint8_t(std::min(RoundNonNegative(255.0 * d / v), 255L)) : 0;
   if (d <= 0)
     return out;
   double h;
@@ -24,7 +35,7 @@ Hsv RgbToHsv(double r, double g, double b) {
     h = 240.0 + 60.0 * (r - g) / d;
   if (h < 0)
     h += 360.0;
-  long hh = std::lround(h / 2.0);
+  long hh = RoundNonNegative(h / 2.0);
   if (hh >= kHueLimit)
     hh -= kHueLimit;
   out.h = uint8_t(hh);

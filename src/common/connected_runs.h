@@ -17,9 +17,9 @@ struct PixelRun {
 };
 
 struct RunComponent {
-  int area = 0;                         // pixels
+  int area = 0;  // pixels
   int left = 0, top = 0, width = 0, height = 0;
-  double column_sum = 0.0;              // of the pixels' columns
+  double column_sum = 0.0;                 // of the pixels' columns
   double row_sum = 0.0, row_square = 0.0;  // of the pixels' rows, and of their squares
 };
 
@@ -40,10 +40,10 @@ class ConnectedRuns {
   int Find(int run);
 
   std::vector<PixelRun> runs_;
-  std::vector<int> parent_;        // per run: union-find over runs
-  std::vector<int> root_order_;    // per run that is a root: its component, while numbering
+  std::vector<int> parent_;           // per run: union-find over runs
+  std::vector<int> root_order_;       // per run that is a root: its component, while numbering
   std::vector<int64_t> first_block_;  // per root: the (band, block column) it starts at
-  std::vector<int> roots_;         // the roots, sorted into component order
+  std::vector<int> roots_;            // the roots, sorted into component order
   std::vector<RunComponent> components_;
 };
 

@@ -3,6 +3,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "colour/hsv_box.h"
@@ -27,6 +29,42 @@ TEST(HsvBox, ConversionMatchesOpenCv) {
     EXPECT_EQ(h.v, ref[2]);
   }
   EXPECT_LE(worst_hue, 1);
+}
+
+// The conversion as first written, with libm's rounding: the inline rounding must give the
+// same bytes for every input, halves included.
+Hsv ReferenceHsv(double r, double g, double b) {
+  const double v = std::max({r, g, b}), mn = std::min({r, g, b}), d = v - mn;
+  Hsv out;
+  out.v = uint8_t(std::clamp(std::lround(v), 0L, 255L));
+  out.s = v > 0 ? uint8_t(std::clamp(std::lround(255.0 * d / v), 0L, 255L)) : 0;
+  if (d <= 0)
+    return out;
+  double h = v == r ? 60.0 * (g - b) / d
+                    : (v == g ? 120.0 + 60.0 * (b - r) / d : 240.0 + 60.0 * (r - g) / d);
+  if (h < 0)
+    h += 360.0;
+  long hh = std::lround(h / 2.0);
+  if (hh >= kHueLimit)
+    hh -= kHueLimit;
+  out.h = uint8_t(hh);
+  return out;
+}
+
+TEST(HsvBox, ConversionRoundsAsLibmDoes) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(0.0, 255.0);
+  std::uniform_int_distribution<int> half(0, 510);
+  for (int i = 0; i < 200000; ++i) {
+    // Real values (a table build's), and halves, where rounding ties.
+    const bool ties = i % 2;
+    const double r = ties ? half(rng) / 2.0 : d(rng), g = ties ? half(rng) / 2.0 : d(rng),
+                 b = ties ? half(rng) / 2.0 : d(rng);
+    const Hsv a = RgbToHsv(r, g, b), e = ReferenceHsv(r, g, b);
+    ASSERT_EQ(a.h, e.h) << r << "," << g << "," << b;
+    ASSERT_EQ(a.s, e.s) << r << "," << g << "," << b;
+    ASSERT_EQ(a.v, e.v) << r << "," << g << "," << b;
+  }
 }
 
 TEST(HsvBox, HueWrapsAroundZero) {
