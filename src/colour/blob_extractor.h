@@ -9,6 +9,8 @@
 
 #include "common/box.h"
 #include "common/color_source.h"
+#include "common/connected_runs.h"
+#include "common/rect_morphology.h"
 
 namespace divertrack {
 
@@ -54,11 +56,9 @@ class BlobExtractor {
   const cv::Mat &cleaned() const { return cleaned_; }
 
  private:
-  const cv::Mat &Kernel(int size, cv::Mat *kernel, int *kernel_size);
-
-  cv::Mat cleaned_, region_, scratch_, labels_, stats_, centroids_;
-  cv::Mat open_kernel_, close_kernel_;
-  int open_kernel_size_ = 0, close_kernel_size_ = 0;
+  cv::Mat cleaned_, region_, scratch_;
+  RectMorphologyFilter morphology_;
+  ConnectedRuns components_;
   std::vector<int> order_;
 };
 

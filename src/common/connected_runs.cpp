@@ -57,10 +57,17 @@ void ConnectedRuns::Label(const uint8_t *data, int rows, int columns, std::ptrdi
       // 8-connected: a run above touches this one when it reaches [begin - 1, stop].
       while (above < above_end && runs_[above].end < begin)
         ++above;
+      // The root is always the set's first run (the lowest index): a run's parent comes
+      // before it.
+      int root = self;
       for (size_t a = above; a < above_end && runs_[a].begin <= stop; ++a) {
-        const int x = Find(static_cast<int>(a)), y = Find(self);
-        if (x != y)
-          parent_[std::max(x, y)] = std::min(x, y);
+        const int other = Find(static_cast<int>(a));
+        if (other < root) {
+          parent_[root] = other;
+          root = other;
+        } else if (other > root) {
+          parent_[other] = root;
+        }
       }
       // The last run above that touched may touch the next run of this row too.
       while (above < above_end && runs_[above].end <= stop)
@@ -72,30 +79,38 @@ void ConnectedRuns::Label(const uint8_t *data, int rows, int columns, std::ptrdi
   }
 
   // Number the components as OpenCV does: by the first 2x2 block (two-row band first) that
-  // holds one of their pixels.
+  // holds one of their pixels. A run's parent precedes it, so in index order each run's
+  // parent is already its root after one step.
   const int n = static_cast<int>(runs_.size());
-  first_block_.assign(n, -1);
+  first_block_.resize(n);
   roots_.clear();
   for (int i = 0; i < n; ++i) {
-    const int root = Find(i);
+    const int root = parent_[i] = parent_[parent_[i]];
     const PixelRun &run = runs_[i];
     const int64_t block = static_cast<int64_t>(run.row / 2) * (columns / 2 + 1) + run.begin / 2;
-    if (first_block_[root] < 0) {
+    if (root == i) {
+      first_block_[i] = block;
+      roots_.push_back(i);
+    } else if (block < first_block_[root]) {
       first_block_[root] = block;
-      roots_.push_back(root);
-    } else {
-      first_block_[root] = std::min(first_block_[root], block);
     }
   }
-  std::sort(roots_.begin(), roots_.end(),
-            [this](int a, int b) { return first_block_[a] < first_block_[b]; });
-  root_order_.assign(n, -1);
-  components_.resize(roots_.size());
+  // The roots are in raster order, which the block order changes only within a band: an
+  // insertion sort is about linear.
+  for (size_t k = 1; k < roots_.size(); ++k) {
+    const int root = roots_[k];
+    size_t j = k;
+    for (; j > 0 && first_block_[roots_[j - 1]] > first_block_[root]; --j)
+      roots_[j] = roots_[j - 1];
+    roots_[j] = root;
+  }
+  component_of_.resize(n);
   for (size_t k = 0; k < roots_.size(); ++k)
-    root_order_[roots_[k]] = static_cast<int>(k);
+    component_of_[roots_[k]] = static_cast<int>(k);
+  components_.assign(roots_.size(), RunComponent());
   for (int i = 0; i < n; ++i) {
     PixelRun &run = runs_[i];
-    run.component = root_order_[Find(i)];
+    run.component = component_of_[parent_[i]];
     RunComponent &c = components_[run.component];
     const int length = run.end - run.begin;
     if (c.area == 0) {
@@ -104,9 +119,9 @@ void ConnectedRuns::Label(const uint8_t *data, int rows, int columns, std::ptrdi
       c.width = length;
       c.height = 1;
     } else {
-      const int r = std::max(c.left + c.width, run.end);
+      const int right = std::max(c.left + c.width, run.end);
       c.left = std::min(c.left, run.begin);
-      c.width = r - c.left;
+      c.width = right - c.left;
       c.height = run.row - c.top + 1;
     }
     c.area += length;

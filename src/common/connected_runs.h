@@ -41,9 +41,9 @@ class ConnectedRuns {
 
   std::vector<PixelRun> runs_;
   std::vector<int> parent_;           // per run: union-find over runs
-  std::vector<int> root_order_;       // per run that is a root: its component, while numbering
   std::vector<int64_t> first_block_;  // per root: the (band, block column) it starts at
   std::vector<int> roots_;            // the roots, sorted into component order
+  std::vector<int> component_of_;     // per root: its component
   std::vector<RunComponent> components_;
 };
 

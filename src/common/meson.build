@@ -7,6 +7,7 @@ divertrack_common_sources = files(
   'diver_frame.cpp',
   'frame_rate_estimator.cpp',
   'integer_median.cpp',
+  'rect_morphology.cpp',
   'luma_source.cpp',
 )
 divertrack_areas += [['common', divertrack_common_sources, []]]

@@ -1,6 +1,6 @@
 # Algorithm tests on raw arrays, no GStreamer: one folder per area of src/, the same names.
 core_tests = {
-  'common' : ['connected_runs', 'frame_rate_estimator', 'integer_median'],
+  'common' : ['connected_runs', 'frame_rate_estimator', 'integer_median', 'rect_morphology'],
   'gait' : ['cell_grid', 'cell_sampler', 'fourier_tracker', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
   'gait/crossing' : ['crossing_detector'],
   'colour' : ['blob_extractor', 'color_segmenter', 'fin_colour_model', 'hsv_box', 'hsv_calibration', 'veiling_light', 'water_model'],
