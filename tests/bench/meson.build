@@ -98,6 +98,14 @@ bench_compare = executable('bench_compare', compare_sources,
                   opencv_dep, thread_dep],
   include_directories : [test_common_inc, include_directories('../../plugins')],
   override_options : ['optimization=3'])
+# The chain's stages under callgrind (scripts/profile-stages.sh): instructions per frame.
+profile_stages = executable('profile_stages', 'profile_stages.cpp', 'compare/core_chain.cpp',
+  'compare/frame_loop.cpp', 'compare/frame_set.cpp', 'compare/interleaved.cpp',
+  '../../plugins/frameaccess.cpp',
+  dependencies : [divertrack_core_dep, gstdivertrack_dep, gst_dep, gst_video_dep, gst_app_dep,
+                  opencv_dep, thread_dep],
+  include_directories : [test_common_inc, include_directories('../../plugins')],
+  override_options : ['optimization=3'])
 benchmark('compare', bench_compare, suite : 'compare', timeout : 1200,
   depends : gstdivertrack_plugin,
   args : ['--out', meson.current_build_dir() / 'compare',

@@ -59,10 +59,13 @@ bool Fill(const std::string &launch, const std::string &location, bool packed_co
           GstDiverTruth *first_truth) {
   GError *error = nullptr;
   GstElement *pipeline = gst_parse_launch(launch.c_str(), &error);
-  if (!pipeline) {
+  // A missing element still gives a pipeline (the part that parsed) along with the error.
+  if (!pipeline || error) {
     std::fprintf(stderr, "bench_compare: cannot build '%s': %s\n", launch.c_str(),
                  error ? error->message : "?");
     g_clear_error(&error);
+    if (pipeline)
+      gst_object_unref(pipeline);
     return false;
   }
   if (!location.empty()) {

@@ -36,13 +36,12 @@ TEST(RectMorphology, MatchesOpenCvOnViewsOfRandomMasks) {
         big.at<uint8_t>(y, x) = grey ? uint8_t(rng()) : (int(rng() % 100) < density ? 255 : 0);
     const cv::Mat view = big(cv::Rect(5, 5, cols, rows));
     for (const auto &[op, cv_op] : {std::pair{RectMorphology::kOpen, int(cv::MORPH_OPEN)},
-                                   std::pair{RectMorphology::kClose, int(cv::MORPH_CLOSE)}}) {
+                                    std::pair{RectMorphology::kClose, int(cv::MORPH_CLOSE)}}) {
       const cv::Mat expected = ByOpenCv(view, cv_op, size);
       cv::Mat out(rows, cols, CV_8U, cv::Scalar(7));
       filter.Apply(op, size, view.data, view.step, out.data, out.step, rows, cols);
       ASSERT_EQ(cv::countNonZero(out != expected), 0)
-          << "trial " << trial << " size " << size << " " << rows << "x" << cols << " op "
-          << cv_op;
+          << "trial " << trial << " size " << size << " " << rows << "x" << cols << " op " << cv_op;
     }
   }
 }
