@@ -10,7 +10,7 @@ namespace compare {
 
 CoreChain::CoreChain(int width, int height, const ChainSettings &settings)
     : width_(width), height_(height), settings_(settings) {
-  if (!gait_.Configure(width, height, settings.layout, settings.gait)) {
+  if (!gait_.Configure(width, height, settings.layout, settings.gait, settings.crossing)) {
     std::fprintf(stderr, "bench_compare: no gait cell fits %dx%d\n", width, height);
     std::exit(2);
   }

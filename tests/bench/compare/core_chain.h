@@ -18,6 +18,7 @@ struct ChainSettings {
   divertrack::CellLayout layout;
   divertrack::GaitParams gait;
   divertrack::GaitSelection selection;
+  divertrack::CrossingParams crossing;  // on, as fouriergait's crossing property is by default
   divertrack::HsvBox color_box = divertrack::PresetBox(divertrack::ColorPreset::kYellow);
   divertrack::WhiteBalance white_balance = divertrack::WhiteBalance::kGrayWorld;
   double white_balance_strength = divertrack::kDefaultGrayWorldStrength;

@@ -10,6 +10,12 @@ namespace compare {
 namespace {
 // Keeps the floor's sums alive so the reads are not optimised away.
 volatile uint64_t g_floor_sink;
+
+ChainSettings SettingsFor(CorePath path, ChainSettings settings) {
+  if (path == CorePath::kGaitNoCrossing)
+    settings.crossing.enabled = false;
+  return settings;
+}
 }  // namespace
 
 const char *CorePathName(CorePath path) {
@@ -20,6 +26,8 @@ const char *CorePathName(CorePath path) {
       return "floor: luma+chroma read";
     case CorePath::kGait:
       return "fouriergait core";
+    case CorePath::kGaitNoCrossing:
+      return "fouriergait core, crossing off";
     case CorePath::kColor:
       return "colorblob core";
     case CorePath::kFuse:
@@ -34,6 +42,7 @@ const char *CorePathReads(CorePath path) {
   switch (path) {
     case CorePath::kLumaFloor:
     case CorePath::kGait:
+    case CorePath::kGaitNoCrossing:
       return "Y";
     case CorePath::kFuse:
       return "meta";
@@ -46,7 +55,7 @@ CoreRunner::CoreRunner(CorePath path, const FrameSet &set, const ChainSettings &
                        const std::vector<FrameFindings> *replay)
     : path_(path),
       views_(ViewsOf(set)),
-      chain_(set.width, set.height, settings),
+      chain_(set.width, set.height, SettingsFor(path, settings)),
       loop_(set),
       replay_(replay) {
   if (path == CorePath::kFuse && (!replay || int(replay->size()) != set.size())) {
@@ -67,6 +76,7 @@ Cost CoreRunner::Run(long frames) {
         g_floor_sink = g_floor_sink + SumYuv420(color);
         break;
       case CorePath::kGait:
+      case CorePath::kGaitNoCrossing:
         chain_.Gait(luma, t);
         break;
       case CorePath::kColor:

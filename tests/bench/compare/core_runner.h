@@ -10,7 +10,9 @@
 
 namespace compare {
 
-enum class CorePath { kLumaFloor, kYuvFloor, kGait, kColor, kFuse, kChain };
+// kGaitNoCrossing: fouriergait's core with its crossing stage off, so the stage's own cost
+// is the difference from kGait.
+enum class CorePath { kLumaFloor, kYuvFloor, kGait, kGaitNoCrossing, kColor, kFuse, kChain };
 
 const char *CorePathName(CorePath path);
 // What the path reads of each frame: Y, YUV or meta (diverfuse reads the analysers' findings).

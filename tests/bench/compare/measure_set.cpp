@@ -106,8 +106,9 @@ std::vector<Row> MeasureSet(const FrameSet &set, const PassPlan &plan, bool open
     pending.push_back(std::move(p));
   };
 
-  for (CorePath path : {CorePath::kLumaFloor, CorePath::kYuvFloor, CorePath::kGait,
-                        CorePath::kColor, CorePath::kFuse, CorePath::kChain}) {
+  for (CorePath path :
+       {CorePath::kLumaFloor, CorePath::kYuvFloor, CorePath::kGait, CorePath::kGaitNoCrossing,
+        CorePath::kColor, CorePath::kFuse, CorePath::kChain}) {
     runners.push_back(std::make_unique<CoreRunner>(path, set, settings, &findings));
     CoreRunner *r = runners.back().get();
     const bool floor = path == CorePath::kLumaFloor || path == CorePath::kYuvFloor;

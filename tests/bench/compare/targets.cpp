@@ -8,7 +8,8 @@ namespace {
 
 constexpr double kChainFps720 = 2000.0, kChainFps1080 = 500.0;
 constexpr double kMaxFloorRatio = 10.0;
-constexpr double kKcfRatio = 10.0, kCsrtRatio = 50.0;
+constexpr double kMosseRatio = 10.0, kKcfRatio = 100.0, kCsrtRatio = 100.0;
+constexpr double kMaxCrossingNs720 = 0.2e6;  // the crossing stage's own cost at 720x480
 constexpr double kMaxLatencyNs = 1e6;
 constexpr long kMaxGrowthKiB = 1024;  // RSS growth allowed after the warm-up checkpoint
 
@@ -51,7 +52,8 @@ std::vector<TargetCheck> CheckTargets(const Report &report) {
       const struct {
         const char *tracker;
         double ratio;
-      } rivals[] = {{"OpenCV KCF", kKcfRatio}, {"OpenCV CSRT", kCsrtRatio}};
+      } rivals[] = {
+          {"OpenCV MOSSE", kMosseRatio}, {"OpenCV KCF", kKcfRatio}, {"OpenCV CSRT", kCsrtRatio}};
       for (const auto &rival : rivals) {
         const Row *t = FindRow(report, set, rival.tracker);
         if (!t)
@@ -61,6 +63,18 @@ std::vector<TargetCheck> CheckTargets(const Report &report) {
                        set + ", " + path, Format("%.1fx", ratio), ratio >= rival.ratio});
       }
     }
+  }
+  for (const std::string &set : sets) {
+    if (set.find("720x480") == std::string::npos)
+      continue;
+    const Row *with = FindRow(report, set, "fouriergait core");
+    const Row *without = FindRow(report, set, "fouriergait core, crossing off");
+    if (!with || !without)
+      continue;
+    const double ns = with->stats.median_ns - without->stats.median_ns;
+    out.push_back({"crossing stage at most 0.2 ms per frame",
+                   set + ", fouriergait core minus crossing off", Format("%.3f ms", ns / 1e6),
+                   ns <= kMaxCrossingNs720});
   }
   if (report.latency.frames > 0) {
     const Latency &l = report.latency;
