@@ -5,7 +5,8 @@
 #   -> docs/performance.md (the part between the "measured" markers; the prose around it is
 #      kept), docs/figures/performance.png, docs/performance.json
 # BUILD_DIR defaults to build/ (configured and built first, as scripts/test.sh does). Takes
-# about 10 minutes on 2 loaded cores; run it on a machine as quiet as you can get.
+# about 2 minutes on the AMD EPYC VM (10 on the older Xeon); run it on a machine as quiet as you
+# can get.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${BUILD_DIR:-build}"

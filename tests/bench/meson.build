@@ -59,7 +59,7 @@ benchmark('divercontrolsink', bench_divercontrolsink, suite : 'divercontrolsink'
 
 # Speed, side by side (issue 7; docs/performance.md): the floor, our cores and elements,
 # OpenCV's trackers and motioncells on the same frames in memory, plus scaling, several
-# streams, latency and memory (~10 min on 2 loaded cores). scripts/bench-compare.sh publishes
+# streams, latency and memory (2-10 min on 2 cores). scripts/bench-compare.sh publishes
 # its report into docs/. OpenCV's trackers come from the contrib tracking module: without it
 # the program is built and run without them.
 opencv_tracking_code = '''#include <opencv2/tracking.hpp>
