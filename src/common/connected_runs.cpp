@@ -10,7 +10,7 @@ namespace {
 // The first non-zero byte of [p, end), or end.
 const uint8_t *NextSet(const uint8_t *p, const uint8_t *end) {
   // Eight bytes at a time over the empty stretches that fill most masks.
-  while (p + 8 <= end) {
+  while (end - p >= 8) {
     uint64_t word;
     std::memcpy(&word, p, 8);
     if (word != 0)
@@ -95,15 +95,11 @@ void ConnectedRuns::Label(const uint8_t *data, int rows, int columns, std::ptrdi
       first_block_[root] = block;
     }
   }
-  // The roots are in raster order, which the block order changes only within a band: an
-  // insertion sort is about linear.
-  for (size_t k = 1; k < roots_.size(); ++k) {
-    const int root = roots_[k];
-    size_t j = k;
-    for (; j > 0 && first_block_[roots_[j - 1]] > first_block_[root]; --j)
-      roots_[j] = roots_[j - 1];
-    roots_[j] = root;
-  }
+  // The roots are in raster order, which the block order changes only where two
+  // components start in one band: usually already sorted.
+  const auto by_block = [this](int a, int b) { return first_block_[a] < first_block_[b]; };
+  if (!std::is_sorted(roots_.begin(), roots_.end(), by_block))
+    std::sort(roots_.begin(), roots_.end(), by_block);
   component_of_.resize(n);
   for (size_t k = 0; k < roots_.size(); ++k)
     component_of_[roots_[k]] = static_cast<int>(k);

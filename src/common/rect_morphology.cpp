@@ -56,16 +56,13 @@ void RectMorphologyFilter::Pass(bool erode, int size, const uint8_t *in, uint8_t
     FilterRow(erode, size, in + size_t(y) * columns, horizontal + size_t(y) * columns, columns,
               line_.data());
   const int anchor = size / 2;
-  const uint8_t outside = erode ? 255 : 0;
   for (int y = 0; y < rows; ++y) {
     uint8_t *o = out + size_t(y) * columns;
     const int first = y - anchor, last = y - anchor + size - 1;
-    if (first < 0 || last >= rows) {
-      std::memset(o, outside, size_t(columns));  // a row past the edge is all `outside`
-    } else {
-      std::memcpy(o, horizontal + size_t(first) * columns, size_t(columns));
-    }
-    for (int r = std::max(first, 0); r <= std::min(last, rows - 1); ++r)
+    // A row past the edge is all `outside`, which changes nothing.
+    const int top = std::max(first, 0), bottom = std::min(last, rows - 1);
+    std::memcpy(o, horizontal + size_t(top) * columns, size_t(columns));
+    for (int r = top + 1; r <= bottom; ++r)
       CombineRows(erode, horizontal + size_t(r) * columns, o, columns);
   }
 }

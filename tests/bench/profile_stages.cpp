@@ -20,7 +20,7 @@ int main(int argc, char **argv) {
   const int height = argc > 2 ? std::atoi(argv[2]) : 480;
   const int frames = argc > 3 ? std::atoi(argv[3]) : 100;
   constexpr int kWarmUp = 120;  // the gait window (1 s) and the crossing stage's (3 s) at 30 fps
-  if (width <= 0 || height <= 0 || frames <= 0) {
+  if (argc == 2 || width <= 0 || height <= 0 || frames <= 0) {
     std::fprintf(stderr, "usage: profile_stages [WIDTH HEIGHT [FRAMES]]\n");
     return 2;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/integer_median.h"
 #include "common/pixel_loops.h"
 
 namespace divertrack {
@@ -17,15 +18,17 @@ constexpr double kMinContrast = 3.0;
 constexpr double kMadToSigma = 1.4826;
 constexpr int kMaxBlock = 65535 / 255;
 
-// out[c] = the sum of in[c * kBlock .. (c + 1) * kBlock): with the group's size known the
-// compiler vectorises it (a runtime size leaves a short scalar loop per block, most of the
-// downsampling's cost).
+// out[c] = the sum of in[c * size .. (c + 1) * size), size = kBlock or, for kBlock 0, block.
+// With the size known the compiler vectorises it (a runtime size leaves a short scalar loop
+// per block, once most of the downsampling's cost).
 template <int kBlock>
-inline void SumGroups(const uint16_t *__restrict in, int groups, uint32_t *__restrict out) {
+inline void SumGroups(const uint16_t *__restrict in, int groups, uint32_t *__restrict out,
+                      int block = kBlock) {
+  const int size = kBlock > 0 ? kBlock : block;
   for (int c = 0; c < groups; ++c) {
     uint32_t sum = 0;
-    for (int i = 0; i < kBlock; ++i)
-      sum += in[c * kBlock + i];
+    for (int i = 0; i < size; ++i)
+      sum += in[c * size + i];
     out[c] = sum;
   }
 }
@@ -40,8 +43,8 @@ DIVERTRACK_PIXEL_LOOP void MarkAbove(const uint32_t *values, int n, uint32_t bou
 SilhouetteExtractor::SilhouetteExtractor(int frame_width, int frame_height) {
   if (frame_width <= 0 || frame_height <= 0)
     return;
-  // A block's column sums are 16-bit: at most kMaxBlock rows of 255 (a frame over 46,000
-  // pixels wide gets more columns instead).
+  // A block's column sums are 16-bit: at most kMaxBlock rows of 255 (a frame 46,440
+  // pixels wide or more gets more columns instead).
   block_ = std::clamp(frame_width / kColumns, 1, kMaxBlock);
   columns_ = frame_width / block_;
   rows_ = frame_height / block_;
@@ -84,9 +87,9 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
     }
     uint32_t *out = &sums_[static_cast<size_t>(r) * columns_];
     const uint16_t *acc = column_sums_.data();
-    switch (block_) {
+    switch (block_) {  // the frame widths of 180 to 1,979 pixels
       case 1:
-        std::copy(acc, acc + columns_, out);
+        SumGroups<1>(acc, columns_, out);
         break;
       case 2:
         SumGroups<2>(acc, columns_, out);
@@ -109,13 +112,14 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
       case 8:
         SumGroups<8>(acc, columns_, out);
         break;
+      case 9:
+        SumGroups<9>(acc, columns_, out);
+        break;
+      case 10:
+        SumGroups<10>(acc, columns_, out);
+        break;
       default:
-        for (int c = 0; c < columns_; ++c) {
-          uint32_t sum = 0;
-          for (int i = 0; i < block_; ++i)
-            sum += acc[static_cast<size_t>(c) * block_ + i];
-          out[c] = sum;
-        }
+        SumGroups<0>(acc, columns_, out, block_);
     }
   }
 }
@@ -132,7 +136,7 @@ void SilhouetteExtractor::Threshold() {
       contrast[c] = row[c] > level ? row[c] - level : level - row[c];
   }
   const int n = columns_ * rows_;
-  // The noise scale matters only above the floor: when at least half the contrasts are at
+  // The noise scale matters only above the floor: when more than half the contrasts are at
   // most floor_contrast_, so is their median, and the limit is the floor (flat water, and
   // most footage: a block's mean averages the sensor's noise away). Counting is far cheaper
   // than the median.

@@ -10,7 +10,6 @@
 
 #include "common/box.h"
 #include "common/connected_runs.h"
-#include "common/integer_median.h"
 #include "common/luma_source.h"
 
 namespace divertrack {
@@ -34,7 +33,7 @@ class SilhouetteExtractor {
   bool empty() const { return columns_ == 0; }
   int block() const { return block_; }
   // The silhouettes of one frame, largest first. Allocates only when a frame holds more
-  // silhouettes than any before.
+  // silhouettes, or more runs of standing-out blocks, than any before.
   const std::vector<Silhouette> &Extract(const LumaSource &frame);
 
  private:
@@ -48,10 +47,9 @@ class SilhouetteExtractor {
   std::vector<uint32_t> contrasts_;  // per block: |sum - its row's median sum|
   std::vector<uint32_t> levels_;     // per row: its median sum, the water's level
   uint32_t median_contrast_ = 0;     // the frame's median contrast (the last one measured)
-  double block_pixels_ = 0.0;
-  uint32_t floor_contrast_ =
-      0;          // the largest median contrast (a block sum) whose limit is the floor
-  cv::Mat mask_;  // CV_8U: 1 where a block stands out of its row's water
+  double block_pixels_ = 0.0;        // pixels in a block
+  uint32_t floor_contrast_ = 0;      // the largest median contrast whose limit is the floor
+  cv::Mat mask_;                     // CV_8U: 1 where a block stands out of its row's water
   ConnectedRuns components_;
   std::vector<uint16_t> column_sums_;  // per pixel column: the sum over the block's rows
   std::vector<uint8_t> luma_row_;
