@@ -9,10 +9,20 @@ namespace divertrack {
 
 namespace {
 
+// out = the element-wise minimum (erode) or maximum of out and in.
+DIVERTRACK_PIXEL_LOOP void Combine(bool erode, const uint8_t *__restrict in,
+                                   uint8_t *__restrict out, int columns) {
+  if (erode)
+    for (int x = 0; x < columns; ++x)
+      out[x] = std::min(out[x], in[x]);
+  else
+    for (int x = 0; x < columns; ++x)
+      out[x] = std::max(out[x], in[x]);
+}
+
 // out[x] = the minimum (erode) or maximum of in[x - anchor .. x - anchor + size), with
 // `outside` past either end. line: columns + size scratch bytes.
-DIVERTRACK_PIXEL_LOOP void FilterRow(bool erode, int size, const uint8_t *in, uint8_t *out,
-                                     int columns, uint8_t *line) {
+void FilterRow(bool erode, int size, const uint8_t *in, uint8_t *out, int columns, uint8_t *line) {
   const int anchor = size / 2;
   const uint8_t outside = erode ? 255 : 0;
   // The row with its border, so every window reads inside.
@@ -20,27 +30,8 @@ DIVERTRACK_PIXEL_LOOP void FilterRow(bool erode, int size, const uint8_t *in, ui
   std::memcpy(line + anchor, in, size_t(columns));
   std::memset(line + anchor + columns, outside, size_t(size - anchor));
   std::memcpy(out, line, size_t(columns));
-  for (int i = 1; i < size; ++i) {
-    const uint8_t *__restrict shifted = line + i;
-    uint8_t *__restrict o = out;
-    if (erode)
-      for (int x = 0; x < columns; ++x)
-        o[x] = std::min(o[x], shifted[x]);
-    else
-      for (int x = 0; x < columns; ++x)
-        o[x] = std::max(o[x], shifted[x]);
-  }
-}
-
-// out = the element-wise minimum (erode) or maximum of the rows the window holds.
-DIVERTRACK_PIXEL_LOOP void CombineRows(bool erode, const uint8_t *__restrict row,
-                                       uint8_t *__restrict out, int columns) {
-  if (erode)
-    for (int x = 0; x < columns; ++x)
-      out[x] = std::min(out[x], row[x]);
-  else
-    for (int x = 0; x < columns; ++x)
-      out[x] = std::max(out[x], row[x]);
+  for (int i = 1; i < size; ++i)
+    Combine(erode, line + i, out, columns);
 }
 
 }  // namespace
@@ -63,7 +54,7 @@ void RectMorphologyFilter::Pass(bool erode, int size, const uint8_t *in, uint8_t
     const int top = std::max(first, 0), bottom = std::min(last, rows - 1);
     std::memcpy(o, horizontal + size_t(top) * columns, size_t(columns));
     for (int r = top + 1; r <= bottom; ++r)
-      CombineRows(erode, horizontal + size_t(r) * columns, o, columns);
+      Combine(erode, horizontal + size_t(r) * columns, o, columns);
   }
 }
 

@@ -2,7 +2,7 @@
 core_tests = {
   'common' : ['connected_runs', 'frame_rate_estimator', 'integer_median', 'rect_morphology'],
   'gait' : ['cell_grid', 'cell_sampler', 'fourier_tracker', 'gait_detector', 'kick_localizer', 'sinusoid_fit', 'spectral_peak'],
-  'gait/crossing' : ['crossing_detector'],
+  'gait/crossing' : ['crossing_detector', 'silhouette_extractor'],
   'colour' : ['blob_extractor', 'color_segmenter', 'fin_colour_model', 'hsv_box', 'hsv_calibration', 'veiling_light', 'water_model'],
   'fusion' : ['cue_agreement', 'diver_track_set', 'diver_tracker'],
   'control' : ['command_datagram', 'failsafe', 'line_output', 'mavlink_encoder', 'reopen_backoff', 'servo_controller',
