@@ -48,6 +48,14 @@ CellSampler::CellSampler(const CellGrid &grid, double sigma_fraction) : grid_(gr
     column_weight_sum_ += column_weights_[i];
   }
   column_weight_sum_ = std::max<int64_t>(1, column_weight_sum_);
+  // Zero weights up to a whole number of vectors: the dot product then has no scalar tail.
+  // Only for the cell columns whose padded span stays inside the row (the last may not).
+  padded_width_ = (grid_.cell_width() + kWeightPadding - 1) / kWeightPadding * kWeightPadding;
+  column_weights_.resize(size_t(padded_width_), 0);
+  padded_columns_ = 0;
+  while (padded_columns_ < grid_.columns() &&
+         grid_.origin_x() + padded_columns_ * grid_.step_x() + padded_width_ <= grid_.frame_width())
+    ++padded_columns_;
 
   row_weights_ = Gaussian(grid_.cell_height(), sigma_fraction);
   double gy_sum = 0.0;
@@ -80,7 +88,8 @@ DIVERTRACK_PIXEL_LOOP void CellSampler::Sample(const LumaSource &src, float *mea
       line = luma_row_.data();
     }
     for (int c = 0; c < columns; ++c)
-      row_sums_[c] = WeightedRowSum(column_weights_.data(), line + ox + c * sx, cw);
+      row_sums_[c] = WeightedRowSum(column_weights_.data(), line + ox + c * sx,
+                                    c < padded_columns_ ? padded_width_ : cw);
 
     // Cell rows r with oy + r*sy <= y < oy + r*sy + ch.
     const int rel = y - oy;

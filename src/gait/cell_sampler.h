@@ -25,7 +25,11 @@ class CellSampler {
 
  private:
   CellGrid grid_;
-  std::vector<int16_t> column_weights_;  // cell_width fixed-point weights, shared by all columns
+  // Weights are zero-padded to a multiple of this many (two AVX2 vectors of int16).
+  static constexpr int kWeightPadding = 32;
+  std::vector<int16_t> column_weights_;  // fixed-point weights shared by all columns, padded
+  int padded_width_ = 0;                 // the padded length
+  int padded_columns_ = 0;               // the first cell columns read with the padded length
   int64_t column_weight_sum_ = 1;
   std::vector<double> row_weights_;  // cell_height weights summing to 1
   std::vector<uint8_t> luma_row_;    // a de-interleaved row for packed/RGB layouts
