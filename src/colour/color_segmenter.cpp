@@ -141,8 +141,11 @@ void ColorSegmenter::BuildTable(const YuvEncoding &enc, const HsvBox &box,
       for (int c = 0; c < 3; ++c)
         clipped[c] = std::clamp(rgb[c], 0.0, 255.0);
       const bool fin = SeenThroughVeil(clipped, veil, min_transmission, [&](const double *j) {
-        const Hsv hsv = BalancedHsvOfRgb(j, gains_);
-        return box.Contains(hsv) && (!fins || fins->Accepts(hsv));
+        Hsv hsv;
+        return box.ContainsRgb(std::clamp(j[0] * gains_.r, 0.0, 255.0),
+                               std::clamp(j[1] * gains_.g, 0.0, 255.0),
+                               std::clamp(j[2] * gains_.b, 0.0, 255.0), &hsv) &&
+               (!fins || fins->Accepts(hsv));
       });
       out[i] = fin ? 255 : 0;
     }

@@ -14,32 +14,56 @@ long RoundNonNegative(double x) {
   return t + (x - static_cast<double>(t) >= 0.5);
 }
 
+// RgbToHsv in steps, so that a box can reject a colour at the first channel outside it.
+struct HsvSteps {
+  double r, g, b, v, d;
+  HsvSteps(double r_, double g_, double b_)
+      : r(r_), g(g_), b(b_), v(std::max({r_, g_, b_})), d(v - std::min({r_, g_, b_})) {}
+  // OpenCV's 8-bit formula: V = max, S = 255 (max - min) / max, H = 30 * sector offset / 60°.
+  uint8_t Value() const { return v > 0 ? uint8_t(std::min(RoundNonNegative(v), 255L)) : 0; }
+  uint8_t Saturation() const {
+    return v > 0 ? uint8_t(std::min(RoundNonNegative(255.0 * d / v), 255L)) : 0;
+  }
+  uint8_t Hue() const {
+    if (d <= 0)
+      return 0;
+    double h;
+    if (v == r)
+      h = 60.0 * (g - b) / d;
+    else if (v == g)
+      h = 120.0 + 60.0 * (b - r) / d;
+    else
+      h = 240.0 + 60.0 * (r - g) / d;
+    if (h < 0)
+      h += 360.0;
+    long hh = RoundNonNegative(h / 2.0);
+    if (hh >= kHueLimit)
+      hh -= kHueLimit;
+    return uint8_t(hh);
+  }
+};
+
 }  // namespace
 
 Hsv RgbToHsv(double r, double g, double b) {
-  // OpenCV's 8-bit formula: V = max, S = 255 (max - min) / max, H = 30 * sector offset / 60°.
-  const double v = std::max({r, g, b});
-  const double mn = std::min({r, g, b});
-  const double d = v - mn;
+  const HsvSteps steps(r, g, b);
   Hsv out;
-  out.v = v > 0 ? uint8_t(std::min(RoundNonNegative(v), 255L)) : 0;
-  out.s = v > 0 ? uint8_t(std::min(RoundNonNegative(255.0 * d / v), 255L)) : 0;
-  if (d <= 0)
-    return out;
-  double h;
-  if (v == r)
-    h = 60.0 * (g - b) / d;
-  else if (v == g)
-    h = 120.0 + 60.0 * (b - r) / d;
-  else
-    h = 240.0 + 60.0 * (r - g) / d;
-  if (h < 0)
-    h += 360.0;
-  long hh = RoundNonNegative(h / 2.0);
-  if (hh >= kHueLimit)
-    hh -= kHueLimit;
-  out.h = uint8_t(hh);
+  out.v = steps.Value();
+  out.s = steps.Saturation();
+  out.h = steps.Hue();
   return out;
+}
+
+bool HsvBox::ContainsRgb(double r, double g, double b, Hsv *hsv) const {
+  const HsvSteps steps(r, g, b);
+  hsv->v = steps.Value();
+  if (hsv->v < val_min || hsv->v > val_max)
+    return false;
+  hsv->s = steps.Saturation();
+  if (hsv->s < sat_min || hsv->s > sat_max)
+    return false;
+  hsv->h = steps.Hue();
+  return ContainsHue(hsv->h);
 }
 
 std::string HsvBox::Problem() const {

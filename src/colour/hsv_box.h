@@ -29,6 +29,10 @@ struct HsvBox {
   bool Contains(const Hsv &c) const {
     return ContainsHue(c.h) && c.s >= sat_min && c.s <= sat_max && c.v >= val_min && c.v <= val_max;
   }
+  // Contains(RgbToHsv(r, g, b)), but converting only as far as a channel inside the box needs
+  // (the hue's division only for colours of the box's value and saturation): a colour table
+  // tests 128 Ki colours. *hsv is the whole conversion when it returns true.
+  bool ContainsRgb(double r, double g, double b, Hsv *hsv) const;
   // Empty when usable; otherwise why not (a min above its max, a value out of range).
   std::string Problem() const;
   bool valid() const { return Problem().empty(); }

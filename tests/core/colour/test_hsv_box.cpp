@@ -67,6 +67,25 @@ TEST(HsvBox, ConversionRoundsAsLibmDoes) {
   }
 }
 
+TEST(HsvBox, ContainsRgbIsContainsOfTheConversion) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> d(0.0, 255.0);
+  const HsvBox boxes[] = {PresetBox(ColorPreset::kYellow), PresetBox(ColorPreset::kBlack),
+                          HsvBox{170, 8, 40, 255, 30, 200}};
+  for (const HsvBox &box : boxes)
+    for (int i = 0; i < 100000; ++i) {
+      const double r = d(rng), g = d(rng), b = d(rng);
+      const Hsv whole = RgbToHsv(r, g, b);
+      Hsv part;
+      ASSERT_EQ(box.ContainsRgb(r, g, b, &part), box.Contains(whole));
+      if (box.Contains(whole)) {
+        EXPECT_EQ(part.h, whole.h);
+        EXPECT_EQ(part.s, whole.s);
+        EXPECT_EQ(part.v, whole.v);
+      }
+    }
+}
+
 TEST(HsvBox, HueWrapsAroundZero) {
   HsvBox red{170, 8, 0, 255, 0, 255};
   ASSERT_TRUE(red.wraps());
