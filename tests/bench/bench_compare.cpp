@@ -5,6 +5,7 @@
 // passes, all on one thread; then how the cost scales, several streams at once, the chain's
 // latency per frame and its memory over a long stream.
 //   bench_compare --out DIR [--fetch SCRIPT --data-dir DIR] [--passes N] [--quick]
+//                 [--opencv-default-threads]
 // Writes DIR/performance.md (the measured part of docs/performance.md), DIR/compare.json and
 // DIR/figures/performance.png; scripts/bench-compare.sh publishes them into docs/.
 #include <glib/gstdio.h>
@@ -38,6 +39,9 @@ struct Options {
   std::string out, fetch, data_dir;
   int passes = 5;
   bool quick = false;  // fewer frames and passes: checks the program, not the machine
+  // OpenCV keeps its own thread count (its trackers then use every core): our elements make
+  // no per-frame call into its thread pool, so their figures should not move.
+  bool opencv_default_threads = false;
 };
 
 // The first frame's walker in vtest.avi (768x576: x 638-686, y 238-324), drawn by hand, as
@@ -94,6 +98,8 @@ bool Parse(int argc, char **argv, Options *o) {
       o->passes = std::atoi(next().c_str());
     else if (a == "--quick")
       o->quick = true;
+    else if (a == "--opencv-default-threads")
+      o->opencv_default_threads = true;
     else
       return false;
   }
@@ -108,14 +114,14 @@ int main(int argc, char **argv) {
   if (!Parse(argc, argv, &o)) {
     std::fprintf(stderr,
                  "usage: bench_compare --out DIR [--fetch SCRIPT --data-dir DIR] [--passes N] "
-                 "[--quick]\n");
+                 "[--quick] [--opencv-default-threads]\n");
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
   g_log_set_handler("GStreamer", G_LOG_LEVEL_WARNING, FilterWarnings, nullptr);
-  // One thread everywhere: colorblob's morphology and components and OpenCV's trackers
-  // would otherwise use OpenCV's pool.
-  cv::setNumThreads(1);
+  // One thread everywhere: OpenCV's trackers would otherwise use its pool.
+  if (!o.opencv_default_threads)
+    cv::setNumThreads(1);
   Report report;
   report.machine.cpu = CpuModel();
   report.machine.cores = int(std::thread::hardware_concurrency());

@@ -33,6 +33,19 @@ inline void SumGroups(const uint16_t *__restrict in, int groups, uint32_t *__res
   }
 }
 
+// SumGroups with the size known for blocks of up to kBlock pixels (frame widths up to
+// 180 (kBlock + 1) - 1), and at run time beyond.
+template <int kBlock>
+inline void SumGroupsOf(int block, const uint16_t *in, int groups, uint32_t *out) {
+  if constexpr (kBlock == 0)
+    SumGroups<0>(in, groups, out, block);
+  else if (block == kBlock)
+    SumGroups<kBlock>(in, groups, out);
+  else
+    SumGroupsOf<kBlock - 1>(block, in, groups, out);
+}
+constexpr int kUnrolledBlocks = 10;  // to 1,979 pixels wide: up to 1080p
+
 DIVERTRACK_PIXEL_LOOP void MarkAbove(const uint32_t *values, int n, uint32_t bound, uint8_t *mask) {
   for (int i = 0; i < n; ++i)
     mask[i] = values[i] > bound ? 1 : 0;
@@ -87,40 +100,7 @@ DIVERTRACK_PIXEL_LOOP void SilhouetteExtractor::Downsample(const LumaSource &fra
     }
     uint32_t *out = &sums_[static_cast<size_t>(r) * columns_];
     const uint16_t *acc = column_sums_.data();
-    switch (block_) {  // the frame widths of 180 to 1,979 pixels
-      case 1:
-        SumGroups<1>(acc, columns_, out);
-        break;
-      case 2:
-        SumGroups<2>(acc, columns_, out);
-        break;
-      case 3:
-        SumGroups<3>(acc, columns_, out);
-        break;
-      case 4:
-        SumGroups<4>(acc, columns_, out);
-        break;
-      case 5:
-        SumGroups<5>(acc, columns_, out);
-        break;
-      case 6:
-        SumGroups<6>(acc, columns_, out);
-        break;
-      case 7:
-        SumGroups<7>(acc, columns_, out);
-        break;
-      case 8:
-        SumGroups<8>(acc, columns_, out);
-        break;
-      case 9:
-        SumGroups<9>(acc, columns_, out);
-        break;
-      case 10:
-        SumGroups<10>(acc, columns_, out);
-        break;
-      default:
-        SumGroups<0>(acc, columns_, out, block_);
-    }
+    SumGroupsOf<kUnrolledBlocks>(block_, acc, columns_, out);
   }
 }
 
@@ -137,9 +117,8 @@ void SilhouetteExtractor::Threshold() {
   }
   const int n = columns_ * rows_;
   // The noise scale matters only above the floor: when more than half the contrasts are at
-  // most floor_contrast_, so is their median, and the limit is the floor (flat water, and
-  // most footage: a block's mean averages the sensor's noise away). Counting is far cheaper
-  // than the median.
+  // most floor_contrast_, so is their median, and the limit is the floor (flat, quiet
+  // water). Counting is far cheaper than the median.
   const double floor_limit = kMinContrast * block_pixels_;
   double limit = floor_limit;
   if (CountAtMost(contrasts_.data(), n, floor_contrast_) <= n / 2) {
