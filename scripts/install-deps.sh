@@ -19,6 +19,8 @@ packages=(
   valgrind clang libclang-rt-14-dev
   # the compare benchmark (docs/performance.md): OpenCV's MOSSE/KCF/CSRT, and motioncells
   libopencv-contrib-dev gstreamer1.0-opencv
+  # divertrack-batch (docs/batch.md): its engines, and the report's headless-browser test
+  parallel slurm-wlm munge chromium
 )
 
 missing=()

@@ -80,6 +80,7 @@ subdir('footage')
 subdir('realdata')
 subdir('fuzz')
 subdir('soak')
+subdir('batch')
 if get_option('benchmarks').allowed()
   subdir('bench')
 endif

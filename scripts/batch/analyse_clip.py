@@ -38,7 +38,9 @@ def _message_text(message):
     else:
         err, debug = message.parse_warning()
     source = message.src.get_name() if message.src else "pipeline"
-    return f"{source}: {err.message}" + (f" ({debug.splitlines()[0]})" if debug else "")
+    if debug:  # for the attempt's log; the summary keeps the readable part
+        print(f"{source}: {err.message}\n  {debug}", file=sys.stderr, flush=True)
+    return f"{source}: {err.message}"
 
 
 def _apply_settings(pipeline, settings):

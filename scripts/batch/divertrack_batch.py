@@ -247,13 +247,22 @@ def run_task(out, index):
         raise BatchError(f"file index {index} is not in the plan (0..{len(plan['files']) - 1})")
     entry = plan["files"][index]
     file_dir = os.path.join(out, entry["dir"])
+    os.makedirs(file_dir, exist_ok=True)
+    # One task per file at a time, even when a killed batch left a task running (an orphan
+    # of a crashed parallel, or a Slurm task of an earlier array): wait for it, then see.
+    with open(os.path.join(file_dir, ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        return _analyse_locked(out, plan, entry, file_dir)
+
+
+def _analyse_locked(out, plan, entry, file_dir):
     if is_done(out, entry):
         print(f"skip {entry['path']} (done)", flush=True)
         return 0
-    os.makedirs(file_dir, exist_ok=True)
     failed_path = os.path.join(file_dir, "failed.json")
     errors = []
     for attempt in range(1, ATTEMPTS + 1):
+        _remove_parts(file_dir)  # an interrupted attempt's, or the last failed one's
         log_path = os.path.join(file_dir, f"attempt-{attempt}.log")
         start = time.monotonic()
         with open(log_path, "w", encoding="utf-8") as log:
@@ -283,6 +292,7 @@ def run_task(out, index):
             errors.append(f"the analysis was killed by signal {-proc.returncode}")
         else:
             errors.append(f"the analysis exited with status {proc.returncode} (see {log_path})")
+    _remove_parts(file_dir)
     write_json_atomic(failed_path, {
         "schema": "divertrack-batch-failure/1", "status": "failed", "path": entry["path"],
         "size": entry["size"], "mtime_ns": entry["mtime_ns"], "attempts": ATTEMPTS,
@@ -290,6 +300,12 @@ def run_task(out, index):
         "failed_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "host": os.uname().nodename})
     print(f"failed {entry['path']}: {errors[-1]}", flush=True)
     return 0  # recorded: the batch goes on, the report lists it
+
+
+def _remove_parts(folder):
+    for name in os.listdir(folder):
+        if name.endswith(".part") or ".part." in name:
+            _remove_quietly(os.path.join(folder, name))
 
 
 def _remove_quietly(path):
@@ -354,8 +370,9 @@ def run_slurm(out, todo, jobs, sbatch_args, wait):
                SLURM_SCRIPT, out]
     proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)
     job = proc.stdout.strip().split(";")[0]
-    if job:
-        print(f"divertrack-batch: Slurm job array {job}, {len(todo)} tasks; logs in {logs}", flush=True)
+    if not job:
+        raise BatchError(f"sbatch failed (exit {proc.returncode}); its message is above")
+    print(f"divertrack-batch: Slurm job array {job}, {len(todo)} tasks; logs in {logs}", flush=True)
     return proc.returncode, job
 
 

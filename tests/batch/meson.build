@@ -1,0 +1,27 @@
+# divertrack-batch (scripts/batch.sh, docs/batch.md): the summary of a track on hand-made
+# records; then on a 22-file archive made with divertestsrc (tests/batch/make_archive.py):
+# GNU parallel with -j 2, killed and resumed; the report in headless Chromium; a Slurm job
+# array on a single-node cluster started for the test. Each test has its own work folder
+# (its archive is made once per build tree).
+test('batch-track-summary', python3_prog, args : [files('test_track_summary.py')],
+  suite : ['batch', 'interpreted'], timeout : 60)
+
+batch_tests = {
+  'batch-parallel-resume' : ['test_batch_resume.py', 600],
+  'batch-report-browser' : ['test_batch_report.py', 300],
+  'batch-slurm' : ['test_batch_slurm.py', 600],
+}
+foreach name, spec : batch_tests
+  if python_gi.found()
+    test(name, python_gi,
+      args : [files(spec[0]), meson.current_build_dir() / 'work-' + name],
+      suite : ['batch', 'interpreted'], timeout : spec[1],
+      depends : [gstdivertrack_plugin],
+      env : environment(gst_test_env_vars + {
+        'GST_REGISTRY' : meson.current_build_dir() / name + '.registry',
+        'PYTHONDONTWRITEBYTECODE' : '1',
+      }))
+  else
+    test(name, python3_prog, args : python_gi_skip, suite : ['batch'])
+  endif
+endforeach

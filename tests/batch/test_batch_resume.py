@@ -1,0 +1,143 @@
+"""The batch on GNU parallel with -j 2, killed part way and run again: every good file is
+analysed exactly once, none is lost or listed twice, the broken ones are reported with their
+error; a third run analyses nothing; a changed file (new mtime) is analysed again; the
+reef folder's preset reaches the files under it and no others.
+
+  test_batch_resume.py WORK_DIR
+"""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import batch_test_lib as lib  # noqa: E402
+
+
+def descendants(pid):
+    """Every process below pid (read from /proc), deepest last."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            children.setdefault(ppid, []).append(int(entry))
+    found, queue = [], [pid]
+    while queue:
+        for child in children.get(queue.pop(0), []):
+            found.append(child)
+            queue.append(child)
+    return found
+
+
+def kill_tree(proc):
+    """SIGKILL for the batch and everything it started, as a power cut or the OOM killer
+    would: nothing gets to clean up."""
+    pids = [proc.pid] + descendants(proc.pid)
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    proc.wait()
+    return len(pids)
+
+
+def main():
+    if shutil.which("parallel") is None:
+        print("GNU parallel is not installed (scripts/install-deps.sh installs Debian's parallel)")
+        return lib.SKIP
+    work = os.path.abspath(sys.argv[1])
+    root = lib.archive(work)
+    good = [os.path.abspath(p) for p in lib.make_archive.good_files(root)]
+    broken = [os.path.abspath(p) for p in lib.make_archive.broken_files(root)]
+    out = os.path.join(work, "resume-out")
+    shutil.rmtree(out, ignore_errors=True)
+
+    # Run 1, killed once 5 files are done.
+    proc = subprocess.Popen(lib.batch_command(out, [root], "-j", "2"), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 300
+    while len(lib.analyses(out)) < 5 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    lib.check(proc.poll() is None, "the first run was still going after 5 files")
+    killed = kill_tree(proc)
+    first = lib.analyses(out)
+    print(f"killed {killed} processes after {len(first)} files")
+    lib.check(len(first) < len(good), f"the first run was cut short ({len(first)} of {len(good)})")
+    lib.check(not os.path.exists(os.path.join(out, "summary.csv")), "no summary.csv from the killed run")
+
+    # Run 2: the rest.
+    p = lib.run_batch(out, [root], "-j", "2", check_status=(3,))
+    lib.check(f"{len(first)} already done" in p.stdout or len(first) == 0,
+              "the second run counted the files already done")
+    done = lib.analyses(out)
+    per_file = {}
+    for record in done:
+        per_file[record["path"]] = per_file.get(record["path"], 0) + 1
+    lib.check(sorted(per_file) == sorted(good), "every good file was analysed, and no broken one")
+    lib.check(all(n == 1 for n in per_file.values()),
+              f"every good file was analysed exactly once over the two runs ({per_file})")
+
+    rows = lib.csv_rows(out)
+    paths = [r["path"] for r in rows]
+    lib.check(len(paths) == len(set(paths)) == len(good) + len(broken), "summary.csv lists each file once")
+    status = {r["path"]: r for r in rows}
+    lib.check(all(status[p]["status"] == "ok" for p in good), "every good file is ok in summary.csv")
+    for p in broken:
+        lib.check(status[p]["status"] == "failed" and status[p]["error"],
+                  f"{os.path.basename(p)} is reported failed: {status[p]['error'][:80]}")
+        failure = json.load(open(os.path.join(out, [f for f in _plan(out)["files"] if f["path"] == p][0]["dir"], "failed.json")))
+        lib.check(failure["attempts"] == 2 and len(failure["errors"]) == 2, f"{os.path.basename(p)} was tried twice")
+
+    # Every output whole: no temporary left, tracks as long as their summaries say.
+    leftovers = [os.path.join(d, f) for d, _, fs in os.walk(os.path.join(out, "files")) for f in fs
+                 if f.endswith(".part") or ".part." in f]
+    lib.check(not leftovers, f"no temporary file left ({leftovers[:3]})")
+    for entry in _plan(out)["files"]:
+        if entry["path"] not in good:
+            continue
+        d = os.path.join(out, entry["dir"])
+        summary = json.load(open(os.path.join(d, "summary.json")))
+        lines = sum(1 for _ in open(os.path.join(d, "track.jsonl")))
+        if lines != summary["frames"] or summary["frames"] < 40:
+            raise AssertionError(f"{entry['path']}: {lines} track lines, summary says {summary['frames']}")
+        with open(os.path.join(d, "thumb.png"), "rb") as f:
+            if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                raise AssertionError(f"{d}/thumb.png is not a PNG")
+        in_reef = "/season/reef/" in entry["path"]
+        expected = {"divercontrolsink.target-size": "0.3"} if in_reef else {}
+        if summary["settings"] != expected:
+            raise AssertionError(f"{entry['path']}: settings {summary['settings']}, expected {expected}")
+    lib.check(True, "every track is as long as its summary, every thumbnail a PNG, the reef preset only under the reef")
+
+    # Run 3: nothing new to analyse (the broken files are retried, and fail again).
+    p = lib.run_batch(out, [root], "-j", "2", check_status=(3,))
+    lib.check(f"{len(good)} already done, {len(broken)} to analyse" in p.stdout, "a third run skips every good file")
+    lib.check(len(lib.analyses(out)) == len(good), "and analyses none again")
+
+    # A file that changed (its mtime) is analysed again; the others are not.
+    changed = good[3]
+    os.utime(changed, None)
+    lib.run_batch(out, [root], "-j", "2", check_status=(3,))
+    counts = {}
+    for record in lib.analyses(out):
+        counts[record["path"]] = counts.get(record["path"], 0) + 1
+    lib.check(counts[changed] == 2 and sum(counts.values()) == len(good) + 1,
+              "a touched file is analysed again, and only it")
+    return 0
+
+
+def _plan(out):
+    return json.load(open(os.path.join(out, "batch", "plan.json")))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
