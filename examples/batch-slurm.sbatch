@@ -9,7 +9,6 @@
 # inside the task and recorded in its failed.json; the task still exits 0.
 #SBATCH --job-name=divertrack-batch
 #SBATCH --cpus-per-task=1
-#SBATCH --mem=1G
 set -euo pipefail
 out="${1:?usage: sbatch --array=0-N batch-slurm.sbatch OUT}"
 : "${SLURM_ARRAY_TASK_ID:?not a Slurm array task (sbatch --array=...)}"
