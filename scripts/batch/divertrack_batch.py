@@ -451,6 +451,10 @@ def main(argv=None):
     except BatchError as e:
         print(f"divertrack-batch: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("divertrack-batch: interrupted; the files done are kept: run the same command "
+              "again to resume", file=sys.stderr)
+        return 130
 
 
 def _parser():

@@ -25,3 +25,14 @@ foreach name, spec : batch_tests
     test(name, python3_prog, args : python_gi_skip, suite : ['batch'])
   endif
 endforeach
+
+# Throughput in files and video-hours per hour (docs/batch.md): meson test --benchmark --suite batch
+if python_gi.found()
+  benchmark('batch-throughput', python_gi,
+    args : [files('bench_batch_throughput.py'), meson.current_build_dir() / 'work-throughput'],
+    suite : ['batch'], timeout : 3600, depends : [gstdivertrack_plugin],
+    env : environment(gst_test_env_vars + {
+      'GST_REGISTRY' : meson.current_build_dir() / 'batch-throughput.registry',
+      'PYTHONDONTWRITEBYTECODE' : '1',
+    }))
+endif
