@@ -55,9 +55,10 @@ def _apply_settings(pipeline, settings):
         Gst.util_set_object_arg(element, prop, str(value))
 
 
-def _run(pipeline, on_frame_count=None):
+def _run(pipeline, on_frame_count=None, stream=None):
     """Plays a pipeline to EOS. Returns (warnings, errors, seconds); stops at the first error
-    or when no frame has passed for STALL_SECONDS."""
+    or when no frame has passed for STALL_SECONDS. stream["declared_s"]: the duration the
+    container declares, asked at EOS."""
     warnings, errors = [], []
     loop = GLib.MainLoop()
     bus = pipeline.get_bus()
@@ -66,6 +67,9 @@ def _run(pipeline, on_frame_count=None):
     def on_message(_bus, message):
         t = message.type
         if t == Gst.MessageType.EOS:
+            if stream is not None:
+                ok, duration = pipeline.query_duration(Gst.Format.TIME)
+                stream["declared_s"] = duration / Gst.SECOND if ok and duration > 0 else None
             loop.quit()
         elif t == Gst.MessageType.ERROR:
             if len(errors) < MAX_MESSAGES:
@@ -115,7 +119,7 @@ def _run(pipeline, on_frame_count=None):
 
 def _analysis_pipeline(uri, track_part, annotated_part):
     launch = (
-        "uridecodebin name=decode caps=video/x-raw ! "
+        "uridecodebin name=decode caps=\"video/x-raw;audio/x-raw\" ! "
         "videoconvert ! video/x-raw,format=I420 ! "
         "fouriergait name=fouriergait ! colorblob name=colorblob ! diverfuse name=diverfuse ! "
         "identity name=counter silent=true ! tee name=t "
@@ -136,12 +140,13 @@ def _analysis_pipeline(uri, track_part, annotated_part):
     return pipeline
 
 
-def _thumbnail(uri, pts, width, height, part_path):
+def _thumbnail(uri, pts, frame, width, height, part_path):
     """The decoded frame at pts (nanoseconds), scaled to THUMB_WIDTH, as a PNG. Seeks when
-    the file allows it, and otherwise decodes from the start up to that frame."""
+    the file allows it, and otherwise decodes from the start up to that frame (counting
+    frames when the stream has no timestamps)."""
     thumb_height = max(2, round(THUMB_WIDTH * height / width / 2) * 2) if width and height else 240
     pipeline = Gst.parse_launch(
-        "uridecodebin name=decode caps=video/x-raw ! videoconvert ! videoscale ! "
+        "uridecodebin name=decode caps=\"video/x-raw;audio/x-raw\" ! videoconvert ! videoscale ! "
         f"video/x-raw,format=RGB,width={THUMB_WIDTH},height={thumb_height},pixel-aspect-ratio=1/1 ! "
         "appsink name=sink sync=false max-buffers=2"
     )
@@ -158,7 +163,7 @@ def _thumbnail(uri, pts, width, height, part_path):
         if seeked:
             pipeline.get_state(10 * Gst.SECOND)
         pipeline.set_state(Gst.State.PLAYING)
-        sample, chosen = None, None
+        sample, chosen, index = None, None, 0
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
             s = sink.emit("try-pull-sample", 5 * Gst.SECOND)
@@ -166,9 +171,14 @@ def _thumbnail(uri, pts, width, height, part_path):
                 break  # EOS: keep the last frame seen
             sample = s
             buffer_pts = s.get_buffer().pts
-            if buffer_pts == Gst.CLOCK_TIME_NONE or buffer_pts >= target:
+            if buffer_pts == Gst.CLOCK_TIME_NONE or not isinstance(pts, int):
+                if index >= (frame or 0):
+                    chosen = s
+                    break
+            elif buffer_pts >= target:
                 chosen = s
                 break
+            index += 1
         sample = chosen or sample
         if sample is None:
             raise AnalysisError("thumbnail: no frame decoded")
@@ -218,7 +228,8 @@ def analyse(path, out_dir, settings, annotate):
             fps["value"] = num / den if ok and num > 0 and den > 0 else None
 
     counter_pad.connect("notify::caps", on_caps)
-    warnings, errors, seconds = _run(pipeline, lambda: count["n"])
+    stream = {}
+    warnings, errors, seconds = _run(pipeline, lambda: count["n"], stream)
     if errors:
         raise AnalysisError(errors[0] + (f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""))
     if not os.path.exists(parts["track"]):
@@ -230,9 +241,15 @@ def analyse(path, out_dir, settings, annotate):
         warnings.append(f"{bad_lines} lines of the track were not JSON records")
 
     summary = track_summary.summarise(records, fps["value"])
+    declared = stream.get("declared_s")
+    summary["declared_duration_s"] = round(declared, 3) if declared else None
+    if declared and summary["duration_s"] < 0.9 * declared - 0.5:
+        # A camera that lost power, a copy cut short: the container promised more.
+        warnings.append(f"the video ends at {summary['duration_s']:.1f} s of the "
+                        f"{declared:.1f} s its container declares: truncated?")
     best = summary["best"]
-    thumb_height = _thumbnail(uri, best["pts"] if best else None, summary["width"],
-                              summary["height"], parts["thumbnail"])
+    thumb_height = _thumbnail(uri, best["pts"] if best else None, best["frame"] if best else 0,
+                              summary["width"], summary["height"], parts["thumbnail"])
 
     for key, part in parts.items():
         os.replace(part, os.path.join(out_dir, names[key]))

@@ -10,6 +10,7 @@ batch_tests = {
   'batch-parallel-resume' : ['test_batch_resume.py', 600],
   'batch-report-browser' : ['test_batch_report.py', 300],
   'batch-slurm' : ['test_batch_slurm.py', 600],
+  'batch-edge-cases' : ['test_batch_edge_cases.py', 300],
 }
 foreach name, spec : batch_tests
   if python_gi.found()
