@@ -107,6 +107,14 @@ def _clock(seconds):
     return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
 
 
+def _instant(seconds):
+    """m:ss.s, for a moment within a clip."""
+    seconds = max(0.0, float(seconds or 0))
+    m, s = divmod(seconds, 60)
+    h, m = divmod(int(m), 60)
+    return f"{h}:{m:02d}:{s:04.1f}" if h else f"{m}:{s:04.1f}"
+
+
 def _timeline_svg(summary):
     bins = summary.get("timeline") or []
     if not bins:
@@ -135,7 +143,7 @@ def _thumb_html(row):
         marks += f'<polyline class="trail" points="{points}"/>'
         px, py = best["trail"][-1]
         marks += f'<circle class="head" cx="{px}" cy="{py}" r="{max(w, h) / 120:.1f}"/>'
-    caption = (f"t = {_clock(best.get('time_s'))}, confidence {best['confidence']:.2f}"
+    caption = (f"t = {_instant(best.get('time_s'))}, confidence {best['confidence']:.2f}"
                if best.get("confidence") is not None else "no diver tracked: the middle frame")
     return (f'<figure class="thumb"><div class="frame" style="aspect-ratio:{w}/{h}">'
             f'<img src="{src}" alt="frame of {html.escape(os.path.basename(e["path"]))}">'
@@ -154,7 +162,7 @@ def _segments_html(summary):
             horizontal = "left" if seg["x"] < 0.33 else "right" if seg["x"] > 0.67 else "centre"
             vertical = "top" if seg["y"] < 0.33 else "bottom" if seg["y"] > 0.67 else "middle"
             where = f", {vertical} {horizontal}"
-        items.append(f"{_clock(seg['start_s'])}–{_clock(seg['end_s'])} ({seg['seconds']:.1f} s{where})")
+        items.append(f"{_instant(seg['start_s'])}–{_instant(seg['end_s'])} ({seg['seconds']:.1f} s{where})")
     more = f" and {len(segments) - 6} more" if len(segments) > 6 else ""
     return html.escape("; ".join(items) + more)
 
@@ -175,7 +183,7 @@ figcaption{font-size:12px;color:#566}
 .timeline{width:240px;height:14px;display:block;margin-top:6px}
 .timeline rect{fill:#0a84ff} .timeline rect.bg{fill:#dde4ea;fill-opacity:1}
 .status-failed{color:#b00020} .path{word-break:break-all;font-weight:600}
-.warn{color:#8a5a00;font-size:12px}
+.warn{color:#8a5a00;font-size:12px} .settings{color:#566;font-size:12px}
 """
 
 
@@ -190,6 +198,10 @@ def render_html(rows, totals, plan):
         if s["outputs"].get("annotated"):
             links.append(f'<a href="{html.escape(os.path.join(e["dir"], s["outputs"]["annotated"]))}">annotated video</a>')
         warnings = "".join(f'<div class="warn">{html.escape(w)}</div>' for w in s.get("warnings", [])[:3])
+        own = {k: v for k, v in (s.get("settings") or {}).items() if plan.get("settings", {}).get(k) != v}
+        if own:
+            warnings += ('<div class="settings">folder preset: ' +
+                         html.escape(", ".join(f"{k}={v}" for k, v in sorted(own.items()))) + "</div>")
         conf = "–" if s.get("mean_confidence") is None else f"{s['mean_confidence']:.2f}"
         body.append(
             f'<tr class="file" data-path="{html.escape(e["path"])}">'
