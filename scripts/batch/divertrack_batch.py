@@ -366,14 +366,73 @@ def run_slurm(out, todo, jobs, sbatch_args, wait):
                DIVERTRACK_BATCH_PROGRAM=os.path.abspath(__file__))
     array = f"0-{len(todo) - 1}" + (f"%{jobs}" if jobs else "")
     cmd = [sbatch, "--parsable", f"--array={array}", f"--output={logs}/task-%A_%a.out",
-           "--job-name=divertrack-batch", "--export=ALL"] + sbatch_args + (["--wait"] if wait else []) + [
-               SLURM_SCRIPT, out]
+           "--job-name=divertrack-batch", "--export=ALL"] + sbatch_args + [SLURM_SCRIPT, out]
+    submitted = time.time()
     proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)
     job = proc.stdout.strip().split(";")[0]
-    if not job:
+    if proc.returncode != 0 or not job:
         raise BatchError(f"sbatch failed (exit {proc.returncode}); its message is above")
     print(f"divertrack-batch: Slurm job array {job}, {len(todo)} tasks; logs in {logs}", flush=True)
-    return proc.returncode, job
+    if wait:
+        _wait_for_array(out, job, todo, submitted)
+    return 0, job
+
+
+def _queued_tasks(job):
+    """(pending, running) tasks of the array, or None once it has left the queue."""
+    proc = subprocess.run(["squeue", "-h", "-r", "-j", job, "-o", "%t"], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        if "Invalid job id" in proc.stderr:
+            return None
+        raise BatchError(f"squeue failed: {proc.stderr.strip()}")
+    states = proc.stdout.split()
+    if not states:
+        return None
+    return sum(1 for t in states if t in ("PD", "CF")), sum(1 for t in states if t in ("R", "CG"))
+
+
+def _wait_for_array(out, job, todo, submitted):
+    """Polls the queue until the array has left it; on a terminal, shows files done and
+    left and an estimated end, as parallel's --eta does for the other engine."""
+    plan = load_plan(out)
+    entries = [plan["files"][i] for i in todo]
+    tty = sys.stderr.isatty()
+    failures = 0
+    while True:
+        try:
+            queued = _queued_tasks(job)
+            failures = 0
+        except BatchError:
+            failures += 1
+            if failures > 10:
+                raise
+            queued = ()
+        if queued is None:
+            break
+        if tty and queued:
+            finished = sum(1 for e in entries if is_done(out, e) or _failed_since(out, e, submitted))
+            elapsed = time.time() - submitted
+            eta = f", about {_duration(elapsed / finished * (len(entries) - finished))} left" if finished else ""
+            sys.stderr.write(f"\rSlurm {job}: {finished}/{len(entries)} files, {queued[1]} running, "
+                             f"{queued[0]} pending{eta}   ")
+            sys.stderr.flush()
+        time.sleep(2)
+    if tty:
+        sys.stderr.write("\n")
+
+
+def _failed_since(out, entry, since):
+    try:
+        return os.path.getmtime(os.path.join(out, entry["dir"], "failed.json")) >= since
+    except OSError:
+        return False
+
+
+def _duration(seconds):
+    m, s = divmod(int(seconds), 60)
+    h, m = divmod(m, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
 
 
 # --- the user's command ----------------------------------------------------------------------
