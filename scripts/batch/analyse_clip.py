@@ -13,6 +13,7 @@ import json
 import os
 import sys
 import time
+import uuid
 
 import gi
 
@@ -20,6 +21,7 @@ gi.require_version("Gst", "1.0")
 from gi.repository import GLib, Gst  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import batch_files  # noqa: E402
 import track_summary  # noqa: E402
 
 SCHEMA = "divertrack-batch-summary/1"
@@ -30,6 +32,25 @@ MAX_MESSAGES = 20  # warnings or errors kept per clip
 
 class AnalysisError(Exception):
     pass
+
+
+HEARTBEAT = {"path": None}
+
+
+def beat():
+    """Tells the task this process is still working (batch_task.py kills it otherwise)."""
+    if HEARTBEAT["path"]:
+        try:
+            os.utime(HEARTBEAT["path"])
+        except OSError:
+            pass
+
+
+def give_up(error):
+    """A pipeline that stopped: say why and leave at once. Setting a pipeline whose streaming
+    thread is stuck to NULL would block for ever."""
+    print(json.dumps({"ok": False, "error": error}), flush=True)
+    os._exit(1)
 
 
 def _message_text(message):
@@ -82,12 +103,12 @@ def _run(pipeline, on_frame_count=None, stream=None):
         return True
 
     def watchdog():
+        beat()
         n = on_frame_count() if on_frame_count else 0
         if n != frames["last"]:
             frames["last"], frames["since"] = n, time.monotonic()
         elif time.monotonic() - frames["since"] > STALL_SECONDS:
-            errors.append(f"stalled: no frame for {STALL_SECONDS} s after frame {n}")
-            loop.quit()
+            give_up(f"stalled: no frame for {STALL_SECONDS} s after frame {n}")
         return True
 
     bus.add_signal_watch()
@@ -154,19 +175,20 @@ def _thumbnail(uri, pts, frame, width, height, part_path):
     sink = pipeline.get_by_name("sink")
     pipeline.set_state(Gst.State.PAUSED)
     try:
-        result, _state, _pending = pipeline.get_state(10 * Gst.SECOND)
-        if result == Gst.StateChangeReturn.FAILURE:
+        result, _state, _pending = pipeline.get_state(60 * Gst.SECOND)
+        if result != Gst.StateChangeReturn.SUCCESS:
             raise AnalysisError("thumbnail: the file does not decode a second time")
         target = pts if isinstance(pts, int) else 0
         seeked = target > 0 and pipeline.seek_simple(
             Gst.Format.TIME, Gst.SeekFlags.FLUSH | Gst.SeekFlags.ACCURATE, target)
         if seeked:
-            pipeline.get_state(10 * Gst.SECOND)
+            pipeline.get_state(60 * Gst.SECOND)
         pipeline.set_state(Gst.State.PLAYING)
         sample, chosen, index = None, None, 0
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300
         while time.monotonic() < deadline:
-            s = sink.emit("try-pull-sample", 5 * Gst.SECOND)
+            beat()
+            s = sink.emit("try-pull-sample", 30 * Gst.SECOND)
             if s is None:
                 break  # EOS: keep the last frame seen
             sample = s
@@ -200,7 +222,16 @@ def _thumbnail(uri, pts, frame, width, height, part_path):
     return thumb_height
 
 
-def analyse(path, out_dir, settings, annotate):
+def _append_line(path, record):
+    """One line, appended whole (O_APPEND: concurrent tasks' lines do not interleave)."""
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        os.write(fd, (json.dumps(record) + "\n").encode())
+    finally:
+        os.close(fd)
+
+
+def analyse(path, out_dir, settings, annotate, settings_key="", analyses_log=None):
     os.makedirs(out_dir, exist_ok=True)
     uri = Gst.filename_to_uri(os.path.abspath(path))
     names = {"track": "track.jsonl", "thumbnail": "thumb.png"}
@@ -240,6 +271,7 @@ def analyse(path, out_dir, settings, annotate):
     if bad_lines:
         warnings.append(f"{bad_lines} lines of the track were not JSON records")
 
+    beat()
     summary = track_summary.summarise(records, fps["value"])
     declared = stream.get("declared_s")
     summary["declared_duration_s"] = round(declared, 3) if declared else None
@@ -248,11 +280,21 @@ def analyse(path, out_dir, settings, annotate):
         warnings.append(f"the video ends at {summary['duration_s']:.1f} s of the "
                         f"{declared:.1f} s its container declares: truncated?")
     best = summary["best"]
-    thumb_height = _thumbnail(uri, best["pts"] if best else None, best["frame"] if best else 0,
-                              summary["width"], summary["height"], parts["thumbnail"])
+    try:
+        thumb_height = _thumbnail(uri, best["pts"] if best else None, best["frame"] if best else 0,
+                                  summary["width"], summary["height"], parts["thumbnail"])
+    except (AnalysisError, GLib.Error) as e:
+        # The track is whole: a missing picture is worth a warning, not the file.
+        warnings.append(str(e))
+        thumb_height = None
+        names.pop("thumbnail")
+        parts.pop("thumbnail")
 
+    # Every output on the disk before the summary that says they are whole.
     for key, part in parts.items():
+        batch_files.fsync_path(part)
         os.replace(part, os.path.join(out_dir, names[key]))
+    run_id = uuid.uuid4().hex
     summary.update({
         "schema": SCHEMA,
         "status": "ok",
@@ -263,7 +305,9 @@ def analyse(path, out_dir, settings, annotate):
         "warnings": warnings,
         "errors": [],
         "outputs": dict(names),
-        "thumbnail_size": [THUMB_WIDTH, thumb_height],
+        "thumbnail_size": [THUMB_WIDTH, thumb_height] if thumb_height else None,
+        "settings_key": settings_key,
+        "run_id": run_id,
         "analysed_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "host": os.uname().nodename,
     })
@@ -273,6 +317,11 @@ def analyse(path, out_dir, settings, annotate):
         f.flush()
         os.fsync(f.fileno())
     os.replace(summary_part, os.path.join(out_dir, "summary.json"))
+    batch_files.fsync_path(out_dir)
+    if analyses_log:
+        _append_line(analyses_log, {"path": summary["source"]["path"], "run_id": run_id,
+                                    "seconds": summary["analysis_seconds"], "host": summary["host"],
+                                    "pid": os.getpid(), "at": summary["analysed_at"]})
     return summary
 
 
@@ -282,12 +331,22 @@ def main():
     parser.add_argument("out_dir")
     parser.add_argument("--settings", default="{}", help="JSON object: element.property -> value")
     parser.add_argument("--annotate", action="store_true")
+    parser.add_argument("--settings-key", default="", help="recorded in the summary (batch_files.settings_key)")
+    parser.add_argument("--heartbeat", help="a file to touch while working")
+    parser.add_argument("--analyses-log", help="append a line here once the summary is in place")
     args = parser.parse_args()
+    HEARTBEAT["path"] = args.heartbeat
     Gst.init(None)
     try:
-        summary = analyse(args.input, args.out_dir, json.loads(args.settings), args.annotate)
+        summary = analyse(args.input, args.out_dir, json.loads(args.settings), args.annotate,
+                          args.settings_key, args.analyses_log)
     except (AnalysisError, GLib.Error, OSError) as e:
         print(json.dumps({"ok": False, "error": str(e)}), flush=True)
+        return 1
+    except Exception as e:  # a bug of ours: still one result line, the traceback in the log
+        import traceback
+        traceback.print_exc()
+        print(json.dumps({"ok": False, "error": f"internal error: {type(e).__name__}: {e}"}), flush=True)
         return 1
     print(json.dumps({"ok": True, "frames": summary["frames"]}), flush=True)
     return 0

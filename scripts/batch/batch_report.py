@@ -4,9 +4,11 @@ and the presence strip inline SVG, the styles inline."""
 
 import csv
 import html
-import json
+import io
 import os
 import time
+
+import batch_files
 
 CSV_FIELDS = [
     "path", "status", "frames", "width", "height", "frame_rate", "duration_s", "diver_seconds",
@@ -15,29 +17,18 @@ CSV_FIELDS = [
 ]
 
 
-def _read(path):
-    try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return None
-
-
 def collect(out, plan):
     """One row per planned file: its summary when done (and still the same file), else its
     failure, else 'missing' (not analysed yet: an interrupted batch, a Slurm array running)."""
     rows = []
     for entry in plan["files"]:
         d = os.path.join(out, entry["dir"])
-        summary = _read(os.path.join(d, "summary.json"))
-        source = (summary or {}).get("source", {})
-        same = (source.get("path"), source.get("size"), source.get("mtime_ns")) == (
-            entry["path"], entry["size"], entry["mtime_ns"])
-        if summary and summary.get("status") == "ok" and same:
+        summary = batch_files.read_json(os.path.join(d, "summary.json"))
+        if batch_files.summary_is_current(entry, summary):
             rows.append({"entry": entry, "status": "ok", "summary": summary})
             continue
-        failure = _read(os.path.join(d, "failed.json"))
-        if failure and (failure.get("size"), failure.get("mtime_ns")) == (entry["size"], entry["mtime_ns"]):
+        failure = batch_files.read_json(os.path.join(d, "failed.json"))
+        if batch_files.failure_is_current(entry, failure):
             rows.append({"entry": entry, "status": "failed", "error": failure.get("error", "")})
         else:
             rows.append({"entry": entry, "status": "missing", "error": "not analysed yet"})
@@ -50,7 +41,7 @@ def _csv_row(row):
     outputs = s.get("outputs", {})
     best = s.get("best") or {}
     return {
-        "path": e["path"], "status": row["status"], "frames": s.get("frames", ""),
+        "path": batch_files.display(e["path"]), "status": row["status"], "frames": s.get("frames", ""),
         "width": s.get("width", ""), "height": s.get("height", ""),
         "frame_rate": s.get("frame_rate", ""), "duration_s": s.get("duration_s", ""),
         "diver_seconds": s.get("diver_seconds", ""), "diver_fraction": s.get("diver_fraction", ""),
@@ -79,24 +70,16 @@ def totals_of(rows):
     }
 
 
-def _write_atomic(path, text):
-    part = f"{path}.part.{os.getpid()}"
-    with open(part, "w", encoding="utf-8", newline="") as f:
-        f.write(text)
-    os.replace(part, path)
-
-
 def write_report(out, plan):
     rows = collect(out, plan)
     totals = totals_of(rows)
-    import io
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=CSV_FIELDS, lineterminator="\n")
     writer.writeheader()
     for row in rows:
         writer.writerow(_csv_row(row))
-    _write_atomic(os.path.join(out, "summary.csv"), buffer.getvalue())
-    _write_atomic(os.path.join(out, "report.html"), render_html(rows, totals, plan))
+    batch_files.write_text_atomic(os.path.join(out, "summary.csv"), buffer.getvalue())
+    batch_files.write_text_atomic(os.path.join(out, "report.html"), render_html(rows, totals, plan))
     return totals
 
 
@@ -132,6 +115,9 @@ def _timeline_svg(summary):
 def _thumb_html(row):
     e, s = row["entry"], row["summary"]
     w, h = s.get("width") or 1, s.get("height") or 1
+    if not s["outputs"].get("thumbnail"):
+        return (f'<figure class="thumb"><div class="frame missing" style="aspect-ratio:{w}/{h}">'
+                "no thumbnail</div><figcaption>the frame did not decode a second time</figcaption></figure>")
     src = html.escape(os.path.join(e["dir"], s["outputs"]["thumbnail"]))
     best = s.get("best") or {}
     marks = ""
@@ -146,7 +132,7 @@ def _thumb_html(row):
     caption = (f"t = {_instant(best.get('time_s'))}, confidence {best['confidence']:.2f}"
                if best.get("confidence") is not None else "no diver tracked: the middle frame")
     return (f'<figure class="thumb"><div class="frame" style="aspect-ratio:{w}/{h}">'
-            f'<img src="{src}" alt="frame of {html.escape(os.path.basename(e["path"]))}">'
+            f'<img src="{src}" alt="frame of {html.escape(batch_files.display(os.path.basename(e["path"])))}">'
             f'<svg viewBox="0 0 {w} {h}" preserveAspectRatio="none">{marks}</svg></div>'
             f"<figcaption>{html.escape(caption)}</figcaption></figure>")
 
@@ -179,6 +165,7 @@ th{background:#e8eef3;font-weight:600} td.num,th.num{text-align:right;font-varia
 .frame svg .box{fill:none;stroke:#ff3b30;stroke-width:3;vector-effect:non-scaling-stroke}
 .frame svg .trail{fill:none;stroke:#ffd60a;stroke-width:2;vector-effect:non-scaling-stroke}
 .frame svg .head{fill:#ffd60a}
+.frame.missing{display:flex;align-items:center;justify-content:center;background:#dde4ea;color:#566}
 figcaption{font-size:12px;color:#566}
 .timeline{width:240px;height:14px;display:block;margin-top:6px}
 .timeline rect{fill:#0a84ff} .timeline rect.bg{fill:#dde4ea;fill-opacity:1}
@@ -200,14 +187,16 @@ def render_html(rows, totals, plan):
         warnings = "".join(f'<div class="warn">{html.escape(w)}</div>' for w in s.get("warnings", [])[:3])
         own = {k: v for k, v in (s.get("settings") or {}).items() if plan.get("settings", {}).get(k) != v}
         if own:
-            warnings += ('<div class="settings">folder preset: ' +
-                         html.escape(", ".join(f"{k}={v}" for k, v in sorted(own.items()))) + "</div>")
+            presets = ", ".join(batch_files.display(p) for p in e.get("presets", []))
+            warnings += ('<div class="settings">settings of its own: ' +
+                         html.escape(", ".join(f"{k}={v}" for k, v in sorted(own.items())) +
+                                     (f" (from {presets})" if presets else "")) + "</div>")
         conf = "–" if s.get("mean_confidence") is None else f"{s['mean_confidence']:.2f}"
         body.append(
-            f'<tr class="file" data-path="{html.escape(e["path"])}">'
+            f'<tr class="file" data-path="{html.escape(batch_files.display(e["path"]))}">'
             f"<td>{_thumb_html(r)}{_timeline_svg(s)}</td>"
-            f'<td><div class="path">{html.escape(os.path.basename(e["path"]))}</div>'
-            f'<div>{html.escape(os.path.dirname(e["path"]))}</div>'
+            f'<td><div class="path">{html.escape(batch_files.display(os.path.basename(e["path"])))}</div>'
+            f'<div>{html.escape(batch_files.display(os.path.dirname(e["path"])))}</div>'
             f'<div>{s.get("width")}x{s.get("height")}, {s.get("frame_rate") or "?"} frames/s</div>'
             f"<div>diver: {_segments_html(s)}</div><div>{' · '.join(links)}</div>{warnings}</td>"
             f'<td class="num">{_clock(s.get("duration_s"))}</td>'
@@ -215,7 +204,7 @@ def render_html(rows, totals, plan):
             f'<td class="num">{s.get("tracks", 0)}</td><td class="num">{conf}</td>'
             f'<td class="num">{s.get("frames", 0)}</td><td class="num">{s.get("analysis_fps") or "–"}</td></tr>')
     failures = "".join(
-        f'<tr class="problem"><td class="path">{html.escape(r["entry"]["path"])}</td>'
+        f'<tr class="problem"><td class="path">{html.escape(batch_files.display(r["entry"]["path"]))}</td>'
         f'<td class="status-{r["status"]}">{r["status"]}</td><td>{html.escape(r.get("error", ""))}</td></tr>'
         for r in other)
     failures_html = (

@@ -15,11 +15,10 @@ import make_archive  # noqa: E402
 SKIP = 77  # meson's exit status for a skipped test
 
 
-def archive(work):
-    """The 20 + 2 file archive under work/archive (made once per build tree)."""
-    root = os.path.join(work, "archive")
-    make_archive.make(root)
-    return root
+def archive(shared):
+    """The 20 + 2 file archive, made once per build tree (the tests share it: read-only)."""
+    make_archive.make(shared)
+    return shared
 
 
 def batch_command(out, inputs, *options):
@@ -41,8 +40,23 @@ def csv_rows(out):
         return list(csv.DictReader(f))
 
 
+def summaries(out):
+    """{path: summary} of every file whose summary.json is in place."""
+    found = {}
+    files = os.path.join(out, "files")
+    if os.path.isdir(files):
+        for d in os.listdir(files):
+            path = os.path.join(files, d, "summary.json")
+            if os.path.exists(path):
+                with open(path, encoding="utf-8") as f:
+                    s = json.load(f)
+                found[s["source"]["path"]] = s
+    return found
+
+
 def analyses(out):
-    """The completed analyses, one per line of batch/analyses.log."""
+    """The completed analyses, one per line of batch/analyses.log (written by each analysis
+    just after its summary is in place)."""
     path = os.path.join(out, "batch", "analyses.log")
     if not os.path.exists(path):
         return []

@@ -3,8 +3,10 @@ containers and sizes, in nested folders (one with a per-folder preset), and 2 br
 (a truncated MOV whose index is cut off, and a text file named .mp4).
 
   make_archive.py DIR      (re)writes DIR unless DIR/.complete says it is this version
+The tests share one archive (tests/batch/meson.build); a test that changes files copies it.
 """
 
+import fcntl
 import os
 import shutil
 import subprocess
@@ -55,9 +57,16 @@ def broken_files(root):
 
 
 def make(root):
-    stamp = os.path.join(root, ".complete")
-    if os.path.exists(stamp) and open(stamp).read() == VERSION:
-        return
+    """Makes the archive once: tests running side by side wait on its lock."""
+    os.makedirs(os.path.dirname(os.path.abspath(root)), exist_ok=True)
+    with open(os.path.abspath(root) + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        stamp = os.path.join(root, ".complete")
+        if not (os.path.exists(stamp) and open(stamp).read() == VERSION):
+            _make(root)
+
+
+def _make(root):
     shutil.rmtree(root, ignore_errors=True)
     for seed, (folder, name, scenario, w, h, fps, seconds, encode) in enumerate(CLIPS, 1):
         os.makedirs(os.path.join(root, folder), exist_ok=True)
@@ -77,7 +86,7 @@ def make(root):
         f.write(data[: len(data) // 2])
     with open(os.path.join(root, "broken", "notes.mp4"), "w") as f:
         f.write("dive log, day 2: vis 8 m, 24 C; not a video\n" * 20)
-    with open(stamp, "w") as f:
+    with open(os.path.join(root, ".complete"), "w") as f:
         f.write(VERSION)
 
 

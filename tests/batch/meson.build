@@ -1,8 +1,8 @@
 # divertrack-batch (scripts/batch.sh, docs/batch.md): the summary of a track on hand-made
 # records; then on a 22-file archive made with divertestsrc (tests/batch/make_archive.py):
 # GNU parallel with -j 2, killed and resumed; the report in headless Chromium; a Slurm job
-# array on a single-node cluster started for the test. Each test has its own work folder
-# (its archive is made once per build tree).
+# array on a single-node cluster started for the test. Each test has its own work folder;
+# they share the archive (made once per build tree, under a lock).
 test('batch-track-summary', python3_prog, args : [files('test_track_summary.py')],
   suite : ['batch', 'interpreted'], timeout : 60)
 
@@ -15,7 +15,8 @@ batch_tests = {
 foreach name, spec : batch_tests
   if python_gi.found()
     test(name, python_gi,
-      args : [files(spec[0]), meson.current_build_dir() / 'work-' + name],
+      args : [files(spec[0]), meson.current_build_dir() / 'work-' + name,
+              meson.current_build_dir() / 'archive'],
       suite : ['batch', 'interpreted'], timeout : spec[1],
       depends : [gstdivertrack_plugin],
       env : environment(gst_test_env_vars + {

@@ -2,7 +2,7 @@
 file's row has its thumbnail loaded, the totals on the page match summary.csv, the broken
 files are listed with their errors, and the page asks for nothing from the network.
 
-  test_batch_report.py WORK_DIR     (leaves WORK_DIR/report-screenshot.png)
+  test_batch_report.py WORK_DIR ARCHIVE_DIR     (leaves WORK_DIR/report-screenshot.png)
 """
 
 import html.parser
@@ -97,7 +97,7 @@ def main():
         print("Chromium is not installed (scripts/install-deps.sh installs Debian's chromium)")
         return lib.SKIP
     work = os.path.abspath(sys.argv[1])
-    root = lib.archive(work)
+    root = lib.archive(os.path.abspath(sys.argv[2]))
     out = os.path.join(work, "report-out")
     shutil.rmtree(out, ignore_errors=True)
     lib.run_batch(out, [root], "-j", "2", check_status=(3,))

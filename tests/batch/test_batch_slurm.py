@@ -3,7 +3,7 @@ and slurmd on this host as root, with proctrack/linuxproc and task/none, private
 key, state and logs under WORK_DIR; the same archive as the parallel test; the daemons are
 stopped by their pids. Skips (exit 77), saying why, where the daemons cannot start.
 
-  test_batch_slurm.py WORK_DIR
+  test_batch_slurm.py WORK_DIR ARCHIVE_DIR
 """
 
 import json
@@ -160,7 +160,7 @@ def main():
               "(SlurmUser=root); run the suite as root, as CI does")
         return lib.SKIP
     work = os.path.abspath(sys.argv[1])
-    root = lib.archive(work)
+    root = lib.archive(os.path.abspath(sys.argv[2]))
     good = [os.path.abspath(p) for p in lib.make_archive.good_files(root)]
     cluster = Cluster(work)
     try:
@@ -194,7 +194,7 @@ def main():
         lib.check(True, "every task's track is as long as its summary says")
         # A re-run submits only what is left: the 2 broken files.
         p = lib.run_batch(out, [root], "--engine", "slurm", "-j", "2", check_status=(3,))
-        lib.check("20 already done, 2 to analyse" in p.stdout and len(lib.analyses(out)) == 20,
+        lib.check(" 20 already done, 2 to analyse" in p.stdout and len(lib.analyses(out)) == 20,
                   "a second array runs only the files not done")
         return 0
     finally:

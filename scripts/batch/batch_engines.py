@@ -1,0 +1,147 @@
+"""The engines that run a batch's tasks: GNU parallel (this machine, or several over ssh)
+and a Slurm job array. We schedule nothing ourselves."""
+
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+
+import batch_files
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+BATCH_SH = os.path.join(ROOT, "scripts", "batch.sh")
+SLURM_SCRIPT = os.path.join(ROOT, "examples", "batch-slurm.sbatch")
+
+
+class EngineError(Exception):
+    pass
+
+
+def task_command(run_file):
+    """How an engine starts one task: this tree's scripts/batch.sh (it finds a Python with
+    PyGObject and the build's plugins), absolute paths: the same on every machine."""
+    return [BATCH_SH, "task", os.path.abspath(run_file)]
+
+
+def run_parallel(run_file, count, jobs, sshlogins, progress):
+    parallel = shutil.which("parallel")
+    if not parallel:
+        raise EngineError("GNU parallel is not installed (Debian: apt install parallel; scripts/install-deps.sh)")
+    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
+    cmd = [parallel, "--will-cite", "--joblog", os.path.join(out, "batch", "joblog.tsv"),
+           "--jobs", str(jobs), "--line-buffer"]
+    if progress:
+        cmd.append("--eta")
+    for login in sshlogins:
+        cmd += ["--sshlogin", login]
+    if sshlogins:
+        # Remote shells get the plugin path; the archive, OUT and this tree must be at the
+        # same paths there (an NFS mount, the same checkout).
+        cmd += ["--env", "GST_PLUGIN_PATH", "--env", "PATH"]
+    cmd += [shlex.join(task_command(run_file)) + " {}", ":::", *map(str, range(count))]
+    return subprocess.run(cmd).returncode
+
+
+# --- Slurm ------------------------------------------------------------------------------------
+
+
+def _jobs_file(out):
+    return os.path.join(out, "batch", "slurm-jobs.txt")
+
+
+def queued_tasks(job):
+    """(pending, running) tasks of a job array, or None once it has left the queue."""
+    proc = subprocess.run(["squeue", "-h", "-r", "-j", job, "-o", "%t"], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        if "Invalid job id" in proc.stderr:
+            return None
+        raise EngineError(f"squeue failed: {proc.stderr.strip()}")
+    states = proc.stdout.split()
+    if not states:
+        return None
+    return sum(1 for t in states if t in ("PD", "CF")), sum(1 for t in states if t in ("R", "CG", "S"))
+
+
+def refuse_if_array_queued(out):
+    """A batch's earlier array still queued would analyse beside this run: refuse."""
+    try:
+        with open(_jobs_file(out)) as f:
+            jobs = [line.split()[0] for line in f if line.strip()]
+    except FileNotFoundError:
+        return
+    if not shutil.which("squeue"):
+        return
+    for job in jobs[-5:]:
+        try:
+            queued = queued_tasks(job)
+        except EngineError:
+            continue
+        if queued:
+            raise EngineError(f"Slurm job {job} of this batch is still queued or running "
+                              f"({queued[0]} pending, {queued[1]} running): wait for it, or scancel {job}")
+
+
+def submit_array(run_file, count, jobs, sbatch_args):
+    sbatch = shutil.which("sbatch")
+    if not sbatch:
+        raise EngineError("sbatch is not on PATH (a Slurm client is needed for --engine slurm)")
+    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
+    logs = os.path.join(out, "batch", "slurm")
+    os.makedirs(logs, exist_ok=True)
+    array = f"0-{count - 1}" + (f"%{jobs}" if jobs else "")
+    cmd = [sbatch, "--parsable", f"--array={array}", f"--output={logs}/task-%A_%a.out",
+           "--job-name=divertrack-batch", "--export=ALL"] + sbatch_args + [SLURM_SCRIPT, run_file]
+    env = dict(os.environ, DIVERTRACK_BATCH=BATCH_SH)
+    proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)
+    job = proc.stdout.strip().split(";")[0]
+    if proc.returncode != 0 or not job:
+        raise EngineError(f"sbatch failed (exit {proc.returncode}); its message is above")
+    with open(_jobs_file(out), "a") as f:
+        f.write(f"{job} {run_file}\n")
+    print(f"divertrack-batch: Slurm job array {job}, {count} tasks; logs in {logs}", flush=True)
+    return job
+
+
+def wait_for_array(job, out, entries, submitted):
+    """Polls the queue until the array has left it; on a terminal, shows files done and
+    left and an estimated end, as parallel's --eta does."""
+    tty = sys.stderr.isatty()
+    failures = 0
+    while True:
+        try:
+            queued = queued_tasks(job)
+            failures = 0
+        except EngineError:
+            failures += 1
+            if failures > 10:
+                raise
+            queued = ()
+        if queued is None:
+            break
+        if tty and queued:
+            finished = sum(1 for e in entries if batch_files.is_done(out, e) or _failed_since(out, e, submitted))
+            elapsed = time.time() - submitted
+            eta = f", about {_clock(elapsed / finished * (len(entries) - finished))} left" if finished else ""
+            sys.stderr.write(f"\rSlurm {job}: {finished}/{len(entries)} files, {queued[1]} running, "
+                             f"{queued[0]} pending{eta}   ")
+            sys.stderr.flush()
+        time.sleep(2)
+    if tty:
+        sys.stderr.write("\n")
+
+
+def _failed_since(out, entry, since):
+    try:
+        return os.path.getmtime(os.path.join(out, entry["dir"], "failed.json")) >= since
+    except OSError:
+        return False
+
+
+def _clock(seconds):
+    m, s = divmod(int(seconds), 60)
+    h, m = divmod(m, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
