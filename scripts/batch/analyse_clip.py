@@ -26,7 +26,8 @@ import track_summary  # noqa: E402
 
 SCHEMA = "divertrack-batch-summary/1"
 THUMB_WIDTH = 320
-STALL_SECONDS = 60  # no frame analysed for this long: the clip is given up (a hung decoder)
+# No frame analysed for this long: the clip is given up (a hung decoder, a stalled share).
+STALL_SECONDS = int(os.environ.get("DIVERTRACK_BATCH_STALL_SECONDS", "60"))
 MAX_MESSAGES = 20  # warnings or errors kept per clip
 
 

@@ -18,7 +18,7 @@ ATTEMPTS = 2  # a failed file is retried once
 # The child touches its heartbeat every 2 s while it works; this long without one and it is
 # killed (its own stall check gives up after 60 s without a frame, so this is the backstop
 # for a child stuck where that check cannot run, such as a state change).
-HEARTBEAT_SECONDS = 120
+HEARTBEAT_SECONDS = int(os.environ.get("DIVERTRACK_BATCH_HEARTBEAT_SECONDS", "120"))
 
 
 class TaskError(Exception):

@@ -84,7 +84,8 @@ def run_batch(args):
     jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1) if args.engine == "parallel" else 0
     done = len(plan["files"]) - len(todo)
     print(f"divertrack-batch: {len(plan['files'])} files, {done} already done, {len(todo)} to analyse "
-          f"({args.engine}, {jobs or 'no limit on tasks'} at a time) -> {out}", flush=True)
+          f"({'plan only' if args.plan_only else args.engine + ', ' + str(jobs or 'no limit on tasks') + ' at a time'})"
+          f" -> {out}", flush=True)
     if args.plan_only:
         if todo:
             run_file = write_run(out, plan, todo)
@@ -180,6 +181,9 @@ outputs under OUT: files/NAME-HASH/{{track.jsonl, summary.json, thumb.png,
   whole. A re-run skips the files already done (same path, size, mtime and
   settings) and retries the failed ones; a failing file is tried twice, then
   listed with its error.
+
+other commands: 'report OUT' rewrites summary.csv and report.html from what is
+  on disk; 'task RUN_FILE N' analyses file N of a run (what the engines run).
 
 exit status: 0 all analysed; 3 some files failed; 2 bad arguments; 1 the engine
   failed; 130 interrupted. docs/batch.md has the details.""")

@@ -181,6 +181,23 @@ def main():
     s3 = lib.summaries(out3)[long_clip]
     lines = sum(1 for _ in open(os.path.join(out3, plan_entries(out3)[long_clip]["dir"], "track.jsonl")))
     lib.check(s3["frames"] == 1200 == lines, "the next run wrote the whole track")
+
+    # A file that never delivers a frame (a FIFO no one writes: the source blocks opening it,
+    # where the analysis's own stall check cannot run): the task kills it, the batch goes on.
+    stuck_folder = os.path.join(work, "stuck")
+    os.makedirs(stuck_folder)
+    os.mkfifo(os.path.join(stuck_folder, "stuck.mp4"))
+    shutil.copy(y4m, os.path.join(stuck_folder, "fine.y4m"))
+    out4 = os.path.join(work, "out4")
+    env = dict(os.environ, DIVERTRACK_BATCH_HEARTBEAT_SECONDS="4", DIVERTRACK_BATCH_STALL_SECONDS="3")
+    start = time.monotonic()
+    proc = subprocess.run(lib.batch_command(out4, [stuck_folder], "-j", "2"), env=env, timeout=120,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rows = {os.path.basename(r["path"]): r for r in lib.csv_rows(out4)}
+    lib.check(proc.returncode == 3 and rows["fine.y4m"]["status"] == "ok" and
+              rows["stuck.mp4"]["status"] == "failed" and "stopped responding" in rows["stuck.mp4"]["error"],
+              f"a hung file is killed and listed ({rows['stuck.mp4']['error']}), the other analysed, "
+              f"in {time.monotonic() - start:.0f} s")
     return 0
 
 
