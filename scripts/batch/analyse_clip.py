@@ -66,8 +66,10 @@ def _message_text(message):
 
 
 def _apply_settings(pipeline, settings):
-    """settings: {"element.property": "value"}, values as gst-launch parses them."""
-    for key, value in settings.items():
+    """settings: {"element.property": "value"}, values as gst-launch parses them. A property
+    named preset (colorblob's) goes first: setting it loads a whole set of the others, which
+    the other settings then adjust, whatever order they were written in."""
+    for key, value in sorted(settings.items(), key=lambda kv: kv[0].split(".", 1)[1] != "preset"):
         element_name, prop = key.split(".", 1)
         element = pipeline.get_by_name(element_name)
         if element is None:
@@ -202,9 +204,10 @@ def _thumbnail(uri, pts, frame, width, height, part_path):
                 chosen = s
                 break
             index += 1
-        sample = chosen or sample
         if sample is None:
             raise AnalysisError("thumbnail: no frame decoded")
+        reached = chosen is not None  # else the last frame decoded before EOS or the deadline
+        sample = chosen or sample
     finally:
         pipeline.set_state(Gst.State.NULL)
     encoder = Gst.parse_launch(
@@ -220,7 +223,7 @@ def _thumbnail(uri, pts, frame, width, height, part_path):
     _warnings, errors, _ = _run(encoder)
     if errors:
         raise AnalysisError("thumbnail: " + errors[0])
-    return thumb_height
+    return thumb_height, reached
 
 
 def _append_line(path, record):
@@ -282,8 +285,13 @@ def analyse(path, out_dir, settings, annotate, settings_key="", analyses_log=Non
                         f"{declared:.1f} s its container declares: truncated?")
     best = summary["best"]
     try:
-        thumb_height = _thumbnail(uri, best["pts"] if best else None, best["frame"] if best else 0,
-                                  summary["width"], summary["height"], parts["thumbnail"])
+        thumb_height, reached = _thumbnail(uri, best["pts"] if best else None, best["frame"] if best else 0,
+                                           summary["width"], summary["height"], parts["thumbnail"])
+        if best and not reached:
+            # Not the best frame: the box and the trail would be drawn on another picture.
+            best["box"], best["trail"] = None, []
+            warnings.append("thumbnail: the most confident frame was not reached a second time; "
+                            "it shows a later frame, without the track")
     except (AnalysisError, GLib.Error) as e:
         # The track is whole: a missing picture is worth a warning, not the file.
         warnings.append(str(e))

@@ -85,51 +85,97 @@ def refuse_if_array_queued(out):
                               f"({queued[0]} pending, {queued[1]} running): wait for it, or scancel {job}")
 
 
-def submit_array(run_file, count, jobs, sbatch_args):
+def max_array_size():
+    """The cluster's MaxArraySize (an array's indices run 0..MaxArraySize-1); Slurm's default
+    1001 when scontrol cannot say."""
+    try:
+        proc = subprocess.run(["scontrol", "show", "config"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True, timeout=30)
+        for line in proc.stdout.splitlines():
+            key, _, value = line.partition("=")
+            if key.strip() == "MaxArraySize":
+                return max(1, int(value.strip()))
+    except (OSError, ValueError, subprocess.TimeoutExpired):
+        pass
+    return 1001
+
+
+def _chunks(count):
+    """(offset, size) of each array: a batch larger than MaxArraySize is several arrays."""
+    size = max_array_size()
+    return [(offset, min(size, count - offset)) for offset in range(0, count, size)]
+
+
+def _logs(run_file):
+    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
+    return out, os.path.join(out, "batch", "slurm")
+
+
+def sbatch_lines(run_file, count):
+    """The sbatch commands that run a run file by hand (what --plan-only prints)."""
+    _, logs = _logs(run_file)
+    return [f"sbatch --array=0-{n - 1} --output={logs}/task-%A_%a.out "
+            f"--export=ALL,DIVERTRACK_BATCH={BATCH_SH} {SLURM_SCRIPT} {run_file} {offset}"
+            for offset, n in _chunks(count)]
+
+
+def submit_arrays(run_file, count, jobs, sbatch_args):
     sbatch = shutil.which("sbatch")
     if not sbatch:
         raise EngineError("sbatch is not on PATH (a Slurm client is needed for --engine slurm)")
-    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
-    logs = os.path.join(out, "batch", "slurm")
+    out, logs = _logs(run_file)
     os.makedirs(logs, exist_ok=True)
-    array = f"0-{count - 1}" + (f"%{jobs}" if jobs else "")
-    cmd = [sbatch, "--parsable", f"--array={array}", f"--output={logs}/task-%A_%a.out",
-           "--job-name=divertrack-batch", "--export=ALL"] + sbatch_args + [SLURM_SCRIPT, run_file]
     env = dict(os.environ, DIVERTRACK_BATCH=BATCH_SH)
-    proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)
-    job = proc.stdout.strip().split(";")[0]
-    if proc.returncode != 0 or not job:
-        raise EngineError(f"sbatch failed (exit {proc.returncode}); its message is above")
-    with open(_jobs_file(out), "a") as f:
-        f.write(f"{job} {run_file}\n")
-    print(f"divertrack-batch: Slurm job array {job}, {count} tasks; logs in {logs}", flush=True)
-    return job
+    arrays = []
+    for offset, n in _chunks(count):
+        array = f"0-{n - 1}" + (f"%{jobs}" if jobs else "")
+        cmd = [sbatch, "--parsable", f"--array={array}", f"--output={logs}/task-%A_%a.out",
+               "--job-name=divertrack-batch", "--export=ALL"] + sbatch_args + [SLURM_SCRIPT, run_file, str(offset)]
+        proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, text=True)
+        job = proc.stdout.strip().split(";")[0]
+        if proc.returncode != 0 or not job:
+            raise EngineError(f"sbatch failed (exit {proc.returncode}); its message is above"
+                              + (f" (arrays already submitted: {' '.join(arrays)})" if arrays else ""))
+        with open(_jobs_file(out), "a") as f:
+            f.write(f"{job} {run_file} {offset}\n")
+        arrays.append(job)
+        print(f"divertrack-batch: Slurm job array {job}: files {offset}-{offset + n - 1} of {count}; "
+              f"logs in {logs}", flush=True)
+    return arrays
 
 
-def wait_for_array(job, out, entries, submitted):
-    """Polls the queue until the array has left it; on a terminal, shows files done and
-    left and an estimated end, as parallel's --eta does."""
+def wait_for_arrays(arrays, out, entries, submitted):
+    """Polls the queue until every array has left it. A failing squeue (slurmctld restarting)
+    is retried for as long as it takes, with a warning; on a terminal, shows files done and
+    left and an estimated end (counted each minute: the summaries live on a shared disk)."""
     tty = sys.stderr.isatty()
-    failures = 0
-    while True:
-        try:
-            queued = queued_tasks(job)
-            failures = 0
-        except EngineError:
-            failures += 1
-            if failures > 10:
-                raise
-            queued = ()
-        if queued is None:
-            break
-        if tty and queued:
+    waiting, failing_since, counted_at, finished = list(arrays), None, 0.0, 0
+    interval = 5
+    while waiting:
+        still = []
+        for job in waiting:
+            try:
+                queued = queued_tasks(job)
+            except EngineError as e:
+                if failing_since is None:
+                    failing_since = time.monotonic()
+                    print(f"divertrack-batch: warning: {e}; retrying", file=sys.stderr, flush=True)
+                still.append(job)
+                continue
+            failing_since = None
+            if queued is not None:
+                still.append(job)
+        waiting = still
+        if tty and waiting and time.monotonic() - counted_at > 60:
+            counted_at = time.monotonic()
             finished = sum(1 for e in entries if batch_files.is_done(out, e) or _failed_since(out, e, submitted))
             elapsed = time.time() - submitted
             eta = f", about {_clock(elapsed / finished * (len(entries) - finished))} left" if finished else ""
-            sys.stderr.write(f"\rSlurm {job}: {finished}/{len(entries)} files, {queued[1]} running, "
-                             f"{queued[0]} pending{eta}   ")
+            sys.stderr.write(f"\rSlurm {' '.join(waiting)}: {finished}/{len(entries)} files{eta}   ")
             sys.stderr.flush()
-        time.sleep(2)
+        if waiting:
+            time.sleep(interval)
+            interval = min(30, interval + 5)
     if tty:
         sys.stderr.write("\n")
 

@@ -3,6 +3,7 @@
 
 import glob
 import hashlib
+import math
 import os
 
 import batch_files
@@ -50,8 +51,12 @@ def _is_video_name(name):
 
 def _walk(root):
     """Video files under root, symlinked folders followed (each real folder once)."""
+    def unreadable(error):
+        # A folder left out silently would drop its files from the plan, and the report.
+        raise InputError(f"cannot read {error.filename}: {error.strerror}")
+
     seen = set()
-    for folder, dirs, files in os.walk(root, followlinks=True):
+    for folder, dirs, files in os.walk(root, followlinks=True, onerror=unreadable):
         real = os.path.realpath(folder)
         if real in seen:
             dirs[:] = []
@@ -160,41 +165,56 @@ def plan_entries(inputs, list_files, batch_settings, annotate):
 # --- the settings, checked on throwaway elements ----------------------------------------------
 
 
-def _value_error(spec, value, got):
-    """What the property takes, when value is not what it took (None when it is)."""
-    from gi.repository import GObject
+# Properties a batch must not set: they would rename the element (every later setting would
+# miss it), or move the outputs the batch itself places.
+UNSETTABLE = {"name", "parent", "location"}
+
+
+def _parse_as(type_name, text):
+    """text parsed as gst-launch-1.0 parses a property value of that type, or None."""
+    from gi.repository import Gst
+    if type_name == "gchararray" and not text.startswith('"'):
+        text = '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    try:
+        parsed = Gst.Structure.from_string(f"check, v=({type_name}){text}")
+    except TypeError:
+        return None
+    structure = parsed[0] if isinstance(parsed, tuple) else parsed
+    return None if structure is None else (structure.get_value("v"),)
+
+
+def _value_problem(element, prop, spec, value):
+    """Why element.prop = value would not take effect (None when it does): the value is parsed
+    as GStreamer parses it, set, and read back (an unparsable value is ignored, one out of
+    range refused, both with only a log line)."""
+    from gi.repository import GObject, Gst
+    if prop in UNSETTABLE:
+        return "nothing from a batch (the batch sets it itself)"
     fundamental = spec.value_type.fundamental
-    integers = (GObject.TYPE_INT, GObject.TYPE_UINT, GObject.TYPE_LONG, GObject.TYPE_ULONG,
-                GObject.TYPE_INT64, GObject.TYPE_UINT64)
-    if fundamental == GObject.TYPE_BOOLEAN:
-        wanted = {"true": True, "yes": True, "1": True, "false": False, "no": False, "0": False}.get(value.lower())
-        return None if wanted is not None and wanted == got else "true or false"
-    if fundamental in integers:
-        takes = f"an integer from {spec.minimum} to {spec.maximum}"
-        try:
-            return None if int(value, 0) == got else takes
-        except ValueError:
-            return takes
-    if fundamental in (GObject.TYPE_FLOAT, GObject.TYPE_DOUBLE):
-        takes = f"a number from {spec.minimum:g} to {spec.maximum:g}"
-        try:
-            wanted = float(value)
-        except ValueError:
-            return takes
-        return None if abs(wanted - got) <= 1e-6 * max(1.0, abs(wanted)) else takes
+    if fundamental in (GObject.TYPE_OBJECT, GObject.TYPE_POINTER, GObject.TYPE_BOXED):
+        return "an object, which a batch cannot set"
+    numbers = (GObject.TYPE_INT, GObject.TYPE_UINT, GObject.TYPE_LONG, GObject.TYPE_ULONG,
+               GObject.TYPE_INT64, GObject.TYPE_UINT64, GObject.TYPE_FLOAT, GObject.TYPE_DOUBLE)
+    takes = (f"a number from {spec.minimum:g} to {spec.maximum:g}" if fundamental in numbers else
+             "one of " + ", ".join(v.value_nick for v in spec.enum_class.__enum_values__.values())
+             if fundamental == GObject.TYPE_ENUM else f"a {spec.value_type.name} value")
+    parsed = _parse_as(spec.value_type.name, value)
+    if parsed is None:
+        return takes
+    wanted = parsed[0]
+    if isinstance(wanted, float) and not math.isfinite(wanted):
+        return takes
+    Gst.util_set_object_arg(element, prop, value)
+    got = element.get_property(prop)
     if fundamental == GObject.TYPE_ENUM:
-        names = {got.value_nick, got.value_name, str(int(got))}
-        nicks = ", ".join(v.value_nick for v in spec.enum_class.__enum_values__.values())
-        return None if value in names else f"one of {nicks}"
-    if fundamental == GObject.TYPE_STRING:
-        return None if got == value else "a string"
-    return None  # flags, boxed: gst-launch-1.0's own parsing decides
+        return None if int(got) == int(wanted) else takes
+    return None if got == wanted else takes
 
 
-def check_elements(settings, annotate):
+def check_elements(pairs, annotate):
     """The elements are installed, every element.property is a writable property, and every
-    value is one the property takes: set on a throwaway element and read back (GStreamer
-    ignores a value it cannot parse, or clamps one out of range, with only a log line)."""
+    value is one the property takes. pairs: {(key, value): where it was set}, every
+    distinct pair of every file (a preset's value is checked even where another wins)."""
     import gi
     gi.require_version("Gst", "1.0")
     from gi.repository import Gst
@@ -207,17 +227,17 @@ def check_elements(settings, annotate):
     if missing:
         raise InputError(f"GStreamer elements not found: {', '.join(missing)} (build the tree with "
                          "scripts/build.sh, or set GST_PLUGIN_PATH to its build/plugins)")
-    for key, value in settings.items():
+    for (key, value), origin in pairs.items():
+        where = f"{origin}: " if origin else ""
         element_name, prop = key.split(".", 1)
         if element_name == "diveroverlay" and not annotate:
-            raise InputError(f"{key}: diveroverlay draws only the annotated video (--annotate)")
+            raise InputError(f"{where}{key}: diveroverlay draws only the annotated video (--annotate)")
         element = Gst.ElementFactory.make(element_name, None)
         spec = element.find_property(prop)
         if spec is None:
-            raise InputError(f"{key}: {element_name} has no property {prop!r} (gst-inspect-1.0 {element_name})")
+            raise InputError(f"{where}{key}: {element_name} has no property {prop!r} (gst-inspect-1.0 {element_name})")
         if not spec.flags & 2:  # G_PARAM_WRITABLE
-            raise InputError(f"{key}: {element_name}'s {prop} is read-only")
-        Gst.util_set_object_arg(element, prop, str(value))
-        problem = _value_error(spec, str(value), element.get_property(prop))
+            raise InputError(f"{where}{key}: {element_name}'s {prop} is read-only")
+        problem = _value_problem(element, prop, spec, str(value))
         if problem:
-            raise InputError(f"{key} = {value}: {element_name}'s {prop} takes {problem}")
+            raise InputError(f"{where}{key} = {value}: {element_name}'s {prop} takes {problem}")

@@ -34,11 +34,14 @@ def load_run(run_file):
 
 def _die_with_parent():
     """In the child: SIGKILL when the task dies (a killed task leaves no analysis behind)."""
+    parent = os.getppid()
     os.setsid()
     try:
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
         pass
+    if os.getppid() != parent:  # the task died before the request took
+        os._exit(1)
 
 
 def _last_json_line(text):
@@ -74,13 +77,19 @@ def _attempt(entry, out, run, file_dir, lock_fd, log_path):
         # task killed, no other task could start on the file while the child still wrote it.
         child = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True,
                                  pass_fds=(lock_fd,), preexec_fn=_die_with_parent)
+        # When the heartbeat last changed, on this machine's monotonic clock: its mtime is the
+        # file server's time on a shared disk, and clocks differ or step.
+        last_mtime, last_change = os.path.getmtime(heartbeat), time.monotonic()
         try:
             while True:
                 try:
                     stdout, _ = child.communicate(timeout=2)
                     break
                 except subprocess.TimeoutExpired:
-                    if time.time() - os.path.getmtime(heartbeat) > HEARTBEAT_SECONDS:
+                    mtime = os.path.getmtime(heartbeat)
+                    if mtime != last_mtime:
+                        last_mtime, last_change = mtime, time.monotonic()
+                    if time.monotonic() - last_change > HEARTBEAT_SECONDS:
                         os.killpg(child.pid, signal.SIGKILL)
                         child.communicate()
                         return False, f"the analysis stopped responding for {HEARTBEAT_SECONDS} s and was killed"
@@ -113,6 +122,22 @@ def run_task(run_file, position):
         return _analyse_locked(entry, out, run, file_dir, lock.fileno())
 
 
+def tidy_done(out, entry):
+    """Removes what a task killed just after its analysis finished left beside a done file's
+    outputs (its heartbeat), unless a task holds the file."""
+    file_dir = os.path.join(out, entry["dir"])
+    try:
+        lock = open(os.path.join(file_dir, ".lock"), "w")
+    except OSError:
+        return
+    with lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return
+        _remove_parts(file_dir)
+
+
 def _record_failure(entry, file_dir, errors, attempts):
     _remove_parts(file_dir)
     batch_files.write_json_atomic(os.path.join(file_dir, "failed.json"), {
@@ -126,6 +151,7 @@ def _record_failure(entry, file_dir, errors, attempts):
 
 def _analyse_locked(entry, out, run, file_dir, lock_fd):
     if batch_files.is_done(out, entry):
+        _remove_parts(file_dir)  # a task killed just after its analysis finished leaves some
         print(f"skip {batch_files.display(entry['path'])} (done)", flush=True)
         return 0
     try:

@@ -33,10 +33,20 @@ def _stamp():
 
 def make_plan(out, args, batch_settings):
     entries = batch_inputs.plan_entries(args.inputs, args.list, batch_settings, args.annotate)
-    all_settings = {}
-    for e in entries:
-        all_settings.update(e["settings"])
-    batch_inputs.check_elements(all_settings, args.annotate)
+    pairs = {pair: "" for pair in batch_settings.items()}
+    presets = {preset for e in entries for preset in e["presets"]}
+    for preset in sorted(presets):
+        for pair in batch_inputs.read_preset(preset).items():
+            pairs.setdefault(pair, preset)
+    batch_inputs.check_elements(pairs, args.annotate)
+    previous = batch_files.read_json(os.path.join(out, "batch", "plan.json"))
+    if previous:
+        now = {e["path"] for e in entries}
+        gone = [e["path"] for e in previous.get("files", []) if e["path"] not in now]
+        if gone:
+            print(f"divertrack-batch: warning: {len(gone)} files of the last plan are not among the "
+                  f"inputs now (an unmounted disk? e.g. {batch_files.display(gone[0])}); their outputs "
+                  "stay in files/ but leave the report", file=sys.stderr, flush=True)
     plan = {"schema": "divertrack-batch-plan/2", "created": _stamp(), "out": out,
             "annotate": args.annotate, "settings": batch_settings, "files": entries}
     batch_files.write_json_atomic(os.path.join(out, "batch", "plan.json"), plan)
@@ -77,11 +87,15 @@ def run_batch(args):
     if args.preset:
         settings.update(batch_inputs.read_preset(args.preset))
     settings.update(batch_inputs.parse_settings_lines(args.set, "--set"))
-    if args.engine == "slurm" or args.plan_only:
-        batch_engines.refuse_if_array_queued(out)
+    batch_engines.refuse_if_array_queued(out)
     plan = make_plan(out, args, settings)
-    todo = [e for e in plan["files"] if not batch_files.is_done(out, e)]
-    jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1) if args.engine == "parallel" else 0
+    todo = []
+    for e in plan["files"]:
+        if batch_files.is_done(out, e):
+            batch_task.tidy_done(out, e)
+        else:
+            todo.append(e)
+    jobs = args.jobs if args.jobs is not None else len(os.sched_getaffinity(0)) if args.engine == "parallel" else 0
     done = len(plan["files"]) - len(todo)
     print(f"divertrack-batch: {len(plan['files'])} files, {done} already done, {len(todo)} to analyse "
           f"({'plan only' if args.plan_only else args.engine + ', ' + str(jobs or 'no limit on tasks') + ' at a time'})"
@@ -89,9 +103,9 @@ def run_batch(args):
     if args.plan_only:
         if todo:
             run_file = write_run(out, plan, todo)
-            print("divertrack-batch: planned; to run it as a Slurm array:\n  sbatch --array=0-"
-                  f"{len(todo) - 1} --export=ALL,DIVERTRACK_BATCH={batch_engines.BATCH_SH} "
-                  f"{batch_engines.SLURM_SCRIPT} {run_file}", flush=True)
+            print("divertrack-batch: planned; to run it as Slurm arrays:", flush=True)
+            for line in batch_engines.sbatch_lines(run_file, len(todo)):
+                print("  " + line, flush=True)
         else:
             print("divertrack-batch: nothing to do", flush=True)
         return 0
@@ -102,11 +116,12 @@ def run_batch(args):
             status = batch_engines.run_parallel(run_file, len(todo), jobs, args.sshlogin, sys.stderr.isatty())
         else:
             submitted = time.time()
-            job = batch_engines.submit_array(run_file, len(todo), jobs, shlex.split(args.sbatch_args))
+            arrays = batch_engines.submit_arrays(run_file, len(todo), jobs, shlex.split(args.sbatch_args))
             if args.no_wait:
-                print(f"divertrack-batch: not waiting; when job {job} is done: {sys.argv[0]} report {out}")
+                print(f"divertrack-batch: not waiting; when job {' '.join(arrays)} is done: "
+                      f"scripts/batch.sh report {out}")
                 return 0
-            batch_engines.wait_for_array(job, out, todo, submitted)
+            batch_engines.wait_for_arrays(arrays, out, todo, submitted)
     totals = batch_report.write_report(out, plan)
     lock.close()
     print(f"divertrack-batch: {totals['done']} analysed, {totals['failed']} failed, "
@@ -185,15 +200,16 @@ outputs under OUT: files/NAME-HASH/{{track.jsonl, summary.json, thumb.png,
 other commands: 'report OUT' rewrites summary.csv and report.html from what is
   on disk; 'task RUN_FILE N' analyses file N of a run (what the engines run).
 
-exit status: 0 all analysed; 3 some files failed; 2 bad arguments; 1 the engine
-  failed; 130 interrupted. docs/batch.md has the details.""")
+exit status: 0 all analysed; 3 some files failed or are not analysed yet; 2 bad
+  arguments or settings, or no engine; 1 the engine ran and failed; 130
+  interrupted. docs/batch.md has the details.""")
     p.add_argument("inputs", nargs="*", metavar="INPUT", help="video files, folders or globs")
     p.add_argument("-o", "--output", required=True, metavar="OUT", help="the output folder")
     p.add_argument("--list", action="append", default=[], metavar="FILE",
                    help="a file listing videos, one path per line (relative to the list's folder)")
     p.add_argument("-j", "--jobs", type=int, default=None,
                    help="files analysed at a time: parallel's jobs (default: the CPUs here, "
-                        f"{os.cpu_count()}); with Slurm, the array's limit of running tasks "
+                        f"{len(os.sched_getaffinity(0))}); with Slurm, the array's limit of running tasks "
                         "(default: none, the cluster decides)")
     p.add_argument("--engine", choices=("parallel", "slurm"), default="parallel",
                    help="GNU parallel (default) or a Slurm job array")

@@ -87,15 +87,42 @@ def main():
     out = os.path.join(work, "out")
     for options, words in (
             (["--set", "colorblob.saturation-minimum=60"], "no property 'saturation-minimum'"),
-            (["--set", "colorblob.saturation-min=abc"], "takes an integer from 0 to 255"),
-            (["--set", "colorblob.saturation-min=100000"], "takes an integer from 0 to 255"),
+            (["--set", "colorblob.saturation-min=abc"], "takes a number from 0 to 255"),
+            (["--set", "colorblob.saturation-min=100000"], "takes a number from 0 to 255"),
             (["--set", "colorblob.preset=purple"], "takes one of"),
             (["--set", "fouriergate.window=3"], "the element must be one of"),
             (["--set", "colorblob"], "expected element.property = value"),
-            (["--set", "diveroverlay.show-blobs=false"], "(--annotate)")):
+            (["--set", "diveroverlay.show-blobs=false"], "(--annotate)"),
+            (["--set", "fouriergait.decay=inf"], "takes a number from"),
+            (["--set", "colorblob.name=fins"], "the batch sets it itself"),
+            (["--set", "divercontrolsink.location=/tmp/x.jsonl"], "the batch sets it itself")):
         p = lib.run_batch(out, [folder], *options, check_status=(2,))
         lib.check(words in p.stdout, f"{options[1]!r} is refused: {words}")
         lib.check(not lib.summaries(out), "and nothing was analysed")
+
+    # Values GStreamer takes are taken: t for true, a quoted string, octal.
+    p = lib.run_batch(out, [folder], "--plan-only", "--set", "colorblob.post-messages=t", "--set",
+                      'diverfuse.roi-type="diver two"', "--set", "colorblob.saturation-min=0140", check_status=(0,))
+    lib.check(True, "t, a quoted string and an octal number are taken")
+    # A folder preset's bad value is refused even where another folder's value of the key wins.
+    bad = os.path.join(work, "presets")
+    for sub, value in (("a", "abc"), ("b", "60")):
+        os.makedirs(os.path.join(bad, sub))
+        shutil.copy(y4m, os.path.join(bad, sub, "x.y4m"))
+        with open(os.path.join(bad, sub, "divertrack-batch.preset"), "w") as f:
+            f.write(f"colorblob.saturation-min = {value}\n")
+    p = lib.run_batch(os.path.join(work, "out-presets"), [bad], check_status=(2,))
+    lib.check("a/divertrack-batch.preset: colorblob.saturation-min = abc" in p.stdout,
+              "a bad value in one folder's preset is refused, naming the preset")
+    # colorblob.preset goes first whatever the order: it loads a whole box the others adjust.
+    sys.path.insert(0, os.path.join(lib.ROOT, "scripts", "batch"))
+    import analyse_clip
+    from gi.repository import Gst
+    Gst.init(None)
+    pipeline = Gst.parse_launch("videotestsrc ! colorblob name=colorblob ! fakesink")
+    analyse_clip._apply_settings(pipeline, {"colorblob.saturation-min": "60", "colorblob.preset": "orange"})
+    lib.check(pipeline.get_by_name("colorblob").get_property("saturation-min") == 60,
+              "a preset set after saturation-min does not undo it")
 
     p = lib.run_batch(out, [folder], "-j", "2", "--set", "colorblob.saturation-min=100", check_status=(3,))
     rows = {os.path.basename(r["path"]): r for r in lib.csv_rows(out)}

@@ -18,6 +18,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import batch_test_lib as lib  # noqa: E402
 
+# Small, so the test archive's 22 files take three arrays, as a season's thousands would.
+MAX_ARRAY_SIZE = 10
 DAEMONS = {"munged": "/usr/sbin/munged", "slurmctld": "/usr/sbin/slurmctld", "slurmd": "/usr/sbin/slurmd"}
 
 
@@ -93,6 +95,7 @@ MpiDefault=none
 SwitchType=switch/none
 ReturnToService=2
 MinJobAge=10
+MaxArraySize={MAX_ARRAY_SIZE}
 NodeName={host} NodeAddr=127.0.0.1 CPUs={os.cpu_count()} RealMemory={memory_mb} State=UNKNOWN
 PartitionName=batch Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 """)
@@ -185,6 +188,10 @@ def main():
                   "each good file analysed exactly once")
         logs = os.listdir(os.path.join(out, "batch", "slurm"))
         lib.check(len(logs) == 22, f"one Slurm task log per array task ({len(logs)})")
+        with open(os.path.join(out, "batch", "slurm-jobs.txt")) as f:
+            arrays = [line.split() for line in f if line.strip()]
+        lib.check([int(a[2]) for a in arrays] == [0, 10, 20],
+                  f"22 files in arrays of at most MaxArraySize {MAX_ARRAY_SIZE}: offsets 0, 10, 20")
         plan = json.load(open(os.path.join(out, "batch", "plan.json")))
         for entry in plan["files"]:
             if entry["path"] in good:
