@@ -64,6 +64,19 @@ def analyses(out):
         return [json.loads(line) for line in f if line.strip()]
 
 
+def parallel_work_dir(path):
+    """A fresh work folder for a test that needs GNU parallel, or None (the test skips, and
+    this says why)."""
+    import shutil
+    if shutil.which("parallel") is None:
+        print("GNU parallel is not installed (scripts/install-deps.sh installs Debian's parallel)")
+        return None
+    work = os.path.abspath(path)
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    return work
+
+
 def check(condition, message):
     if not condition:
         raise AssertionError(message)

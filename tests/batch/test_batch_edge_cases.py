@@ -54,11 +54,9 @@ def processes_running(needle):
 
 
 def main():
-    if shutil.which("parallel") is None:
-        print("GNU parallel is not installed (scripts/install-deps.sh installs Debian's parallel)")
+    work = lib.parallel_work_dir(sys.argv[1])
+    if work is None:
         return lib.SKIP
-    work = os.path.abspath(sys.argv[1])
-    shutil.rmtree(work, ignore_errors=True)
     folder = os.path.join(work, "day 3 (Ras Mohammed)")
     os.makedirs(folder)
     with_audio = os.path.join(folder, "diver's clip.webm")

@@ -52,11 +52,9 @@ def kill_tree(proc):
 
 
 def main():
-    if shutil.which("parallel") is None:
-        print("GNU parallel is not installed (scripts/install-deps.sh installs Debian's parallel)")
+    work = lib.parallel_work_dir(sys.argv[1])
+    if work is None:
         return lib.SKIP
-    work = os.path.abspath(sys.argv[1])
-    shutil.rmtree(work, ignore_errors=True)
     # Its own copy (mtimes kept): this test touches a file.
     root = os.path.join(work, "archive")
     shutil.copytree(lib.archive(os.path.abspath(sys.argv[2])), root)
