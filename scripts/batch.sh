@@ -9,11 +9,16 @@ build_dir="${BUILD_DIR:-$root/build}"
 if [ -d "$build_dir/plugins" ] && [ -z "${DIVERTRACK_BATCH_SYSTEM_PLUGINS:-}" ]; then
   export GST_PLUGIN_PATH="$build_dir/plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
 fi
-python=python3
-if ! "$python" -c 'import gi' 2>/dev/null; then
-  python=/usr/bin/python3
+# The batch command passes its own interpreter to the tasks it starts: checking again per file
+# would cost a pyenv shim and an import (about 0.3 s a file).
+python="${DIVERTRACK_BATCH_PYTHON:-}"
+if [ -z "$python" ]; then
+  python=python3
+  if ! "$python" -c 'import gi' 2>/dev/null; then
+    python=/usr/bin/python3
+  fi
 fi
-if ! "$python" -c 'import gi' 2>/dev/null; then
+if [ -z "${DIVERTRACK_BATCH_PYTHON:-}" ] && ! "$python" -c 'import gi' 2>/dev/null; then
   echo "batch.sh: no Python with PyGObject (Debian: python3-gi; scripts/install-deps.sh)" >&2
   exit 2
 fi

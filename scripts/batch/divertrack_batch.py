@@ -82,6 +82,8 @@ def _lock(out):
 
 def run_batch(args):
     out = os.path.abspath(args.output)
+    # The tasks (parallel's, Slurm's) run under this interpreter: it has PyGObject.
+    os.environ["DIVERTRACK_BATCH_PYTHON"] = sys.executable
     lock = _lock(out)
     settings = {}
     if args.preset:

@@ -6,8 +6,8 @@
   as failed, the batch goes on);
 - wrong settings (an unknown property, a value the property does not take, a bad preset
   line, diveroverlay without --annotate) stop the batch before any file is analysed;
-- --list, --preset, a glob whose folder holds a preset, --annotate; a re-run with other
-  settings analyses again;
+- --list, --preset, a glob whose folder holds a preset, --annotate, --sshlogin ':'; a re-run
+  with other settings analyses again;
 - a task killed on its own (not its analysis): the analysis dies with it, and the next run
   writes a whole result.
 
@@ -166,10 +166,12 @@ def main():
     with open(listing, "w") as f:
         f.write(f"# one more\n{os.path.relpath(y4m, work)}\n")
     out2 = os.path.join(work, "out2")
+    # Through parallel's --sshlogin as well, with ':' (this machine: no ssh server here), so
+    # the remote plumbing (--env GST_PLUGIN_PATH, PATH) is what runs the tasks.
     lib.run_batch(out2, [os.path.join(survey, "**", "*.webm")], "--list", listing, "--preset",
-                  os.path.join(work, "batch.preset"), "--annotate", "-j", "2", check_status=(0,))
+                  os.path.join(work, "batch.preset"), "--annotate", "-j", "2", "-S", ":", check_status=(0,))
     s2 = lib.summaries(out2)
-    lib.check(sorted(s2) == sorted([a, b, y4m]), "a glob and a --list together")
+    lib.check(sorted(s2) == sorted([a, b, y4m]), "a glob and a --list together, run through --sshlogin :")
     for path in (a, b):
         lib.check(s2[path]["settings"] == {"diverfuse.confirm-hits": "4", "colorblob.min-area": "0.0003"},
                   f"{os.path.relpath(path, survey)}: --preset, then the preset of the glob's folder")
