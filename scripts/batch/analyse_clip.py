@@ -1,7 +1,7 @@
 """Analyses one clip: decode ! fouriergait ! colorblob ! diverfuse ! divercontrolsink (and an
 annotated WebM when asked), then a thumbnail of the frame where the diver was tracked most
 confidently, then the clip's summary. Runs in a child process of the batch task
-(divertrack_batch.py), so a crash in a decoder costs one attempt, not the batch.
+(batch_task.py), so a crash in a decoder costs one attempt, not the batch.
 
 Every output is written under NAME.part and renamed once whole; summary.json is renamed
 last and is what marks the clip done. The last line on stdout is a JSON object: {"ok": true}
@@ -86,7 +86,7 @@ def _run(pipeline, on_frame_count=None, stream=None):
     warnings, errors = [], []
     loop = GLib.MainLoop()
     bus = pipeline.get_bus()
-    frames = {"n": 0, "last": 0, "since": time.monotonic()}
+    frames = {"last": 0, "since": time.monotonic()}
 
     def on_message(_bus, message):
         t = message.type
@@ -320,12 +320,7 @@ def analyse(path, out_dir, settings, annotate, settings_key="", analyses_log=Non
         "analysed_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "host": os.uname().nodename,
     })
-    summary_part = os.path.join(out_dir, "summary.json.part")
-    with open(summary_part, "w", encoding="utf-8") as f:
-        json.dump(summary, f, indent=1)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(summary_part, os.path.join(out_dir, "summary.json"))
+    batch_files.write_json_atomic(os.path.join(out_dir, "summary.json"), summary)
     batch_files.fsync_path(out_dir)
     if analyses_log:
         _append_line(analyses_log, {"path": summary["source"]["path"], "run_id": run_id,

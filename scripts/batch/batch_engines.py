@@ -9,6 +9,7 @@ import sys
 import time
 
 import batch_files
+import batch_report
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -18,6 +19,11 @@ SLURM_SCRIPT = os.path.join(ROOT, "examples", "batch-slurm.sbatch")
 
 class EngineError(Exception):
     pass
+
+
+def _out_of(run_file):
+    """OUT, from OUT/batch/runs/RUN.json."""
+    return os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
 
 
 def task_command(run_file):
@@ -30,7 +36,7 @@ def run_parallel(run_file, count, jobs, sshlogins, progress):
     parallel = shutil.which("parallel")
     if not parallel:
         raise EngineError("GNU parallel is not installed (Debian: apt install parallel; scripts/install-deps.sh)")
-    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
+    out = _out_of(run_file)
     cmd = [parallel, "--will-cite", "--joblog", os.path.join(out, "batch", "joblog.tsv"),
            "--jobs", str(jobs), "--line-buffer"]
     if progress:
@@ -107,7 +113,7 @@ def _chunks(count):
 
 
 def _logs(run_file):
-    out = os.path.dirname(os.path.dirname(os.path.dirname(run_file)))
+    out = _out_of(run_file)
     return out, os.path.join(out, "batch", "slurm")
 
 
@@ -149,7 +155,7 @@ def wait_for_arrays(arrays, out, entries, submitted):
     is retried for as long as it takes, with a warning; on a terminal, shows files done and
     left and an estimated end (counted each minute: the summaries live on a shared disk)."""
     tty = sys.stderr.isatty()
-    waiting, failing_since, counted_at, finished = list(arrays), None, 0.0, 0
+    waiting, warned, counted_at = list(arrays), False, 0.0
     interval = 5
     while waiting:
         still = []
@@ -157,12 +163,12 @@ def wait_for_arrays(arrays, out, entries, submitted):
             try:
                 queued = queued_tasks(job)
             except EngineError as e:
-                if failing_since is None:
-                    failing_since = time.monotonic()
+                if not warned:
                     print(f"divertrack-batch: warning: {e}; retrying", file=sys.stderr, flush=True)
+                warned = True
                 still.append(job)
                 continue
-            failing_since = None
+            warned = False
             if queued is not None:
                 still.append(job)
         waiting = still
@@ -170,7 +176,7 @@ def wait_for_arrays(arrays, out, entries, submitted):
             counted_at = time.monotonic()
             finished = sum(1 for e in entries if batch_files.is_done(out, e) or _failed_since(out, e, submitted))
             elapsed = time.time() - submitted
-            eta = f", about {_clock(elapsed / finished * (len(entries) - finished))} left" if finished else ""
+            eta = f", about {batch_report.clock(elapsed / finished * (len(entries) - finished))} left" if finished else ""
             sys.stderr.write(f"\rSlurm {' '.join(waiting)}: {finished}/{len(entries)} files{eta}   ")
             sys.stderr.flush()
         if waiting:
@@ -185,9 +191,3 @@ def _failed_since(out, entry, since):
         return os.path.getmtime(os.path.join(out, entry["dir"], "failed.json")) >= since
     except OSError:
         return False
-
-
-def _clock(seconds):
-    m, s = divmod(int(seconds), 60)
-    h, m = divmod(m, 60)
-    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"

@@ -13,6 +13,13 @@ def read_json(path):
         return None
 
 
+def remove_if_present(path):
+    try:
+        os.remove(path)
+    except FileNotFoundError:
+        pass
+
+
 def fsync_path(path):
     """Flushes a file (or a folder's entries) to the disk."""
     fd = os.open(path, os.O_RDONLY)
@@ -23,16 +30,12 @@ def fsync_path(path):
 
 
 def write_json_atomic(path, data):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    part = f"{path}.part.{os.getpid()}"
-    with open(part, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=1)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(part, path)
+    write_text_atomic(path, json.dumps(data, indent=1))
 
 
 def write_text_atomic(path, text):
+    """Written under a .part name, flushed to the disk, then renamed: whole or absent."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
     part = f"{path}.part.{os.getpid()}"
     with open(part, "w", encoding="utf-8", newline="") as f:
         f.write(text)

@@ -1,6 +1,7 @@
 """What a batch analyses: the video files under its inputs, and the settings each one gets
 (the batch's, then the presets of its folders), checked before anything runs."""
 
+import functools
 import glob
 import hashlib
 import math
@@ -39,9 +40,15 @@ def parse_settings_lines(lines, origin):
     return settings
 
 
-def read_preset(path):
+@functools.lru_cache(maxsize=None)
+def _read_preset_cached(path):
     with open(path, encoding="utf-8") as f:
         return parse_settings_lines(f.readlines(), path)
+
+
+def read_preset(path):
+    """A preset file's settings; each file is read once per batch command."""
+    return dict(_read_preset_cached(path))
 
 
 def _is_video_name(name):

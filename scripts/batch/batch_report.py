@@ -83,7 +83,7 @@ def write_report(out, plan):
     return totals
 
 
-def _clock(seconds):
+def clock(seconds):
     seconds = float(seconds or 0)
     h, rem = divmod(int(round(seconds)), 3600)
     m, s = divmod(rem, 60)
@@ -199,7 +199,7 @@ def render_html(rows, totals, plan):
             f'<div>{html.escape(batch_files.display(os.path.dirname(e["path"])))}</div>'
             f'<div>{s.get("width")}x{s.get("height")}, {s.get("frame_rate") or "?"} frames/s</div>'
             f"<div>diver: {_segments_html(s)}</div><div>{' · '.join(links)}</div>{warnings}</td>"
-            f'<td class="num">{_clock(s.get("duration_s"))}</td>'
+            f'<td class="num">{clock(s.get("duration_s"))}</td>'
             f'<td class="num" data-col="diver_seconds">{s.get("diver_seconds", 0):.1f}</td>'
             f'<td class="num">{s.get("tracks", 0)}</td><td class="num">{conf}</td>'
             f'<td class="num">{s.get("frames", 0)}</td><td class="num">{s.get("analysis_fps") or "–"}</td></tr>')
@@ -227,7 +227,7 @@ the thumbnail is the frame tracked most confidently, the red box the diver there
 <tbody>{''.join(body)}</tbody>
 <tfoot><tr class="totals"><td>Totals: {totals['done']} files, {totals['with_diver']} with a diver</td>
 <td id="total-files" data-value="{totals['done']}">{totals['done']} analysed</td>
-<td class="num" id="total-duration" data-value="{totals['duration_s']}">{_clock(totals['duration_s'])}</td>
+<td class="num" id="total-duration" data-value="{totals['duration_s']}">{clock(totals['duration_s'])}</td>
 <td class="num" id="total-diver-seconds" data-value="{totals['diver_seconds']}">{totals['diver_seconds']:.1f}</td>
 <td></td><td></td><td class="num" id="total-frames" data-value="{totals['frames']}">{totals['frames']}</td><td></td></tr></tfoot>
 </table>

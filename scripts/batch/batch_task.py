@@ -58,10 +58,7 @@ def _last_json_line(text):
 def _remove_parts(folder):
     for name in os.listdir(folder):
         if name.endswith(".part") or ".part." in name:
-            try:
-                os.remove(os.path.join(folder, name))
-            except FileNotFoundError:
-                pass
+            batch_files.remove_if_present(os.path.join(folder, name))
 
 
 def _attempt(entry, out, run, file_dir, lock_fd, log_path):
@@ -168,14 +165,8 @@ def _analyse_locked(entry, out, run, file_dir, lock_fd):
         ok, error = _attempt(entry, out, run, file_dir, lock_fd, log_path)
         if ok and batch_files.is_done(out, entry):
             for a in range(1, attempt + 1):
-                try:
-                    os.remove(os.path.join(file_dir, f"attempt-{a}.log"))
-                except FileNotFoundError:
-                    pass
-            try:
-                os.remove(os.path.join(file_dir, "failed.json"))
-            except FileNotFoundError:
-                pass
+                batch_files.remove_if_present(os.path.join(file_dir, f"attempt-{a}.log"))
+            batch_files.remove_if_present(os.path.join(file_dir, "failed.json"))
             _remove_parts(file_dir)
             print(f"done {batch_files.display(entry['path'])}", flush=True)
             return 0

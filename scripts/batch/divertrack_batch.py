@@ -31,9 +31,9 @@ def _stamp():
     return time.strftime("%Y%m%dT%H%M%SZ", time.gmtime())
 
 
-def make_plan(out, args, batch_settings):
+def make_plan(out, args, batch_settings, origins):
     entries = batch_inputs.plan_entries(args.inputs, args.list, batch_settings, args.annotate)
-    pairs = {pair: "" for pair in batch_settings.items()}
+    pairs = {pair: origins[pair[0]] for pair in batch_settings.items()}
     presets = {preset for e in entries for preset in e["presets"]}
     for preset in sorted(presets):
         for pair in batch_inputs.read_preset(preset).items():
@@ -85,12 +85,13 @@ def run_batch(args):
     # The tasks (parallel's, Slurm's) run under this interpreter: it has PyGObject.
     os.environ["DIVERTRACK_BATCH_PYTHON"] = sys.executable
     lock = _lock(out)
-    settings = {}
-    if args.preset:
-        settings.update(batch_inputs.read_preset(args.preset))
-    settings.update(batch_inputs.parse_settings_lines(args.set, "--set"))
+    settings, origins = {}, {}  # origins: where each batch-wide setting came from, for errors
+    for source, values in ((args.preset, batch_inputs.read_preset(args.preset) if args.preset else {}),
+                           ("--set", batch_inputs.parse_settings_lines(args.set, "--set"))):
+        settings.update(values)
+        origins.update(dict.fromkeys(values, source))
     batch_engines.refuse_if_array_queued(out)
-    plan = make_plan(out, args, settings)
+    plan = make_plan(out, args, settings, origins)
     todo = []
     for e in plan["files"]:
         if batch_files.is_done(out, e):
